@@ -1,0 +1,163 @@
+:- module(kb_store,
+          [ kb_register_prefixes/0,
+            kb_open/1,              % +DataDir
+            kb_close/0,
+            kb_is_open/1,           % -DataDir
+            kb_load_file/3,         % +File, +Graph, -Triples
+            kb_load_text/4,         % +Text, +Format, +Graph, -Triples
+            kb_drop_graph/1,        % +Graph
+            kb_graph_triples/2,     % ?Graph, -Count
+            kb_write/1,             % :Goal
+            kb_export_turtle/2,     % +File, -Triples
+            kb_sync/0,
+            kb_prefix/2             % ?Prefix, ?IRI
+          ]).
+/** <module> The RDF store: graphs, prefixes, journaled persistence
+
+All knowledge lives in SWI-Prolog's rdf_db, one named graph per source
+(the ontology, a world, imported files, observations). When a data
+directory is open every change is journaled by library(semweb/rdf_persistency),
+which flushes the journal at the end of each transaction, so acknowledged
+writes survive a restart or `kill -9`.
+
+Inference predicates are tabled; kb_sync/0 drops the tables whenever the
+store's generation moved, so answers always reflect the current triples.
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(semweb/turtle)).
+:- use_module(library(semweb/rdf_persistency)).
+:- use_module(library(readutil)).
+
+:- meta_predicate kb_write(0).
+
+:- dynamic open_dir/1.
+
+%!  kb_prefix(?Prefix, ?IRI) is nondet.
+%
+%   The prefixes homekb registers, so that home:'Mug' works in the REPL.
+kb_prefix(home,    'https://w3id.org/homekb/ontology#').
+kb_prefix(hw,      'https://w3id.org/homekb/world#').
+kb_prefix(knowrob, 'http://knowrob.org/kb/knowrob.owl#').
+kb_prefix(skos,    'http://www.w3.org/2004/02/skos/core#').
+
+%!  kb_register_prefixes is det.
+kb_register_prefixes :-
+    forall(kb_prefix(P, IRI), rdf_register_prefix(P, IRI, [force(true)])).
+
+:- initialization(kb_register_prefixes).
+
+%!  kb_open(+DataDir) is det.
+%
+%   Attach the journaled store in DataDir (created if needed). Whatever was
+%   stored there before is restored.
+kb_open(Dir) :-
+    (   open_dir(Old)
+    ->  (   Old == Dir -> true
+        ;   throw(error(permission_error(open, kb, Dir),
+                        context(kb_open/1, 'another data directory is already open')))
+        )
+    ;   make_directory_path(Dir),
+        rdf_attach_db(Dir, [silent(true)]),
+        assertz(open_dir(Dir))
+    ).
+
+%!  kb_close is det.
+%
+%   Flush and detach the store (a clean shutdown writes fresh snapshots).
+kb_close :-
+    (   retract(open_dir(_))
+    ->  rdf_detach_db
+    ;   true
+    ).
+
+%!  kb_is_open(-Dir) is semidet.
+kb_is_open(Dir) :- open_dir(Dir).
+
+%!  kb_load_file(+File, +Graph, -Triples) is det.
+%
+%   Load an RDF file (Turtle or RDF/XML, by extension or content) into Graph,
+%   replacing what Graph held. Triples is the number of triples loaded.
+kb_load_file(File, Graph, Triples) :-
+    (   exists_file(File) -> true
+    ;   throw(error(existence_error(file, File), _))
+    ),
+    file_format(File, Format),
+    kb_write(( rdf_unload_graph(Graph),
+               rdf_load(File, [graph(Graph), format(Format), silent(true),
+                               cache(false), register_namespaces(false)])
+             )),
+    kb_graph_triples(Graph, Triples).
+
+file_format(File, Format) :-
+    file_name_extension(_, Ext0, File),
+    downcase_atom(Ext0, Ext),
+    (   ext_format(Ext, Format) -> true
+    ;   sniff_format(File, Format)
+    ).
+
+ext_format(ttl, turtle).
+ext_format(n3, turtle).
+ext_format(nt, turtle).
+ext_format(owl, xml).
+ext_format(rdf, xml).
+ext_format(xml, xml).
+
+sniff_format(File, Format) :-
+    setup_call_cleanup(open(File, read, In), read_line_to_string(In, Line), close(In)),
+    (   sub_string(Line, _, _, _, "<") -> Format = xml ; Format = turtle ).
+
+%!  kb_load_text(+Text, +Format, +Graph, -Triples) is det.
+%
+%   Load RDF given as text (turtle or xml) into Graph, replacing it. Used for
+%   worlds: Python serialises a validated world to Turtle, which is data here.
+kb_load_text(Text, Format, Graph, Triples) :-
+    kb_write(( rdf_unload_graph(Graph),
+               setup_call_cleanup(
+                   open_string(Text, In),
+                   rdf_load(stream(In), [graph(Graph), format(Format), silent(true),
+                                         base_uri(Graph), register_namespaces(false)]),
+                   close(In))
+             )),
+    kb_graph_triples(Graph, Triples).
+
+%!  kb_drop_graph(+Graph) is det.
+kb_drop_graph(Graph) :-
+    kb_write(rdf_unload_graph(Graph)).
+
+%!  kb_graph_triples(?Graph, -Count) is nondet.
+kb_graph_triples(Graph, Count) :-
+    (   nonvar(Graph)
+    ->  (   rdf_graph_property(Graph, triples(Count)) -> true ; Count = 0 )
+    ;   rdf_graph(Graph), rdf_graph_property(Graph, triples(Count))
+    ).
+
+%!  kb_write(:Goal) is semidet.
+%
+%   Run Goal as one all-or-nothing change: an rdf_db transaction, journaled
+%   as a unit. Tables are refreshed before the next query.
+kb_write(Goal) :-
+    rdf_transaction(Goal).
+
+%!  kb_export_turtle(+File, -Triples) is det.
+%
+%   Write every graph as one Turtle file that Protégé opens.
+kb_export_turtle(File, Triples) :-
+    rdf_statistics(triples(Triples)),
+    rdf_save_turtle(File, [ prefixes([rdf, rdfs, owl, xsd, skos, home, hw, knowrob]),
+                            only_known_prefixes(false),
+                            silent(true),
+                            comment(false)
+                          ]).
+
+%!  kb_sync is det.
+%
+%   Drop all tabled inference answers if the store changed since they were
+%   computed. Called at the entry of every public query.
+kb_sync :-
+    rdf_generation(G),
+    (   nb_current(kb_store_generation, G)
+    ->  true
+    ;   abolish_all_tables,
+        nb_setval(kb_store_generation, G)
+    ).

@@ -1,0 +1,587 @@
+:- module(owl_reasoner,
+          [ subclass_of/2,              % ?Class, ?Super      (reflexive)
+            equivalent_class/2,         % ?Class, ?Class2
+            subproperty_of/2,           % ?Prop, ?Super       (reflexive)
+            holds/3,                    % ?S, +P, ?O          object property values
+            data_value/3,               % ?S, +P, ?Literal    data property values
+            instance_of/2,              % ?Individual, ?Class
+            ce_instance/2,              % ?Individual, +Expr
+            ce_subsumed/2,              % +Expr, +Super
+            ce_disjoint/2,              % +Expr1, +Expr2
+            class_unsatisfiable/1,      % ?Class
+            expr_instances/3,           % +Expr, +Direct, -Individuals
+            expr_subclasses/3,          % +Expr, +Direct, -Classes
+            expr_superclasses/3,        % +Expr, +Direct, -Classes
+            expr_equivalents/2,         % +Expr, -Classes
+            literal_matches/2           % +Stored, +Wanted
+          ]).
+/** <module> OWL inference over the rdf_db triples
+
+Backward-chaining rules for the OWL constructs the home ontology uses:
+subClassOf and equivalentClass (transitive), subPropertyOf, inverseOf,
+transitive and symmetric properties, domain and range, intersectionOf,
+unionOf, complementOf, someValuesFrom, allValuesFrom, hasValue, oneOf,
+cardinalities, disjointWith. Class expressions are terms (see owl_rdf.pl).
+
+Class membership and subsumption are *entailment*-based as in an OWL
+reasoner (an individual is in `P some C` if a stated value is in C or its
+class axioms say so). Two documented departures, usual for a robot's KB:
+individuals with different names are different (unique names), and
+`max`/`exactly` count the stated values of named individuals (closed world).
+
+The recursive predicates are tabled; kb_store:kb_sync/0 drops the tables
+when the triples change. Callers enter through kb_methods / homekb_api,
+which sync first.
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(aggregate)).
+:- use_module(owl_rdf).
+
+:- table subclass_of/2,
+         subproperty_of/2,
+         holds/3,
+         data_value/3,
+         instance_of/2,
+         subsumed/2,
+         disjoint/2.
+
+thing(T) :- rdf_equal(T, owl:'Thing').
+nothing(T) :- rdf_equal(T, owl:'Nothing').
+
+		 /*******************************
+		 *     CLASSES AND PROPERTIES   *
+		 *******************************/
+
+%!  subclass_of(?C, ?D) is nondet.
+%
+%   Named class C is a subclass of named class D (reflexive, transitive,
+%   through equivalences, intersections, unions and defined classes).
+subclass_of(C, C) :-
+    named_class(C).
+subclass_of(C, D) :-
+    subclass_edge(C, M),
+    subclass_of(M, D).
+subclass_of(C, T) :-
+    thing(T),
+    named_class(C),
+    C \== T.
+
+% subclass_edge(?C, ?D): one told or defined step C ⊑ D between named classes.
+subclass_edge(C, D) :-
+    told_superexpr(C, E),
+    \+ rdf_is_bnode(C),
+    expr_named_part(E, D),
+    D \== C.
+subclass_edge(A, C) :-                   % C == A or B  gives  A ⊑ C
+    told_equivalent_expr(C, or(Es)),
+    member(class(A), Es),
+    \+ rdf_is_bnode(A).
+subclass_edge(C, D) :-                   % D defined: D ≡ G, C ⊑ G
+    told_equivalent_expr(D, G),
+    G \= class(_),
+    named_class(C),
+    C \== D,
+    \+ thing(C),
+    ce_subsumed(class(C), G).
+
+% expr_named_part(+E, -C): E ⊑ class(C) syntactically.
+expr_named_part(class(C), C) :- \+ rdf_is_bnode(C).
+expr_named_part(and(Es), C) :-
+    member(E, Es),
+    expr_named_part(E, C).
+
+%!  equivalent_class(?C, ?D) is nondet.
+equivalent_class(C, D) :-
+    subclass_of(C, D),
+    subclass_of(D, C).
+
+%!  subproperty_of(?P, ?Q) is nondet.
+%
+%   P is a sub-property of Q (reflexive, transitive, owl:equivalentProperty).
+subproperty_of(P, P) :-
+    property_kind(P, _).
+subproperty_of(P, Q) :-
+    (   rdf(P, rdfs:subPropertyOf, M)
+    ;   rdf(P, owl:equivalentProperty, M)
+    ;   rdf(M, owl:equivalentProperty, P)
+    ),
+    subproperty_of(M, Q).
+
+inverse_prop(P, Q) :- rdf(P, owl:inverseOf, Q).
+inverse_prop(P, Q) :- rdf(Q, owl:inverseOf, P).
+
+% prop_sub(+P, +Q): property expression P ⊑ Q (P, Q may be inverse(_)).
+prop_sub(P, Q) :- atom(P), atom(Q), subproperty_of(P, Q).
+prop_sub(inverse(P), inverse(Q)) :- subproperty_of(P, Q).
+prop_sub(P, inverse(Q)) :- atom(P), inverse_prop(P, R), subproperty_of(R, Q0), Q0 == Q.
+prop_sub(inverse(P), Q) :- atom(Q), inverse_prop(P, R), subproperty_of(R, Q).
+
+		 /*******************************
+		 *        PROPERTY VALUES       *
+		 *******************************/
+
+%!  holds(?S, +P, ?O) is nondet.
+%
+%   Object property P holds from S to O: stated for P or a sub-property, by
+%   an inverse, by symmetry or transitivity, or by a hasValue axiom of a
+%   class of S.
+holds(S, P, O) :-
+    subproperty_of(P1, P),
+    (   rdf(S, P1, O),
+        atom(O)
+    ;   inverse_prop(P1, Q),
+        rdf(O, Q, S),
+        atom(S)
+    ).
+holds(S, P, O) :-
+    subproperty_of(P1, P),
+    symmetric_property(P1),
+    holds(O, P1, S).
+holds(S, P, O) :-
+    transitive_property(P),
+    holds(S, P, M),
+    holds(M, P, O).
+holds(S, P, O) :-
+    told_superexpr(C, value(P1, O)),
+    atom(O),
+    subproperty_of(P1, P),
+    instance_of(S, C).
+
+%!  data_value(?S, +P, ?Literal) is nondet.
+%
+%   Data property P of S has value literal(Literal), stated or by a class's
+%   hasValue axiom.
+data_value(S, P, L) :-
+    subproperty_of(P1, P),
+    rdf(S, P1, literal(L)).
+data_value(S, P, L) :-
+    told_superexpr(C, value(P1, literal(L))),
+    subproperty_of(P1, P),
+    instance_of(S, C).
+
+		 /*******************************
+		 *          MEMBERSHIP          *
+		 *******************************/
+
+%!  instance_of(?I, ?C) is nondet.
+%
+%   Individual I is an instance of named class C.
+instance_of(I, C) :-
+    (   var(I), nonvar(C)
+    ->  subclass_of(T, C),
+        rdf(I, rdf:type, T)
+    ;   rdf(I, rdf:type, T),
+        \+ rdf_is_bnode(T),
+        subclass_of(T, C)
+    ),
+    \+ rdf_is_bnode(I).
+instance_of(I, C) :-
+    rdf(I, rdf:type, B),
+    rdf_is_bnode(B),
+    \+ rdf_is_bnode(I),
+    rdf_expr(B, E),
+    named_supers_of_expr(E, C).
+instance_of(I, C) :-                     % rdfs:domain
+    rdf(P, rdfs:domain, D0),
+    rdf_expr(D0, D),
+    named_supers_of_expr(D, C),
+    has_some_value(I, P).
+instance_of(I, C) :-                     % rdfs:range
+    rdf(P, rdfs:range, R0),
+    object_property(P),
+    rdf_expr(R0, R),
+    named_supers_of_expr(R, C),
+    holds(_, P, I).
+instance_of(I, C) :-                     % defined classes
+    told_equivalent_expr(D, G),
+    G \= class(_),
+    subclass_of(D, C),
+    ce_instance(I, G).
+instance_of(I, T) :-
+    thing(T),
+    named_individual(I).
+
+named_supers_of_expr(class(C), D) :- !, subclass_of(C, D).
+named_supers_of_expr(E, D) :-
+    expr_named_part(E, C),
+    subclass_of(C, D).
+named_supers_of_expr(or([E1|Es]), D) :-
+    named_supers_of_expr(E1, D),
+    all_named_super(Es, D).
+
+all_named_super([], _).
+all_named_super([E|Es], D) :- named_supers_of_expr(E, D), !, all_named_super(Es, D).
+
+has_some_value(I, P) :-
+    subproperty_of(P1, P),
+    (   rdf(I, P1, _)
+    ;   inverse_prop(P1, Q), rdf(_, Q, I)
+    ),
+    \+ rdf_is_bnode(I).
+
+%!  ce_instance(?I, +E) is nondet.
+%
+%   Individual I satisfies class expression E. May yield I more than once.
+ce_instance(I, class(C)) :- !,
+    instance_of(I, C).
+ce_instance(I, and([E|Es])) :- !,
+    select_generator([E|Es], G, Rest),
+    ce_instance(I, G),
+    all_instance(Rest, I).
+ce_instance(I, or(Es)) :- !,
+    member(E, Es),
+    ce_instance(I, E).
+ce_instance(I, oneof(Is)) :- !,
+    member(I, Is).
+ce_instance(I, E) :-
+    stated_instance(I, E).
+ce_instance(I, E) :-                     % entailed by a class axiom
+    told_superexpr(A, G),
+    G \= class(_),
+    ce_subsumed(G, E),
+    instance_of(I, A).
+
+select_generator(Es, G, Rest) :-
+    (   select(class(C), Es, Rest0)
+    ->  G = class(C), Rest = Rest0
+    ;   Es = [G|Rest]
+    ).
+
+% stated_instance(?I, +E): E holds of I by its stated property values.
+stated_instance(I, some(P, X)) :-
+    value_of(I, P, V),
+    value_in(V, X).
+stated_instance(I, value(P, V)) :-
+    (   V = literal(L)
+    ->  atom(P), data_value(I, P, L0), literal_matches(L0, L)
+    ;   value_of(I, P, V)
+    ).
+stated_instance(I, min(N, P, X)) :-
+    (   N =< 0
+    ->  named_individual(I)
+    ;   value_of(I, P, _), \+ rdf_is_bnode(I),
+        count_values(I, P, X, Count),
+        Count >= N
+    ).
+stated_instance(I, max(N, P, X)) :-
+    named_individual(I),
+    count_values(I, P, X, Count),
+    Count =< N.
+stated_instance(I, exactly(N, P, X)) :-
+    named_individual(I),
+    count_values(I, P, X, Count),
+    Count =:= N.
+stated_instance(I, not(X)) :-
+    told_disjoint(A, B),
+    ce_subsumed(X, B),
+    ce_instance(I, A).
+stated_instance(I, only(P, X)) :-        % every value is in X by the range
+    property_range_expr(P, R),
+    ce_subsumed(R, X),
+    named_individual(I).
+
+% value_of(?S, +P, ?V): V is a value (IRI or literal(_)) of property expression P.
+value_of(S, inverse(P), O) :- !, holds(O, P, S).
+value_of(S, P, V) :-
+    (   data_property(P)
+    ->  data_value(S, P, L), V = literal(L)
+    ;   holds(S, P, V)
+    ).
+
+value_in(literal(L), X) :- !, literal_in(L, X).
+value_in(V, X) :- ce_instance(V, X), !.
+
+count_values(I, P, X, Count) :-
+    aggregate_all(count, V, (distinct(V, value_of(I, P, V)), value_in(V, X)), Count).
+
+property_range_expr(P, R) :-
+    atom(P),
+    subproperty_of(P, Q),
+    rdf(Q, rdfs:range, R0),
+    rdf_expr(R0, R).
+
+%!  literal_in(+Literal, +Expr) is semidet.
+%
+%   A literal falls in a datatype expression (class(xsd:...), rdfs:Literal).
+literal_in(_, class(T)) :- rdf_equal(T, rdfs:'Literal'), !.
+literal_in(_, class(T)) :- thing(T), !.
+literal_in(type(T, _), class(T)) :- !.
+literal_in(L, class(T)) :- atom(L), rdf_equal(T, xsd:string), !.
+literal_in(lang(_, _), class(T)) :- rdf_equal(T, rdf:'langString'), !.
+literal_in(type(T0, _), class(T)) :- numeric_type(T0), numeric_type(T), !.
+literal_in(L, oneof(Ls)) :- member(literal(L2), Ls), literal_matches(L, L2), !.
+
+numeric_type(T) :-
+    member(L, [double, float, decimal, integer, int, long, short,
+               nonNegativeInteger, positiveInteger]),
+    rdf_global_id(xsd:L, T).
+
+%!  literal_matches(+Stored, +Wanted) is semidet.
+%
+%   Stored and Wanted denote the same value: same text, numbers compared
+%   numerically, booleans by truth value, strings case-sensitively.
+literal_matches(A, B) :-
+    literal_key(A, K),
+    literal_key(B, K), !.
+
+literal_key(type(T, V), K) :- !,
+    (   rdf_equal(T, xsd:boolean)
+    ->  ( memberchk(V, [true, '1', 1]) -> K = bool(true) ; K = bool(false) )
+    ;   numeric_type(T), to_number(V, N)
+    ->  K = num(N)
+    ;   atom_string(V, S), K = str(S)
+    ).
+literal_key(lang(_, V), str(S)) :- !, atom_string(V, S).
+literal_key(V, str(S)) :- atom_string(V, S).
+
+to_number(V, N) :- number(V), !, N0 = V, N is N0 * 1.0.
+to_number(V, N) :- atom(V), atom_number(V, N0), N is N0 * 1.0.
+
+		 /*******************************
+		 *          SUBSUMPTION         *
+		 *******************************/
+
+%!  ce_subsumed(+E, +F) is semidet.
+%
+%   Class expression E is subsumed by F (every E is an F), structurally,
+%   using told axioms and the named hierarchy.
+ce_subsumed(E, F) :-
+    must_be(ground, E),
+    must_be(ground, F),
+    subsumed(E, F).
+
+subsumed(E, F) :-
+    subsumed_(E, F).
+
+subsumed_(E, E).
+subsumed_(_, class(T)) :- thing(T).
+subsumed_(class(N), _) :- nothing(N).
+subsumed_(class(C), class(D)) :-
+    C \== D,
+    subclass_of(C, D).
+subsumed_(E, and(Fs)) :-
+    E \= and(_),
+    all_subsume(Fs, E).
+subsumed_(and(Es), F) :-
+    (   F = and(Fs)
+    ->  each_covered(Fs, Es)
+    ;   member(X, Es), ce_subsumed(X, F)
+    ).
+subsumed_(or(Es), F) :-
+    all_subsumed(Es, F).
+subsumed_(E, or(Fs)) :-
+    E \= or(_),
+    member(F, Fs),
+    ce_subsumed(E, F).
+subsumed_(class(C), F) :-               % through a told axiom of a superclass
+    F \= class(_),
+    \+ nothing(C),
+    subclass_of(C, A),
+    told_superexpr(A, G),
+    G \= class(_),
+    ce_subsumed(G, F).
+subsumed_(E, class(D)) :-               % D defined: D ≡ G
+    E \= class(_),
+    told_equivalent_expr(D, G),
+    G \= class(_),
+    ce_subsumed(E, G).
+subsumed_(E, class(D)) :-               % P some X ⊑ domain(P)
+    at_least(E, N, P, _), N >= 1,
+    property_domain_or_range(P, R),
+    ce_subsumed(R, class(D)).
+subsumed_(E, F) :-                       % at-least restrictions
+    at_least(F, M, Q, Y), M >= 1,
+    at_least(E, N, P, X), N >= M,
+    prop_sub(P, Q),
+    ce_subsumed(X, Y).
+subsumed_(E, F) :-
+    at_least(F, M, Q, Y), M >= 1,
+    E = value(P, V),
+    M =< 1,
+    prop_sub(P, Q),
+    value_in(V, Y).
+subsumed_(value(P, V), value(Q, W)) :-
+    prop_sub(P, Q),
+    (   V = literal(A), W = literal(B)
+    ->  literal_matches(A, B)
+    ;   V == W
+    ).
+subsumed_(E, F) :-                       % at-most restrictions
+    at_most(F, M, Q, Y),
+    at_most(E, N, P, X), N =< M,
+    prop_sub(Q, P),
+    ce_subsumed(Y, X).
+subsumed_(only(P, X), only(Q, Y)) :-
+    prop_sub(Q, P),
+    ce_subsumed(X, Y).
+subsumed_(_, only(Q, Y)) :-             % range(Q) ⊑ Y
+    property_range_expr(Q, R),
+    ce_subsumed(R, Y).
+subsumed_(not(X), not(Y)) :-
+    ce_subsumed(Y, X).
+subsumed_(E, not(Y)) :-
+    E \= not(_),
+    ce_disjoint(E, Y).
+subsumed_(oneof(Is), F) :-
+    all_instance_of(Is, F).
+
+% Positive conjunctions over lists (no negation inside tabled evaluation).
+all_subsume([], _).
+all_subsume([F|Fs], E) :- ce_subsumed(E, F), all_subsume(Fs, E).
+all_subsumed([], _).
+all_subsumed([E|Es], F) :- ce_subsumed(E, F), all_subsumed(Es, F).
+each_covered([], _).
+each_covered([F|Fs], Es) :- member(E, Es), ce_subsumed(E, F), !, each_covered(Fs, Es).
+all_instance([], _).
+all_instance([E|Es], I) :- ce_instance(I, E), !, all_instance(Es, I).
+all_instance_of([], _).
+all_instance_of([I|Is], F) :- atom(I), ce_instance(I, F), !, all_instance_of(Is, F).
+
+% at_least(+E, -N, -P, -X): E requires at least N P-values in X.
+at_least(some(P, X), 1, P, X).
+at_least(min(N, P, X), N, P, X).
+at_least(exactly(N, P, X), N, P, X).
+
+% at_most(+E, -N, -P, -X): E allows at most N P-values in X.
+at_most(max(N, P, X), N, P, X).
+at_most(exactly(N, P, X), N, P, X).
+at_most(only(P, not(X)), 0, P, X).
+
+property_domain_or_range(P, D) :-
+    atom(P),
+    subproperty_of(P, Q),
+    rdf(Q, rdfs:domain, D0),
+    rdf_expr(D0, D).
+property_domain_or_range(inverse(P), R) :-
+    subproperty_of(P, Q),
+    rdf(Q, rdfs:range, R0),
+    rdf_expr(R0, R).
+
+%!  ce_disjoint(+E, +F) is semidet.
+%
+%   No individual can be both E and F: through told disjointness of
+%   expressions that subsume them, or a complement.
+ce_disjoint(E, F) :-
+    must_be(ground, E),
+    must_be(ground, F),
+    disjoint(E, F).
+
+disjoint(E, F) :-
+    told_disjoint(A, B),
+    ce_subsumed(E, A),
+    ce_subsumed(F, B).
+disjoint(E, F) :-                        % F ⊑ A, A ⊑ not(G), E ⊑ G
+    told_superexpr(A, not(G)),
+    ce_subsumed(F, class(A)),
+    ce_subsumed(E, G).
+disjoint(E, F) :-
+    told_superexpr(A, not(G)),
+    ce_subsumed(E, class(A)),
+    ce_subsumed(F, G).
+disjoint(E, not(G)) :-
+    ce_subsumed(E, G).
+disjoint(not(G), F) :-
+    ce_subsumed(F, G).
+
+%!  class_unsatisfiable(?C) is nondet.
+%
+%   Named class C can have no instances: it is subsumed by two disjoint
+%   expressions (or by owl:Nothing).
+class_unsatisfiable(C) :-
+    named_class(C),
+    \+ nothing(C),
+    (   subclass_of(C, N), nothing(N)
+    ->  true
+    ;   ce_disjoint(class(C), class(C))
+    ).
+
+		 /*******************************
+		 *           ANSWERS            *
+		 *******************************/
+
+%!  expr_instances(+E, +Direct, -Is) is det.
+%
+%   The named individuals satisfying E, sorted. With Direct = true, only
+%   those for which no named class strictly below E holds (the OWL API's
+%   direct instances).
+expr_instances(E, Direct, Is) :-
+    (   setof(I, (ce_instance(I, E), atom(I), \+ rdf_is_bnode(I)), All)
+    ->  true
+    ;   All = []
+    ),
+    (   Direct == true
+    ->  exclude(has_lower_type(E), All, Is)
+    ;   Is = All
+    ).
+
+has_lower_type(E, I) :-
+    instance_of(I, C),
+    ce_subsumed(class(C), E),
+    \+ ce_subsumed(E, class(C)).
+
+%!  expr_subclasses(+E, +Direct, -Cs) is det.
+%
+%   Named classes strictly below E (equivalents excluded, owl:Nothing
+%   omitted), sorted; Direct keeps only the nearest.
+expr_subclasses(E, Direct, Cs) :-
+    (   setof(C, strict_subclass(C, E), All) -> true ; All = [] ),
+    (   Direct == true
+    ->  exclude(has_between_sub(All), All, Cs)
+    ;   Cs = All
+    ).
+
+strict_subclass(C, class(D)) :- !,
+    subclass_of(C, D),
+    \+ subclass_of(D, C),
+    \+ nothing(C).
+strict_subclass(C, E) :-
+    named_class(C),
+    \+ nothing(C),
+    ce_subsumed(class(C), E),
+    \+ ce_subsumed(E, class(C)).
+
+has_between_sub(All, C) :-
+    member(M, All),
+    M \== C,
+    subclass_of(C, M),
+    \+ subclass_of(M, C).
+
+%!  expr_superclasses(+E, +Direct, -Cs) is det.
+%
+%   Named classes strictly above E, sorted; Direct keeps the nearest.
+expr_superclasses(E, Direct, Cs) :-
+    (   setof(D, strict_superclass(E, D), All) -> true ; All = [] ),
+    (   Direct == true
+    ->  exclude(has_between_super(All), All, Cs)
+    ;   Cs = All
+    ).
+
+strict_superclass(class(C), D) :- !,
+    subclass_of(C, D),
+    \+ subclass_of(D, C).
+strict_superclass(E, D) :-
+    named_class(D),
+    ce_subsumed(E, class(D)),
+    \+ ce_subsumed(class(D), E).
+
+has_between_super(All, D) :-
+    member(M, All),
+    M \== D,
+    subclass_of(M, D),
+    \+ subclass_of(D, M).
+
+%!  expr_equivalents(+E, -Cs) is det.
+%
+%   Named classes equivalent to E, sorted.
+expr_equivalents(class(C), Cs) :- !,
+    (   setof(D, equivalent_class(C, D), Cs) -> true ; Cs = [] ).
+expr_equivalents(E, Cs) :-
+    (   setof(D, ( named_class(D),
+                   ce_subsumed(E, class(D)),
+                   ce_subsumed(class(D), E) ), Cs)
+    ->  true
+    ;   Cs = []
+    ).
