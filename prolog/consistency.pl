@@ -1,0 +1,159 @@
+:- module(consistency,
+          [ kb_violations/1,        % -Violations
+            kb_consistent/0,
+            violation/3             % -Rule, -Message, -Triples
+          ]).
+/** <module> Consistency checking that names the offending triples
+
+A violation is violation(Rule, Message, Triples): the rule broken, a
+sentence for a person, and the stated triples t(S, P, O) that together
+break it. Rules:
+
+  * disjoint_classes: an individual belongs to two disjoint classes
+  * domain / range: a property value puts its subject or object in a
+    class disjoint with one it has
+  * datatype_range: a data value that is not of the property's datatype
+  * functional_property: two different values of a functional property
+  * unsatisfiable_class: a class that can have no instances
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(owl_rdf).
+:- use_module(owl_reasoner).
+:- use_module(kb_names).
+
+%!  kb_violations(-Vs) is det.
+kb_violations(Vs) :-
+    findall(violation(R, M, Ts), violation(R, M, Ts), Vs0),
+    sort(Vs0, Vs).
+
+%!  kb_consistent is semidet.
+kb_consistent :-
+    \+ violation(_, _, _).
+
+%!  violation(-Rule, -Message, -Triples) is nondet.
+violation(disjoint_classes, Msg, Triples) :-
+    distinct(I-A-B, disjoint_member(I, A, B)),
+    \+ domain_range_caused(I, A, B),
+    why_member(I, A, TA),
+    why_member(I, B, TB),
+    append(TA, TB, Triples0), sort(Triples0, Triples),
+    fmt(Msg, '~w is both ~w and ~w, which are disjoint', [I, A, B]).
+violation(Rule, Msg, [t(S, P, O)|Why]) :-
+    member(Rule-Side, [domain-subject, range-object]),
+    side_class(Side, P, C),
+    rdf(S, P, O),
+    atom(O),
+    (Side == subject -> X = S ; X = O),
+    instance_of(X, Other),
+    Other \== C,
+    ce_disjoint(class(C), class(Other)),
+    why_member(X, Other, Why0),
+    exclude(==(t(S, P, O)), Why0, Why),
+    Why \== [],
+    fmt(Msg, '~w of ~w makes ~w a ~w, but it is a ~w, which is disjoint',
+        [P, S, X, C, Other]).
+violation(datatype_range, Msg, [t(S, P, literal(L))]) :-
+    rdf(P, rdfs:range, DT),
+    data_property(P),
+    \+ rdf_is_bnode(DT),
+    rdf(S, P, literal(L)),
+    \+ literal_fits(L, DT),
+    fmt(Msg, 'the value ~w of ~w on ~w is not a ~w', [L, P, S, DT]).
+violation(functional_property, Msg, Triples) :-
+    functional_property(P),
+    rdf(S, P, V1),
+    rdf(S, P, V2),
+    V1 @< V2,
+    \+ same_value(V1, V2),
+    Triples = [t(S, P, V1), t(S, P, V2)],
+    fmt(Msg, '~w is functional but ~w has two values', [P, S]).
+violation(unsatisfiable_class, Msg, Triples) :-
+    class_unsatisfiable(C),
+    findall(t(C, rdfs:subClassOf, D), rdf(C, rdfs:subClassOf, D), Ts0),
+    maplist(global_triple, Ts0, Triples),
+    fmt(Msg, 'class ~w can have no instances', [C]).
+
+disjoint_member(I, A, B) :-
+    told_disjoint(class(A0), class(B0)),
+    instance_of(I, A0),
+    instance_of(I, B0),
+    most_specific_type(I, A0, A),
+    most_specific_type(I, B0, B).
+
+% A stated type of I below C, to name the class a person wrote.
+most_specific_type(I, C, T) :-
+    (   rdf(I, rdf:type, T), atom(T), \+ rdf_is_bnode(T),
+        subclass_of(T, C)
+    ->  true
+    ;   T = C
+    ).
+
+% Reported by the domain/range rule instead, which names the triple.
+domain_range_caused(I, A, B) :-
+    (   side_class(_, P, C), (rdf(I, P, _) ; rdf(_, P, I)),
+        ( subclass_of(C, A) ; subclass_of(C, B) )
+    ),
+    !.
+
+side_class(subject, P, C) :-
+    rdf(P, rdfs:domain, C), atom(C), \+ rdf_is_bnode(C), object_or_data(P).
+side_class(object, P, C) :-
+    rdf(P, rdfs:range, C), atom(C), \+ rdf_is_bnode(C), object_property(P).
+
+object_or_data(P) :- object_property(P), !.
+object_or_data(P) :- data_property(P).
+
+%!  why_member(+I, +C, -Triples) is det.
+%
+%   Stated triples that put I in C: its rdf:type triples below C, or the
+%   property values whose domain or range is below C.
+why_member(I, C, Triples) :-
+    findall(T, why_member_(I, C, T), Ts0),
+    maplist(global_triple, Ts0, Ts1),
+    sort(Ts1, Triples).
+
+why_member_(I, C, t(I, rdf:type, T)) :-
+    rdf(I, rdf:type, T), \+ rdf_is_bnode(T), subclass_of(T, C).
+why_member_(I, C, t(I, P, O)) :-
+    rdf(P, rdfs:domain, D), atom(D), \+ rdf_is_bnode(D), subclass_of(D, C),
+    rdf(I, P, O).
+why_member_(I, C, t(S, P, I)) :-
+    rdf(P, rdfs:range, R), atom(R), \+ rdf_is_bnode(R), object_property(P),
+    subclass_of(R, C),
+    rdf(S, P, I).
+
+global_triple(t(S0, P0, O0), t(S, P, O)) :-
+    rdf_global_id(S0, S), rdf_global_id(P0, P),
+    (   O0 = literal(_) -> O = O0 ; rdf_global_id(O0, O) ).
+
+literal_fits(type(T, _), DT) :- T == DT, !.
+literal_fits(L, DT) :- rdf_equal(DT, rdfs:'Literal'), L \= type(_, _), !.
+literal_fits(L, DT) :- rdf_equal(DT, rdfs:'Literal'), !, ground(L).
+literal_fits(L, DT) :- atom(L), rdf_equal(DT, xsd:string), !.
+literal_fits(L, DT) :- \+ xsd_like(DT), ground(L), !.   % a user datatype: not checked
+literal_fits(type(T, V), DT) :-
+    kb_methods_numeric(T), kb_methods_numeric(DT),
+    atom_number(V, _).
+
+xsd_like(DT) :- rdf_global_id(xsd:_, DT), !.
+xsd_like(DT) :- rdf_equal(DT, rdfs:'Literal').
+
+kb_methods_numeric(T) :-
+    member(L, [double, float, decimal, integer, int, long, short]),
+    rdf_global_id(xsd:L, T), !.
+
+same_value(literal(A), literal(B)) :- !, literal_matches(A, B).
+same_value(A, B) :- A == B.
+
+fmt(Msg, Format, Args0) :-
+    maplist(show, Args0, Args),
+    format(string(Msg), Format, Args).
+
+show(literal(L), S) :- !, show(L, S).
+show(type(_, V), S) :- !, format(string(S), '"~w"', [V]).
+show(lang(_, V), S) :- !, format(string(S), '"~w"', [V]).
+show(X, S) :- atom(X), entity_kind(X, _), !, label_of(X, L), format(string(S), '~w', [L]).
+show(X, S) :- format(string(S), '~w', [X]).

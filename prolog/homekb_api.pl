@@ -1,0 +1,461 @@
+:- module(homekb_api,
+          [ api/2,                  % +RequestJSON, -ResponseJSON
+            api_call/3              % +Method, +ArgsDict, -Result
+          ]).
+/** <module> The one door from Python into the knowledge base
+
+Python sends a request as JSON text, {"m": Method, "a": Args}, and gets
+JSON text back: {"ok": Result} or {"error": {"code", "message"}}. The
+text is parsed here as data, so nothing a user types can become Prolog
+code; only the methods listed in method/1 can be reached.
+
+Entities travel as {"iri", "name", "label"}, literals as {"literal",
+"datatype", "lang"}, class expressions as the JSON trees that
+homekb.manchester produces.
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(http/json)).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(error)).
+:- use_module(kb_store).
+:- use_module(owl_rdf).
+:- use_module(owl_reasoner).
+:- use_module(kb_names).
+:- use_module(kb_methods).
+:- use_module(consistency).
+
+%!  api(+Request, -Response) is det.
+api(Request, Response) :-
+    catch(( catch(atom_json_dict(Request, D, [value_string_as(string)]),
+                  error(syntax_error(_), _),
+                  throw(homekb_error(invalid_argument, "bad request: not valid JSON"))),
+            must_be(dict, D),
+            atom_string(M, D.m),
+            (   get_dict(a, D, Args) -> true ; Args = _{} ),
+            api_call(M, Args, Result),
+            Out = _{ok: Result}
+          ),
+          E,
+          error_dict(E, Out)),
+    with_output_to(string(S), json_write_dict(current_output, Out, [width(0)])),
+    atom_string(Response, S).
+
+
+
+%!  api_call(+Method, +Args, -Result) is det.
+api_call(M, Args, Result) :-
+    (   method(M)
+    ->  true
+    ;   throw(homekb_error(invalid_argument, unknown_method(M)))
+    ),
+    kb_sync,
+    call_method(M, Args, Result).
+
+method(M) :- clause(call_method(M, _, _), _), atom(M), !.
+
+error_dict(homekb_error(Code, Detail), _{error: _{code: Code, message: Msg}}) :- !,
+    message_of(Detail, Msg).
+error_dict(error(type_error(T, V), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
+    format(string(Msg), "expected ~w, got ~q", [T, V]).
+error_dict(error(existence_error(key, K, _), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
+    format(string(Msg), "missing argument '~w'", [K]).
+error_dict(error(existence_error(file, F), _), _{error: _{code: not_found, message: Msg}}) :- !,
+    format(string(Msg), "no such file: ~w", [F]).
+error_dict(error(syntax_error(S), Ctx), _{error: _{code: invalid_argument, message: Msg}}) :- !,
+    (   Ctx = stream(_, Line, LinePos, _)
+    ->  format(string(Msg), "syntax error in RDF input at line ~w, column ~w: ~w", [Line, LinePos, S])
+    ;   Ctx = file(F, Line, LinePos, _)
+    ->  format(string(Msg), "syntax error in ~w at line ~w, column ~w: ~w", [F, Line, LinePos, S])
+    ;   format(string(Msg), "syntax error: ~w", [S])
+    ).
+error_dict(E, _{error: _{code: internal, message: Msg}}) :-
+    message_to_codes(E, Msg).
+
+message_to_codes(E, Msg) :-
+    catch(message_to_codes_(E, Msg), _, format(string(Msg), "~q", [E])).
+message_to_codes_(E, Msg) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).
+
+message_of(unknown_name(Kind, Text), Msg) :- !,
+    kind_word(Kind, W),
+    format(string(Msg), "unknown ~w '~w'", [W, Text]).
+message_of(unknown_prefix(P, T), Msg) :- !,
+    format(string(Msg), "unknown prefix '~w' in '~w'", [P, T]).
+message_of(ambiguous_name(Kind, Text, IRIs), Msg) :- !,
+    kind_word(Kind, W),
+    atomic_list_concat(IRIs, ', ', L),
+    format(string(Msg), "the ~w name '~w' is ambiguous: ~w", [W, Text, L]).
+message_of(unknown_method(M), Msg) :- !,
+    format(string(Msg), "unknown method '~w'", [M]).
+message_of(bad_literal(Lex, DT), Msg) :- !,
+    format(string(Msg), "'~w' is not a valid ~w", [Lex, DT]).
+message_of(not_an_individual(I), Msg) :- !,
+    format(string(Msg), "'~w' is not an individual", [I]).
+message_of(inconsistent(Vs), Msg) :- !,
+    length(Vs, N),
+    findall(M, member(violation(_, M, _), Vs), Ms),
+    atomic_list_concat(Ms, '; ', All),
+    format(string(Msg), "the change would make the KB inconsistent (~w problem(s)): ~w", [N, All]).
+message_of(D, Msg) :-
+    format(string(Msg), "~w", [D]).
+
+kind_word(any, "entity") :- !.
+kind_word(object_property, "object property") :- !.
+kind_word(data_property, "data property") :- !.
+kind_word(K, K).
+
+		 /*******************************
+		 *           METHODS            *
+		 *******************************/
+
+% DL queries
+call_method(instances, A, R) :-
+    expr_arg(A, E), direct_arg(A, D),
+    expr_instances(E, D, Is), entities(Is, R).
+call_method(subclasses, A, R) :-
+    expr_arg(A, E), direct_arg(A, D),
+    expr_subclasses(E, D, Cs), entities(Cs, R).
+call_method(superclasses, A, R) :-
+    expr_arg(A, E), direct_arg(A, D),
+    expr_superclasses(E, D, Cs), entities(Cs, R).
+call_method(equivalents, A, R) :-
+    expr_arg(A, E), direct_arg(A, D),
+    get_equivalent_classes_of_class_expression(E, D, Cs), entities(Cs, R).
+
+% Table 2.1
+call_method(get_all_classes_of_individual, A, R) :-
+    ref_arg(A, individual, individual, I),
+    get_all_classes_of_individual(I, Cs), entities(Cs, R).
+call_method(get_data_prop_values_of_indiv, A, R) :-
+    ref_arg(A, individual, individual, I), ref_arg(A, property, data_property, P),
+    get_data_prop_values_of_indiv(I, P, Vs), values(Vs, R).
+call_method(get_equivalent_classes_of_class_expression, A, R) :-
+    call_method(equivalents, A, R).
+call_method(get_first_type_of_individual, A, R) :-
+    ref_arg(A, individual, individual, I), direct_arg(A, D),
+    (   get_first_type_of_individual(I, D, C) -> entity(C, R) ; R = null ).
+call_method(get_individuals_of_class, A, R) :-
+    ref_arg(A, class, class, C), direct_arg(A, D),
+    get_individuals_of_class(C, D, Is), entities(Is, R).
+call_method(get_instances_of_class_expression, A, R) :-
+    call_method(instances, A, R).
+call_method(get_object_property_of_individual, A, R) :-
+    ref_arg(A, individual, individual, I), ref_arg(A, property, object_property, P),
+    get_object_property_of_individual(I, P, Os), entities(Os, R).
+call_method(get_prop_values_of_indiv, A, R) :-
+    ref_arg(A, individual, individual, I), ref_arg(A, property, any_property, P),
+    get_prop_values_of_indiv(I, P, Vs), values(Vs, R).
+call_method(get_super_classes_of_class_expression, A, R) :-
+    call_method(superclasses, A, R).
+call_method(get_sub_classes_of_class_expression, A, R) :-
+    call_method(subclasses, A, R).
+call_method(individual_belongs_to_class, A, R) :-
+    ref_arg(A, individual, individual, I), ref_arg(A, class, class, C),
+    bool(individual_belongs_to_class(I, C), R).
+
+% Table 2.2
+call_method(check_exists_class, A, R) :- exists_arg(A, class, R).
+call_method(check_individual_exists, A, R) :- exists_arg(A, individual, R).
+call_method(contains_an_individual, A, R) :- exists_arg(A, individual, R).
+call_method(contains_a_data_property, A, R) :- exists_arg(A, data_property, R).
+call_method(contains_an_object_property, A, R) :- exists_arg(A, object_property, R).
+call_method(contains_a_data_type, A, R) :- exists_arg(A, datatype, R).
+call_method(entity_exists, A, R) :- exists_arg(A, any, R).
+call_method(get_classes_name, _, R) :-
+    get_classes_name(Cs), entities(Cs, R).
+call_method(get_individuals_name, _, R) :-
+    get_individuals_name(Is), entities(Is, R).
+call_method(get_first_instance_of_class, A, R) :-
+    ref_arg(A, class, class, C),
+    (   get_first_instance_of_class(C, I) -> entity(I, R) ; R = null ).
+call_method(get_immediate_super_class_of, A, R) :-
+    ref_arg(A, class, class, C),
+    (   get_immediate_super_class_of(C, D) -> entity(D, R) ; R = null ).
+call_method(get_super_classes_of_class, A, R) :-
+    ref_arg(A, class, class, C), direct_arg(A, D),
+    get_super_classes_of_class(C, D, Cs), entities(Cs, R).
+call_method(get_name_of_class_as_ontology, A, R) :-
+    ref_arg(A, class, class, C), iri_local_name(C, L), atom_string(L, R).
+call_method(get_one_class, A, R) :- one_arg(A, class, R).
+call_method(get_one_individual, A, R) :- one_arg(A, individual, R).
+call_method(get_one_data_property, A, R) :- one_arg(A, data_property, R).
+call_method(get_one_object_property, A, R) :- one_arg(A, object_property, R).
+call_method(get_one_data_type, A, R) :- one_arg(A, datatype, R).
+call_method(get_owl_datatype, A, R) :- one_arg(A, datatype, R).
+call_method(get_range_of_data_property, A, R) :-
+    ref_arg(A, property, data_property, P),
+    get_range_of_data_property(P, Rs), entities(Rs, R).
+call_method(get_owl_literal_of_datatype, A, R) :-
+    text_arg(A, value, V), ref_arg(A, datatype, datatype, DT),
+    get_owl_literal_of_datatype(V, DT, L), value(L, R).
+
+% Names and labels
+call_method(resolve, A, R) :-
+    text_arg(A, name, N),
+    (   get_dict(kind, A, K0) -> atom_string(K, K0) ; K = any ),
+    resolve_name(K, N, I), entity(I, R).
+call_method(candidates, A, R) :-
+    text_arg(A, name, N),
+    (   get_dict(kind, A, K0) -> atom_string(K, K0) ; K = any ),
+    name_candidates(K, N, Is), entities(Is, R).
+call_method(lexicon, _, R) :-
+    findall(_{key: K, iri: I, kind: Kind}, lexicon_entry(K, I, Kind), R).
+call_method(describe, A, R) :-
+    ref_arg(A, name, any, I), describe(I, R).
+
+% Store
+call_method(load_file, A, R) :-
+    text_arg(A, path, F), text_arg(A, graph, G),
+    kb_load_file(F, G, N), R = _{graph: G, triples: N}.
+call_method(load_text, A, R) :-
+    text_arg(A, text, T), text_arg(A, format, Fmt), text_arg(A, graph, G),
+    kb_load_text(T, Fmt, G, N), R = _{graph: G, triples: N}.
+call_method(drop_graph, A, R) :-
+    text_arg(A, graph, G), kb_drop_graph(G), R = true.
+call_method(graphs, _, R) :-
+    findall(_{graph: G, triples: N}, kb_graph_triples(G, N), R).
+call_method(stats, _, R) :-
+    rdf_statistics(triples(N)),
+    findall(G, rdf_graph(G), Gs), length(Gs, NG),
+    (   kb_is_open(Dir) -> true ; Dir = null ),
+    R = _{triples: N, graphs: NG, data_dir: Dir}.
+call_method(export, A, R) :-
+    text_arg(A, path, F), kb_export_turtle(F, N), R = _{path: F, triples: N}.
+call_method(check, _, R) :-
+    kb_violations(Vs), maplist(violation_dict, Vs, R).
+call_method(assert_triples, A, R) :-
+    triples_arg(A, Ts), text_arg(A, graph, G),
+    guarded_write(( forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G)) )),
+    length(Ts, N), R = _{asserted: N}.
+call_method(retract_triples, A, R) :-
+    triples_arg(A, Ts),
+    (   get_dict(graph, A, G0) -> atom_string(G, G0) ; true ),
+    guarded_write(( forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G)) )),
+    length(Ts, N), R = _{retracted: N}.
+call_method(sync, _, true).
+call_method(open, A, R) :-
+    text_arg(A, dir, D), kb_open(D), R = true.
+call_method(close, _, true) :-
+    kb_close.
+
+%   A write that keeps the KB consistent: if the change adds violations,
+%   it is rolled back and the error names them.
+guarded_write(Goal) :-
+    kb_violations(Before),
+    catch(kb_write(( Goal,
+                     kb_sync,
+                     kb_violations(After),
+                     subtract(After, Before, New),
+                     (   New == []
+                     ->  true
+                     ;   throw(homekb_error(failed_precondition, inconsistent(New)))
+                     )
+                   )),
+          E,
+          ( kb_sync, throw(E) )),
+    kb_sync.
+
+		 /*******************************
+		 *          ARGUMENTS           *
+		 *******************************/
+
+text_arg(A, K, V) :-
+    (   get_dict(K, A, S)
+    ->  (   string(S) -> atom_string(V, S)
+        ;   atom(S) -> V = S
+        ;   throw(error(type_error(text, S), K))
+        )
+    ;   throw(error(existence_error(key, K, A), _))
+    ).
+
+direct_arg(A, D) :-
+    (   get_dict(direct, A, D0) -> ( D0 == true -> D = true ; D = false ) ; D = false ).
+
+exists_arg(A, Kind, R) :-
+    text_arg(A, name, N),
+    name_candidates(Kind, N, Is),
+    ( Is == [] -> R = false ; R = true ).
+
+one_arg(A, Kind, R) :-
+    text_arg(A, name, N),
+    resolve_name(Kind, N, I), entity(I, R).
+
+%   ref_arg(+Args, +Key, +Kind, -IRI): Args.Key is a name (string) or a ref
+%   dict ({"name"}, {"prefix","local"}, {"iri"}).
+ref_arg(A, K, Kind0, IRI) :-
+    (   get_dict(K, A, V) -> true ; throw(error(existence_error(key, K, A), _)) ),
+    kind_for(Kind0, Kind),
+    json_ref(V, Ref),
+    resolve_ref(Kind, Ref, IRI).
+
+kind_for(any_property, property) :- !.
+kind_for(K, K).
+
+json_ref(S, name(N)) :- string(S), !, atom_string(N, S).
+json_ref(D, Ref) :- is_dict(D), !,
+    (   get_dict(iri, D, I) -> atom_string(A, I), Ref = iri(A)
+    ;   get_dict(prefix, D, P), get_dict(local, D, L) -> atom_string(PA, P), atom_string(LA, L), Ref = prefixed(PA, LA)
+    ;   get_dict(name, D, N) -> atom_string(NA, N), Ref = name(NA)
+    ;   throw(error(type_error(reference, D), _))
+    ).
+json_ref(V, _) :- throw(error(type_error(reference, V), _)).
+
+expr_arg(A, E) :-
+    (   get_dict(expr, A, J) -> true ; throw(error(existence_error(key, expr, A), _)) ),
+    json_expr(J, E).
+
+%!  json_expr(+JSON, -Expr) is det.
+%
+%   A class expression tree from homekb.manchester, names resolved.
+json_expr(J, E) :-
+    (   is_dict(J), get_dict(op, J, Op0) -> atom_string(Op, Op0)
+    ;   throw(error(type_error(class_expression, J), _))
+    ),
+    json_expr(Op, J, E).
+
+json_expr(class, J, class(C)) :- !, class_ref(J.ref, C).
+json_expr(and, J, and(Es)) :- !, maplist(json_expr, J.args, Es).
+json_expr(or, J, or(Es)) :- !, maplist(json_expr, J.args, Es).
+json_expr(not, J, not(E)) :- !, json_expr(J.arg, E).
+json_expr(some, J, some(P, E)) :- !, json_prop(J.prop, P), json_expr(J.filler, E).
+json_expr(only, J, only(P, E)) :- !, json_prop(J.prop, P), json_expr(J.filler, E).
+json_expr(value, J, value(P, V)) :- !, json_prop(J.prop, P), json_value(J.value, V).
+json_expr(oneof, J, oneof(Is)) :- !,
+    maplist([R, I]>>(json_ref(R, Ref), resolve_ref(individual, Ref, I)), J.items, Is).
+json_expr(Op, J, E) :-
+    memberchk(Op, [min, max, exactly]), !,
+    N = J.n, must_be(nonneg, N),
+    json_prop(J.prop, P),
+    (   J.filler == null -> rdf_equal(owl:'Thing', T), F = class(T) ; json_expr(J.filler, F) ),
+    E =.. [Op, N, P, F].
+json_expr(Op, _, _) :-
+    throw(homekb_error(invalid_argument, unknown_operator(Op))).
+
+class_ref(J, C) :-
+    json_ref(J, Ref),
+    (   Ref = name(N), builtin_class(N, C0)
+    ->  C = C0
+    ;   catch(resolve_ref(class, Ref, C), homekb_error(not_found, _), fail)
+    ->  true
+    ;   catch(resolve_ref(datatype, Ref, C), homekb_error(not_found, _), fail)
+    ->  true
+    ;   resolve_ref(class, Ref, C)
+    ).
+
+builtin_class(N, C) :-
+    downcase_atom(N, L),
+    (   L == thing -> rdf_equal(owl:'Thing', C)
+    ;   L == nothing -> rdf_equal(owl:'Nothing', C)
+    ).
+
+json_prop(J, P) :-
+    json_ref(J.ref, Ref),
+    resolve_ref(property, Ref, P0),
+    (   J.inverse == true -> P = inverse(P0) ; P = P0 ).
+
+json_value(J, literal(L)) :-
+    get_dict(literal, J, Lit), !,
+    json_literal(Lit, L).
+json_value(J, I) :-
+    get_dict(ref, J, R), !,
+    json_ref(R, Ref),
+    resolve_ref(individual, Ref, I).
+json_value(J, _) :-
+    throw(error(type_error(value, J), _)).
+
+json_literal(Lit, L) :-
+    atom_string(Lex, Lit.value),
+    (   get_dict(lang, Lit, Lang), Lang \== null
+    ->  atom_string(LangA, Lang), L = lang(LangA, Lex)
+    ;   get_dict(datatype, Lit, DT0), DT0 \== null
+    ->  datatype_iri(DT0, DT), L = type(DT, Lex)
+    ;   L = Lex
+    ).
+
+datatype_iri(S, DT) :-
+    atom_string(A, S),
+    (   sub_atom(A, B, _, After, ':'),
+        sub_atom(A, 0, B, _, P),
+        rdf_current_prefix(P, _),
+        sub_atom(A, _, After, 0, Local)
+    ->  rdf_global_id(P:Local, DT)
+    ;   DT = A
+    ).
+
+triples_arg(A, Ts) :-
+    (   get_dict(triples, A, L), is_list(L) -> true
+    ;   throw(error(existence_error(key, triples, A), _))
+    ),
+    maplist(json_triple, L, Ts).
+
+json_triple(J, t(S, P, O)) :-
+    json_ref(J.s, SR), resolve_or_new(SR, S),
+    json_ref(J.p, PR), triple_property(PR, P),
+    (   get_dict(literal, J.o, _)
+    ->  json_value(J.o, O)
+    ;   json_ref(J.o, OR), resolve_object(P, OR, O)
+    ).
+
+% A property given by IRI or prefixed name is taken as written (rdf:type,
+% rdfs:label, ... are not declared in the ontology); names are resolved.
+triple_property(iri(P), P) :- !.
+triple_property(prefixed(Pf, L), P) :- !,
+    (   catch(rdf_global_id(Pf:L, P), _, fail), atom(P) -> true
+    ;   format(atom(T), '~w:~w', [Pf, L]),
+        throw(homekb_error(not_found, unknown_prefix(Pf, T)))
+    ).
+triple_property(Ref, P) :- resolve_ref(property, Ref, P).
+
+% Subjects may be new individuals, given by IRI or prefixed name.
+resolve_or_new(iri(I), I) :- !.
+resolve_or_new(prefixed(P, L), I) :- !, rdf_global_id(P:L, I).
+resolve_or_new(Ref, I) :-
+    (   catch(resolve_ref(individual, Ref, I0), homekb_error(not_found, _), fail)
+    ->  I = I0
+    ;   resolve_ref(any, Ref, I)
+    ).
+
+resolve_object(P, Ref, O) :-
+    (   rdf_equal(P, rdf:type)
+    ->  resolve_ref(class, Ref, O)
+    ;   Ref = iri(O) -> true
+    ;   Ref = prefixed(Pf, L) -> rdf_global_id(Pf:L, O)
+    ;   resolve_ref(any, Ref, O)
+    ).
+
+		 /*******************************
+		 *            RESULTS           *
+		 *******************************/
+
+entities(Is, R) :- maplist(entity, Is, R).
+
+entity(I, _{iri: I, name: N, label: L}) :-
+    iri_local_name(I, N),
+    label_of(I, L).
+
+values(Vs, R) :- maplist(value, Vs, R).
+
+value(literal(L), R) :- !, literal_dict(L, R).
+value(I, R) :- entity(I, R).
+
+literal_dict(type(T, V), _{literal: S, datatype: T, lang: null}) :- !, text(V, S).
+literal_dict(lang(L, V), _{literal: S, datatype: null, lang: L}) :- !, text(V, S).
+literal_dict(V, _{literal: S, datatype: null, lang: null}) :- text(V, S).
+
+text(V, S) :- ( string(V) -> S = V ; format(string(S), '~w', [V]) ).
+
+bool(G, R) :- ( call(G) -> R = true ; R = false ).
+
+violation_dict(violation(Rule, Msg, Ts), _{rule: Rule, message: Msg, triples: Js}) :-
+    maplist(triple_dict, Ts, Js).
+
+triple_dict(t(S, P, O), _{s: S, p: P, o: OJ}) :-
+    (   O = literal(L) -> literal_dict(L, OJ) ; OJ = O ).
+
+describe(I, _{entity: E, kinds: Ks, labels: Ls}) :-
+    entity(I, E),
+    findall(K, entity_kind(I, K), Ks0), sort(Ks0, Ks),
+    labels_of(I, Ls).

@@ -1,0 +1,93 @@
+"""The one thread that owns the SWI-Prolog engine.
+
+pyswip is not thread-safe (pyswip #3, #120, #126, #140), so every call into
+Prolog goes through a single owner thread that serves a queue; callers on any
+thread get the answer through a future. Requests and answers cross as JSON
+text, which Prolog parses as data (prolog/homekb_api.pl): no text ever becomes
+Prolog source.
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import threading
+from concurrent.futures import Future
+from typing import Any
+
+from . import errors
+from .paths import PROLOG_DIR
+
+_STOP = object()
+
+
+class PrologEngine:
+    """Owns SWI-Prolog with the homekb rules loaded; ``call`` runs an API method."""
+
+    def __init__(self) -> None:
+        self._queue: queue.Queue = queue.Queue()
+        self._ready: Future = Future()
+        self._thread = threading.Thread(target=self._serve, name="homekb-prolog", daemon=True)
+        self._thread.start()
+        self._ready.result()
+
+    def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
+        """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
+        request = json.dumps({"m": method, "a": args or {}}, ensure_ascii=True)
+        future: Future = Future()
+        self._queue.put((request, future))
+        response = future.result(timeout)
+        answer = json.loads(response)
+        if "error" in answer:
+            err = answer["error"]
+            raise errors.from_code(err.get("code", "internal"), err.get("message", "unknown error"))
+        return answer["ok"]
+
+    def _serve(self) -> None:
+        try:
+            from pyswip import Atom, Functor, Prolog, Query, Variable
+
+            prolog = Prolog()
+            for _ in prolog.query("set_prolog_flag(verbose_load, silent)"):
+                pass
+            prolog.consult(str(PROLOG_DIR / "homekb.pl"))
+            colon = Functor(":", 2)
+            call = Functor("call", 1)  # Query needs a plain goal, not Module:Goal
+            api = Functor("api", 2)
+            module = "homekb_api"
+        except BaseException as exc:  # the engine cannot start: tell the constructor
+            self._ready.set_exception(exc)
+            return
+        self._ready.set_result(True)
+        while True:
+            item = self._queue.get()
+            if item is _STOP:
+                break
+            request, future = item
+            if not future.set_running_or_notify_cancel():
+                continue
+            try:
+                result = Variable()
+                q = Query(call(colon(module, api(request, result))))
+                try:
+                    if not q.nextSolution():
+                        raise errors.EngineError(f"the reasoner found no answer to {request[:200]}")
+                    value = result.value
+                finally:
+                    q.closeQuery()
+                future.set_result(value.value if isinstance(value, Atom) else str(value))
+            except BaseException as exc:
+                future.set_exception(exc)
+
+
+_engine: PrologEngine | None = None
+_engine_lock = threading.Lock()
+
+
+def get_engine() -> PrologEngine:
+    """The process's Prolog engine, started on first use (SWI-Prolog allows one per process)."""
+    global _engine
+    with _engine_lock:
+        if _engine is None:
+            _engine = PrologEngine()
+        return _engine
