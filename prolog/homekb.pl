@@ -12,4 +12,5 @@ knowledge and the JSON API that Python uses.
 :- use_module(kb_names).
 :- use_module(kb_methods).
 :- use_module(consistency).
+:- use_module(home_knowledge).
 :- use_module(homekb_api).

@@ -25,6 +25,7 @@ homekb.manchester produces.
 :- use_module(kb_names).
 :- use_module(kb_methods).
 :- use_module(consistency).
+:- use_module(home_knowledge).
 
 %!  api(+Request, -Response) is det.
 api(Request, Response) :-
@@ -191,6 +192,24 @@ call_method(get_range_of_data_property, A, R) :-
 call_method(get_owl_literal_of_datatype, A, R) :-
     text_arg(A, value, V), ref_arg(A, datatype, datatype, DT),
     get_owl_literal_of_datatype(V, DT, L), value(L, R).
+
+% Home knowledge
+call_method(default_locations, A, R) :-
+    ref_arg(A, object, individual, O),
+    findall(_{place: PE, room: RE, because: FE},
+            ( default_location(O, P, F),
+              entity(P, PE),
+              ( room_of(P, Rm) -> entity(Rm, RE) ; RE = null ),
+              filler_text(F, FE) ),
+            R).
+call_method(room_of, A, R) :-
+    ref_arg(A, thing, individual, T),
+    ( room_of(T, Rm) -> entity(Rm, R) ; R = null ).
+call_method(known_locations, A, R) :-
+    ref_arg(A, object, individual, O),
+    findall(_{place: PE, property: PrE},
+            ( known_location(O, P, Pr), entity(P, PE), entity(Pr, PrE) ), R).
+
 
 % Names and labels
 call_method(resolve, A, R) :-
@@ -431,6 +450,10 @@ resolve_object(P, Ref, O) :-
 		 *******************************/
 
 entities(Is, R) :- maplist(entity, Is, R).
+
+filler_text(class(C), E) :- !, entity(C, E).
+filler_text(F, _{expression: S}) :- format(string(S), "~q", [F]).
+
 
 entity(I, _{iri: I, name: N, label: L}) :-
     iri_local_name(I, N),

@@ -88,9 +88,23 @@ name_candidates(Kind, Text, IRIs) :-
     ensure_lexicon,
     (   setof(I, K^( lex_entry(Key, I, K), kind_ok(Kind, I) ), IRIs)
     ->  true
-    ;   atom(Text), kind_ok(Kind, Text)       % a full IRI given as a name
-    ->  IRIs = [Text]
+    ;   text_iri(Text, I), kind_ok(Kind, I)   % an IRI or prefixed name given as text
+    ->  IRIs = [I]
+    ;   memberchk(Kind, [datatype, any]),     % "boolean" for xsd:boolean
+        atom_string(A, Text), rdf_global_id(xsd:A, I), datatype_iri(I)
+    ->  IRIs = [I]
     ;   IRIs = []
+    ).
+
+text_iri(Text, IRI) :-
+    atom_string(A, Text),
+    (   sub_atom(A, B, 1, After, ':'),
+        sub_atom(A, 0, B, _, P),
+        rdf_current_prefix(P, _),
+        sub_atom(A, _, After, 0, L),
+        \+ sub_atom(L, 0, _, _, '//')
+    ->  rdf_global_id(P:L, IRI)
+    ;   IRI = A
     ).
 
 kind_ok(any, I) :- !, entity_kind(I, _).

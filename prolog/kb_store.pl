@@ -64,10 +64,12 @@ kb_open(Dir) :-
 
 %!  kb_close is det.
 %
-%   Flush and detach the store (a clean shutdown writes fresh snapshots).
+%   Detach the store (its journals are complete) and empty the in-memory
+%   copy, so that another data directory can be opened next.
 kb_close :-
     (   retract(open_dir(_))
-    ->  rdf_detach_db
+    ->  rdf_detach_db,
+        rdf_reset_db
     ;   true
     ).
 

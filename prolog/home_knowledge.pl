@@ -1,0 +1,71 @@
+:- module(home_knowledge,
+          [ default_location/3,     % +Object, -Place, -Filler
+            room_of/2,              % +Thing, -Room
+            known_location/3,       % +Object, -Place, -Property
+            home_iri/2              % +Local, -IRI
+          ]).
+/** <module> What a home robot needs to know about where things are
+
+Built on the OWL reasoner: an object's default places come from
+`hasDefaultLocation some C` and `storedAtPlace some C` axioms on its
+classes (inherited from superclasses), and from furniture classes that
+are `storagePlaceFor some C` of one of its classes; the candidates are
+the instances of C. Rooms come from the transitive `locatedIn`.
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(lists)).
+:- use_module(owl_rdf).
+:- use_module(owl_reasoner).
+:- use_module(kb_store).
+
+%!  home_iri(+Local, -IRI) is det.
+home_iri(Local, IRI) :-
+    kb_prefix(home, NS),
+    atom_concat(NS, Local, IRI).
+
+%!  default_location(+Obj, -Place, -Filler) is nondet.
+%
+%   Place is where Obj usually is, by a class axiom whose filler is Filler
+%   (e.g. the mug's Cabinet instances, by "Mug hasDefaultLocation some
+%   Cabinet"). Each Place once, with the most specific filler found.
+default_location(Obj, Place, Filler) :-
+    distinct(Place, default_location_(Obj, Place, Filler)).
+
+default_location_(Obj, Place, Filler) :-
+    location_property(P),
+    instance_of(Obj, A),
+    told_superexpr(A, some(P1, Filler)),
+    atom(P1),
+    subproperty_of(P1, P),
+    ce_instance(Place, Filler),
+    Place \== Obj.
+default_location_(Obj, Place, Filler) :-
+    home_iri(storagePlaceFor, SP),
+    told_superexpr(F, some(P1, X)),
+    atom(P1), subproperty_of(P1, SP),
+    ce_instance(Obj, X),
+    Filler = class(F),
+    instance_of(Place, F),
+    Place \== Obj.
+
+location_property(P) :- home_iri(hasDefaultLocation, P).
+location_property(P) :- rdf_global_id(knowrob:storedAtPlace, P).
+
+%!  room_of(+Thing, -Room) is nondet.
+room_of(Thing, Room) :-
+    home_iri(locatedIn, L),
+    home_iri('Room', R),
+    holds(Thing, L, Room),
+    instance_of(Room, R).
+room_of(Room, Room) :-
+    home_iri('Room', R),
+    instance_of(Room, R).
+
+%!  known_location(+Obj, -Place, -Property) is nondet.
+%
+%   Where the KB knows Obj is now (isOn / isInside), stated or observed.
+known_location(Obj, Place, P) :-
+    member(L, [isOn, isInside]),
+    home_iri(L, P),
+    holds(Obj, P, Place).

@@ -1,0 +1,132 @@
+"""The typed values the knowledge facade returns.
+
+Everything that crosses the boundary out of the knowledge base is one of these
+dataclasses, never a raw Prolog term or a string to parse (DESIGN.md §3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+XSD = "http://www.w3.org/2001/XMLSchema#"
+
+
+@dataclass(frozen=True)
+class Entity:
+    """A class, individual, property or datatype: its IRI, local name and label."""
+
+    iri: str
+    name: str
+    label: str
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Entity:
+        return cls(iri=d["iri"], name=str(d["name"]), label=str(d["label"]))
+
+    def __str__(self) -> str:
+        return self.label
+
+
+@dataclass(frozen=True)
+class LiteralValue:
+    """A data value: lexical form, datatype IRI (or None) and language tag (or None)."""
+
+    value: str
+    datatype: str | None = None
+    lang: str | None = None
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> LiteralValue:
+        return cls(value=str(d["literal"]), datatype=d.get("datatype"), lang=d.get("lang"))
+
+    def to_python(self) -> bool | int | float | str:
+        """The value as a Python bool, int, float or str, by its datatype."""
+        dt = (self.datatype or "").removeprefix(XSD)
+        if dt == "boolean":
+            return self.value in ("true", "1")
+        if dt in ("integer", "int", "long", "short", "byte", "nonNegativeInteger", "positiveInteger"):
+            return int(self.value)
+        if dt in ("double", "float", "decimal"):
+            return float(self.value)
+        return self.value
+
+    def __str__(self) -> str:
+        return self.value
+
+
+Value = Entity | LiteralValue
+
+
+def value_from_json(d: dict[str, Any]) -> Value:
+    """An entity or a literal, from the API's JSON."""
+    return LiteralValue.from_json(d) if "literal" in d else Entity.from_json(d)
+
+
+@dataclass(frozen=True)
+class Triple:
+    """A stated triple named in a consistency report; the object is an IRI or a literal."""
+
+    s: str
+    p: str
+    o: str | LiteralValue
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Triple:
+        o = d["o"]
+        return cls(s=d["s"], p=d["p"], o=LiteralValue.from_json(o) if isinstance(o, dict) else o)
+
+
+@dataclass(frozen=True)
+class Violation:
+    """One broken rule: which rule, a sentence for a person, and the triples that break it."""
+
+    rule: str
+    message: str
+    triples: tuple[Triple, ...]
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Violation:
+        return cls(rule=d["rule"], message=d["message"],
+                   triples=tuple(Triple.from_json(t) for t in d["triples"]))
+
+
+@dataclass(frozen=True)
+class DLAnswer:
+    """The answer to a DL query: what was asked and the entities found."""
+
+    query: str
+    kind: str  # instances | subclasses | superclasses | equivalent
+    direct: bool
+    results: tuple[Entity, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"query": self.query, "kind": self.kind, "direct": self.direct,
+                "results": [asdict(e) for e in self.results]}
+
+
+@dataclass(frozen=True)
+class PlaceCandidate:
+    """A place where an object usually is, the room it is in, and the class axiom's filler."""
+
+    place: Entity
+    room: Entity | None
+    because: Entity | None
+
+
+@dataclass(frozen=True)
+class GraphInfo:
+    """A named graph of the store and its size."""
+
+    graph: str
+    triples: int
+
+
+@dataclass
+class Stats:
+    """Size of the store."""
+
+    triples: int
+    graphs: int
+    data_dir: str | None
+    sources: dict[str, Any] = field(default_factory=dict)
