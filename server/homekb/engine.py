@@ -9,6 +9,7 @@ Prolog source.
 
 from __future__ import annotations
 
+import atexit
 import json
 import queue
 import threading
@@ -30,6 +31,15 @@ class PrologEngine:
         self._thread = threading.Thread(target=self._serve, name="homekb-prolog", daemon=True)
         self._thread.start()
         self._ready.result()
+        # Registered after pyswip's own exit handler, so it runs first: the owner
+        # thread detaches from Prolog before Prolog is cleaned up.
+        atexit.register(self.stop)
+
+    def stop(self) -> None:
+        """Close the store and end the owner thread (at exit; the engine is unusable after)."""
+        if self._thread.is_alive():
+            self._queue.put(_STOP)
+            self._thread.join(timeout=10)
 
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
@@ -62,6 +72,7 @@ class PrologEngine:
         while True:
             item = self._queue.get()
             if item is _STOP:
+                self._shutdown(Query, Functor, call, colon, module, api, Variable)
                 break
             request, future = item
             if not future.set_running_or_notify_cancel():
@@ -78,6 +89,21 @@ class PrologEngine:
                 future.set_result(value.value if isinstance(value, Atom) else str(value))
             except BaseException as exc:
                 future.set_exception(exc)
+
+
+    @staticmethod
+    def _shutdown(Query, Functor, call, colon, module, api, Variable) -> None:
+        """Detach the data directory and shut Prolog down from the thread that started it."""
+        from pyswip.core import _lib
+
+        try:
+            q = Query(call(colon(module, api('{"m": "close", "a": {}}', Variable()))))
+            try:
+                q.nextSolution()
+            finally:
+                q.closeQuery()
+        finally:
+            _lib.PL_cleanup(0)  # this thread initialised Prolog, so it must clean it up
 
 
 _engine: PrologEngine | None = None

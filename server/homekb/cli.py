@@ -1,0 +1,234 @@
+"""The ``homekb`` command: knowledge queries, KB maintenance, the Prolog REPL, the demo.
+
+Each subcommand is a thin shell over the knowledge facade; errors a user can
+cause are printed as one clear message (with the column for DL syntax errors)
+and give a non-zero exit status: 2 for bad input, 1 for everything else.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from . import errors
+from .manchester import DLSyntaxError
+from .paths import DEFAULT_WORLD, PROLOG_DIR, default_data_dir
+
+EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data-dir", type=Path, default=None, metavar="DIR",
+                   help=f"the KB's data directory (default: $HOMEKB_DATA or {default_data_dir()})")
+    p.add_argument("--world", type=Path, default=DEFAULT_WORLD, metavar="FILE",
+                   help="the house world file to load (default: the built-in thesis house)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="homekb",
+        description="The knowledge brain of a home service robot: an OWL ontology of the home "
+                    "with SWI-Prolog reasoning.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    ask = sub.add_parser("ask", help="answer a DL query (Manchester syntax)",
+                         description='Answer a Manchester-syntax class expression, e.g. '
+                                     '"Drink and (hasDefaultLocation some Table)". Names are labels, '
+                                     "local names, prefixed names (home:Mug) or <IRIs>.")
+    ask.add_argument("query")
+    kind = ask.add_mutually_exclusive_group()
+    for k in ("instances", "subclasses", "superclasses", "equivalent"):
+        kind.add_argument(f"--{k}", dest="kind", action="store_const", const=k,
+                          help=f"list the {k}" + (" (default)" if k == "instances" else ""))
+    ask.add_argument("--direct", action="store_true", help="only direct answers (nearest classes, "
+                     "most specific instances; stated equivalences)")
+    ask.add_argument("--json", action="store_true", help="print the answer as JSON")
+    _common(ask)
+
+    kb = sub.add_parser("kb", help="maintain the knowledge base: export, import, check, info")
+    kbsub = kb.add_subparsers(dest="kb_command", metavar="ACTION")
+    exp = kbsub.add_parser("export", help="write the whole KB as Turtle (Protégé opens it)")
+    exp.add_argument("file", type=Path)
+    _common(exp)
+    imp = kbsub.add_parser("import", help="load a Turtle or RDF/XML file (e.g. knowrob.owl) into its own graph")
+    imp.add_argument("file", type=Path)
+    imp.add_argument("--graph", default=None, help="graph name (default: import:<file name>)")
+    _common(imp)
+    chk = kbsub.add_parser("check", help="check consistency; exit status 1 when inconsistent")
+    chk.add_argument("--json", action="store_true")
+    _common(chk)
+    info = kbsub.add_parser("info", help="graphs, sizes and sources of the KB")
+    info.add_argument("--json", action="store_true")
+    _common(info)
+
+    repl = sub.add_parser("repl", help="an SWI-Prolog toplevel with the KB loaded (type help. there)")
+    _common(repl)
+
+    demo = sub.add_parser("demo", help="a tour of the built-in house: knowledge queries, printed readably")
+    _common(demo)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return EXIT_USAGE
+    if args.command == "kb" and args.kb_command is None:
+        parser.parse_args(["kb", "--help"])
+    try:
+        return _dispatch(args)
+    except DLSyntaxError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_USAGE
+    except errors.InvalidArgument as exc:
+        print(f"homekb: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except errors.KBError as exc:
+        print(f"homekb: {exc}", file=sys.stderr)
+        return EXIT_FAIL
+    except ValueError as exc:  # world files: WorldError says file and path
+        print(f"homekb: {exc}", file=sys.stderr)
+        return EXIT_FAIL
+    except KeyboardInterrupt:
+        return 130
+
+
+def _open_kb(args: argparse.Namespace):
+    from .knowledge import KnowledgeBase
+
+    return KnowledgeBase(args.data_dir, world=args.world)
+
+
+def _dispatch(args: argparse.Namespace) -> int:
+    if args.command == "ask":
+        return _ask(args)
+    if args.command == "kb":
+        return {"export": _export, "import": _import, "check": _check, "info": _info}[args.kb_command](args)
+    if args.command == "repl":
+        return _repl(args)
+    if args.command == "demo":
+        from .demo import run_demo
+
+        with _open_kb(args) as kb:
+            return run_demo(kb, sys.stdout)
+    raise AssertionError(args.command)
+
+
+def _ask(args: argparse.Namespace) -> int:
+    with _open_kb(args) as kb:
+        answer = kb.ask(args.query, kind=args.kind or "instances", direct=args.direct)
+    if args.json:
+        print(json.dumps(answer.to_json(), indent=2, ensure_ascii=False))
+        return EXIT_OK
+    what = {"instances": "Instances", "subclasses": "Subclasses", "superclasses": "Superclasses",
+            "equivalent": "Equivalent classes"}[answer.kind]
+    direct = "Direct " + what.lower() if answer.direct else what
+    print(f"{direct} of {answer.query}: {len(answer.results)}")
+    print(format_entities(answer.results))
+    return EXIT_OK
+
+
+def format_entities(entities, indent: str = "  ") -> str:
+    """One entity a line: its label, then its prefixed name."""
+    if not entities:
+        return f"{indent}(none)"
+    width = max(len(e.label) for e in entities)
+    return "\n".join(f"{indent}{e.label.ljust(width)}  {short_iri(e.iri)}" for e in entities)
+
+
+_PREFIXES = {
+    "https://w3id.org/homekb/ontology#": "home:",
+    "https://w3id.org/homekb/world#": "hw:",
+    "http://knowrob.org/kb/knowrob.owl#": "knowrob:",
+    "http://www.w3.org/2002/07/owl#": "owl:",
+    "http://www.w3.org/2001/XMLSchema#": "xsd:",
+    "http://www.w3.org/2000/01/rdf-schema#": "rdfs:",
+    "http://www.w3.org/1999/02/22-rdf-syntax-ns#": "rdf:",
+}
+
+
+def short_iri(iri: str) -> str:
+    """``home:Mug`` for the project's IRIs, ``<iri>`` for others."""
+    for ns, prefix in _PREFIXES.items():
+        if iri.startswith(ns):
+            return prefix + iri[len(ns):]
+    return f"<{iri}>"
+
+
+def _export(args: argparse.Namespace) -> int:
+    with _open_kb(args) as kb:
+        n = kb.export(args.file)
+    print(f"wrote {n} triples to {args.file}")
+    return EXIT_OK
+
+
+def _import(args: argparse.Namespace) -> int:
+    with _open_kb(args) as kb:
+        info = kb.import_file(args.file, graph=args.graph)
+        problems = kb.check()
+    print(f"imported {info.triples} triples from {args.file} into graph {info.graph}")
+    if problems:
+        print(f"warning: the KB is now inconsistent ({len(problems)} problem(s)); "
+              "see 'homekb kb check'", file=sys.stderr)
+    return EXIT_OK
+
+
+def _check(args: argparse.Namespace) -> int:
+    with _open_kb(args) as kb:
+        problems = kb.check()
+    if args.json:
+        print(json.dumps({"consistent": not problems, "violations": [
+            {"rule": v.rule, "message": v.message,
+             "triples": [[t.s, t.p, t.o if isinstance(t.o, str) else t.o.value] for t in v.triples]}
+            for v in problems]}, indent=2, ensure_ascii=False))
+    elif not problems:
+        print("consistent: no violations")
+    else:
+        print(f"inconsistent: {len(problems)} violation(s)")
+        for v in problems:
+            print(f"- [{v.rule}] {v.message}")
+            for t in v.triples:
+                o = short_iri(t.o) if isinstance(t.o, str) else json.dumps(t.o.value)
+                print(f"    {short_iri(t.s)} {short_iri(t.p)} {o}")
+    return EXIT_OK if not problems else EXIT_FAIL
+
+
+def _info(args: argparse.Namespace) -> int:
+    with _open_kb(args) as kb:
+        stats = kb.stats()
+        graphs = kb.graphs()
+    if args.json:
+        print(json.dumps({"data_dir": stats.data_dir, "triples": stats.triples,
+                          "graphs": {g.graph: g.triples for g in graphs}, "sources": stats.sources},
+                         indent=2))
+        return EXIT_OK
+    print(f"data directory: {stats.data_dir}")
+    print(f"triples: {stats.triples} in {stats.graphs} graph(s)")
+    for g in graphs:
+        print(f"  {g.graph}: {g.triples}")
+    return EXIT_OK
+
+
+def _repl(args: argparse.Namespace) -> int:
+    swipl = shutil.which("swipl")
+    if swipl is None:
+        print("homekb: swipl not found: run scripts/setup.sh", file=sys.stderr)
+        return EXIT_FAIL
+    kb = _open_kb(args)
+    kb.open()  # make sure the ontology and the world are in the data directory
+    data_dir = str(kb.data_dir.resolve())
+    kb.close()
+    # The data directory travels as a program argument (data), never inside a goal.
+    os.execv(swipl, [swipl, "-q", str(PROLOG_DIR / "repl.pl"), "--", data_dir])
+    return EXIT_FAIL  # not reached
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
