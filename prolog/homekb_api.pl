@@ -57,7 +57,7 @@ api_call(M, Args, Result) :-
 method(M) :- clause(call_method(M, _, _), _), atom(M), !.
 
 error_dict(homekb_error(Code, Detail), _{error: _{code: Code, message: Msg}}) :- !,
-    message_of(Detail, Msg).
+    error_message(Detail, Msg).
 error_dict(error(type_error(T, V), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
     format(string(Msg), "expected ~w, got ~q", [T, V]).
 error_dict(error(existence_error(key, K, _), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
@@ -79,34 +79,6 @@ message_to_codes(E, Msg) :-
 message_to_codes_(E, Msg) :-
     '$messages':translate_message(E, Lines, []),
     with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).
-
-message_of(unknown_name(Kind, Text), Msg) :- !,
-    kind_word(Kind, W),
-    format(string(Msg), "unknown ~w '~w'", [W, Text]).
-message_of(unknown_prefix(P, T), Msg) :- !,
-    format(string(Msg), "unknown prefix '~w' in '~w'", [P, T]).
-message_of(ambiguous_name(Kind, Text, IRIs), Msg) :- !,
-    kind_word(Kind, W),
-    atomic_list_concat(IRIs, ', ', L),
-    format(string(Msg), "the ~w name '~w' is ambiguous: ~w", [W, Text, L]).
-message_of(unknown_method(M), Msg) :- !,
-    format(string(Msg), "unknown method '~w'", [M]).
-message_of(bad_literal(Lex, DT), Msg) :- !,
-    format(string(Msg), "'~w' is not a valid ~w", [Lex, DT]).
-message_of(not_an_individual(I), Msg) :- !,
-    format(string(Msg), "'~w' is not an individual", [I]).
-message_of(inconsistent(Vs), Msg) :- !,
-    length(Vs, N),
-    findall(M, member(violation(_, M, _), Vs), Ms),
-    atomic_list_concat(Ms, '; ', All),
-    format(string(Msg), "the change would make the KB inconsistent (~w problem(s)): ~w", [N, All]).
-message_of(D, Msg) :-
-    format(string(Msg), "~w", [D]).
-
-kind_word(any, "entity") :- !.
-kind_word(object_property, "object property") :- !.
-kind_word(data_property, "data property") :- !.
-kind_word(K, K).
 
 		 /*******************************
 		 *           METHODS            *

@@ -6,7 +6,8 @@
             label_of/2,             % +IRI, -Label
             labels_of/2,            % +IRI, -Labels
             normalize_name/2,       % +Text, -Key
-            lexicon_entry/3         % ?Key, ?IRI, ?Kind
+            lexicon_entry/3,        % ?Key, ?IRI, ?Kind
+            error_message/2         % +Detail, -Message
           ]).
 /** <module> From what a person says to IRIs
 
@@ -29,6 +30,12 @@ Text is data here: it is matched against the index, never called.
 :- use_module(kb_store).
 
 :- dynamic lex_entry/3, lex_generation/1.
+
+:- multifile prolog:message//1.
+
+prolog:message(homekb_error(_Code, Detail)) -->
+    { error_message(Detail, Msg) },
+    [ '~s'-[Msg] ].
 
 %!  resolve_ref(+Kind, +Ref, -IRI) is det.
 %
@@ -265,3 +272,39 @@ boundary(Prev, C) :-
     code_type(Prev, lower), code_type(C, upper), !.
 boundary(Prev, C) :-
     code_type(Prev, digit), code_type(C, alpha), \+ code_type(C, lower), !.
+
+		 /*******************************
+		 *           MESSAGES           *
+		 *******************************/
+
+%!  error_message(+Detail, -Message) is det.
+%
+%   The sentence for a homekb_error(Code, Detail), for Python and the REPL.
+error_message(unknown_name(Kind, Text), Msg) :- !,
+    kind_word(Kind, W),
+    format(string(Msg), "unknown ~w '~w'", [W, Text]).
+error_message(unknown_prefix(P, T), Msg) :- !,
+    format(string(Msg), "unknown prefix '~w' in '~w'", [P, T]).
+error_message(ambiguous_name(Kind, Text, IRIs), Msg) :- !,
+    kind_word(Kind, W),
+    atomic_list_concat(IRIs, ', ', L),
+    format(string(Msg), "the ~w name '~w' is ambiguous: ~w", [W, Text, L]).
+error_message(unknown_method(M), Msg) :- !,
+    format(string(Msg), "unknown method '~w'", [M]).
+error_message(bad_literal(Lex, DT), Msg) :- !,
+    format(string(Msg), "'~w' is not a valid ~w", [Lex, DT]).
+error_message(not_an_individual(I), Msg) :- !,
+    format(string(Msg), "'~w' is not an individual", [I]).
+error_message(inconsistent(Vs), Msg) :- !,
+    length(Vs, N),
+    findall(M, member(violation(_, M, _), Vs), Ms),
+    atomic_list_concat(Ms, '; ', All),
+    format(string(Msg), "the change would make the KB inconsistent (~w problem(s)): ~w", [N, All]).
+error_message(D, Msg) :-
+    format(string(Msg), "~w", [D]).
+
+kind_word(any, "entity") :- !.
+kind_word(object_property, "object property") :- !.
+kind_word(data_property, "data property") :- !.
+kind_word(K, K).
+

@@ -12,7 +12,7 @@
 :- use_module(homekb).
 :- use_module(kb_store).
 :- use_module(owl_rdf).
-:- use_module(owl_reasoner, [holds/3, instance_of/2, subclass_of/2]).
+:- use_module(owl_reasoner).
 :- use_module(kb_names).
 :- use_module(kb_methods).
 :- use_module(consistency).
@@ -23,6 +23,7 @@
 :- initialization(repl_start).
 
 repl_start :-
+    set_prolog_flag(debug_on_error, false),
     kb_register_prefixes,
     current_prolog_flag(argv, Argv),
     (   append(_, [Dir], Argv), exists_directory(Dir)
@@ -67,7 +68,12 @@ iri(S, I) :- string(S), !, resolve_name(any, S, I0), I = I0.
 iri(A, A).
 
 class_iri(S, I) :- string(S), !, resolve_name(class, S, I).
-class_iri(X, I) :- iri(X, I).
+class_iri(X, I) :-
+    iri(X, I),
+    (   var(I) -> true
+    ;   entity_kind(I, class) -> true
+    ;   throw(homekb_error(not_found, unknown_name(class, I)))
+    ).
 
 expr(X, class(I)) :- ( atom(X) ; string(X) ; X = _:_ ), !, class_iri(X, I).
 expr(and(Es0), and(Es)) :- !, maplist(expr, Es0, Es).
