@@ -409,13 +409,21 @@ resolve_or_new(Ref, I) :-
     ;   resolve_ref(any, Ref, I)
     ).
 
+% An object given by IRI or prefixed name is taken as written; a name is
+% resolved as a class where the property expects one, else preferably as
+% an individual.
+resolve_object(_, iri(O), O) :- !.
+resolve_object(_, prefixed(Pf, L), O) :- !, triple_property(prefixed(Pf, L), O).
 resolve_object(P, Ref, O) :-
-    (   rdf_equal(P, rdf:type)
-    ->  resolve_ref(class, Ref, O)
-    ;   Ref = iri(O) -> true
-    ;   Ref = prefixed(Pf, L) -> rdf_global_id(Pf:L, O)
-    ;   resolve_ref(any, Ref, O)
-    ).
+    class_valued(P), !,
+    resolve_ref(class, Ref, O).
+resolve_object(_, Ref, O) :-
+    resolve_or_new(Ref, O).
+
+class_valued(P) :- rdf_equal(P, rdf:type).
+class_valued(P) :- rdf_equal(P, rdfs:subClassOf).
+class_valued(P) :- rdf_equal(P, owl:equivalentClass).
+class_valued(P) :- rdf_equal(P, owl:disjointWith).
 
 		 /*******************************
 		 *            RESULTS           *

@@ -54,8 +54,7 @@ kb_register_prefixes :-
 kb_open(Dir) :-
     (   open_dir(Old)
     ->  (   Old == Dir -> true
-        ;   throw(error(permission_error(open, kb, Dir),
-                        context(kb_open/1, 'another data directory is already open')))
+        ;   throw(homekb_error(failed_precondition, already_open(Old, Dir)))
         )
     ;   make_directory_path(Dir),
         rdf_attach_db(Dir, [silent(true)]),

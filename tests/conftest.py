@@ -1,0 +1,45 @@
+"""Shared fixtures: a knowledge base on the thesis house in a fresh data directory.
+
+One SWI-Prolog runs per process, so at most one KnowledgeBase is open at a time:
+the shared ``house_kb`` is module-scoped, and tests that need their own store open
+(and close) one with ``fresh_kb``.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from homekb.knowledge import KnowledgeBase
+
+REPO = Path(__file__).resolve().parents[1]
+HOMEKB = REPO / ".venv" / "bin" / "homekb"
+
+
+@pytest.fixture(scope="module")
+def house_kb(tmp_path_factory) -> Iterator[KnowledgeBase]:
+    """The thesis house, opened once for a test module."""
+    with KnowledgeBase(tmp_path_factory.mktemp("house")) as kb:
+        yield kb
+
+
+@pytest.fixture
+def fresh_kb(tmp_path) -> Iterator[KnowledgeBase]:
+    """The thesis house in a data directory of the test's own."""
+    with KnowledgeBase(tmp_path / "data") as kb:
+        yield kb
+
+
+def run_homekb(*args: str, data_dir: Path, stdin: str | None = None,
+               timeout: float = 120) -> subprocess.CompletedProcess:
+    """Run the installed ``homekb`` command as a user would."""
+    exe = str(HOMEKB) if HOMEKB.exists() else None
+    cmd = [exe] if exe else [sys.executable, "-m", "homekb.cli"]
+    env = dict(os.environ, HOMEKB_DATA=str(data_dir))
+    return subprocess.run(cmd + list(args), capture_output=True, text=True, input=stdin,
+                          timeout=timeout, env=env)
