@@ -1,7 +1,9 @@
 :- module(consistency,
           [ kb_violations/1,        % -Violations
+            kb_violations/2,        % +Focus, -Violations
             kb_consistent/0,
-            violation/3             % -Rule, -Message, -Triples
+            violation/3,            % -Rule, -Message, -Triples
+            violation/4             % +Focus, -Rule, -Message, -Triples
           ]).
 /** <module> Consistency checking that names the offending triples
 
@@ -26,7 +28,14 @@ break it. Rules:
 
 %!  kb_violations(-Vs) is det.
 kb_violations(Vs) :-
-    findall(violation(R, M, Ts), violation(R, M, Ts), Vs0),
+    kb_violations(all, Vs).
+
+%!  kb_violations(+Focus, -Vs) is det.
+%
+%   Focus is `all` or a list of entities: then only the violations in which
+%   one of them takes part are computed (cheap, for checking a write).
+kb_violations(Focus, Vs) :-
+    findall(violation(R, M, Ts), violation(Focus, R, M, Ts), Vs0),
     sort(Vs0, Vs).
 
 %!  kb_consistent is semidet.
@@ -34,19 +43,32 @@ kb_consistent :-
     \+ violation(_, _, _).
 
 %!  violation(-Rule, -Message, -Triples) is nondet.
-violation(disjoint_classes, Msg, Triples) :-
+violation(Rule, Msg, Triples) :-
+    violation(all, Rule, Msg, Triples).
+
+%!  violation(+Focus, -Rule, -Message, -Triples) is nondet.
+violation(Focus, Rule, Msg, Triples) :-
+    (   Focus == all
+    ->  violation_(_, Rule, Msg, Triples)
+    ;   member(E, Focus),
+        violation_(E, Rule, Msg, Triples)
+    ).
+
+% violation_(?Focus, ...): Focus, if bound, is the individual (or class)
+% the violation is about.
+violation_(I, disjoint_classes, Msg, Triples) :-
     distinct(I-A-B, disjoint_member(I, A, B)),
     \+ domain_range_caused(I, A, B),
     why_member(I, A, TA),
     why_member(I, B, TB),
     append(TA, TB, Triples0), sort(Triples0, Triples),
     fmt(Msg, '~w is both ~w and ~w, which are disjoint', [I, A, B]).
-violation(Rule, Msg, [t(S, P, O)|Why]) :-
+violation_(X, Rule, Msg, [t(S, P, O)|Why]) :-
     member(Rule-Side, [domain-subject, range-object]),
     side_class(Side, P, C),
+    (Side == subject -> X = S ; X = O),
     rdf(S, P, O),
     atom(O),
-    (Side == subject -> X = S ; X = O),
     instance_of(X, Other),
     Other \== C,
     ce_disjoint(class(C), class(Other)),
@@ -55,14 +77,14 @@ violation(Rule, Msg, [t(S, P, O)|Why]) :-
     Why \== [],
     fmt(Msg, '~w of ~w makes ~w a ~w, but it is a ~w, which is disjoint',
         [P, S, X, C, Other]).
-violation(datatype_range, Msg, [t(S, P, literal(L))]) :-
+violation_(S, datatype_range, Msg, [t(S, P, literal(L))]) :-
     rdf(P, rdfs:range, DT),
     data_property(P),
     \+ rdf_is_bnode(DT),
     rdf(S, P, literal(L)),
     \+ literal_fits(L, DT),
     fmt(Msg, 'the value ~w of ~w on ~w is not a ~w', [L, P, S, DT]).
-violation(functional_property, Msg, Triples) :-
+violation_(S, functional_property, Msg, Triples) :-
     functional_property(P),
     rdf(S, P, V1),
     rdf(S, P, V2),
@@ -70,15 +92,23 @@ violation(functional_property, Msg, Triples) :-
     \+ same_value(V1, V2),
     Triples = [t(S, P, V1), t(S, P, V2)],
     fmt(Msg, '~w is functional but ~w has two values', [P, S]).
-violation(unsatisfiable_class, Msg, Triples) :-
-    class_unsatisfiable(C),
+violation_(F, unsatisfiable_class, Msg, Triples) :-
+    (   var(F)
+    ->  class_unsatisfiable(C)
+    ;   named_class(F),
+        distinct(C, ( subclass_of(C, F), class_unsatisfiable(C) ))
+    ),
     findall(t(C, rdfs:subClassOf, D), rdf(C, rdfs:subClassOf, D), Ts0),
     maplist(global_triple, Ts0, Triples),
     fmt(Msg, 'class ~w can have no instances', [C]).
 
 disjoint_member(I, A, B) :-
-    told_disjoint(class(A0), class(B0)),
-    instance_of(I, A0),
+    (   var(I)
+    ->  told_disjoint(class(A0), class(B0)),
+        instance_of(I, A0)
+    ;   instance_of(I, A0),
+        told_disjoint(class(A0), class(B0))
+    ),
     instance_of(I, B0),
     most_specific_type(I, A0, A),
     most_specific_type(I, B0, B).

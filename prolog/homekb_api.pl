@@ -219,12 +219,12 @@ call_method(check, _, R) :-
     kb_violations(Vs), maplist(violation_dict, Vs, R).
 call_method(assert_triples, A, R) :-
     triples_arg(A, Ts), text_arg(A, graph, G),
-    guarded_write(( forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G)) )),
+    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G))),
     length(Ts, N), R = _{asserted: N}.
 call_method(retract_triples, A, R) :-
     triples_arg(A, Ts),
     (   get_dict(graph, A, G0) -> atom_string(G, G0) ; true ),
-    guarded_write(( forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G)) )),
+    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G))),
     length(Ts, N), R = _{retracted: N}.
 call_method(sync, _, true).
 call_method(open, A, R) :-
@@ -234,11 +234,12 @@ call_method(close, _, true) :-
 
 %   A write that keeps the KB consistent: if the change adds violations,
 %   it is rolled back and the error names them.
-guarded_write(Goal) :-
-    kb_violations(Before),
+guarded_write(Ts, Goal) :-
+    focus(Ts, Focus),
+    kb_violations(Focus, Before),
     catch(kb_write(( Goal,
                      kb_sync,
-                     kb_violations(After),
+                     kb_violations(Focus, After),
                      subtract(After, Before, New),
                      (   New == []
                      ->  true
@@ -248,6 +249,11 @@ guarded_write(Goal) :-
           E,
           ( kb_sync, throw(E) )),
     kb_sync.
+
+% The entities a change touches: only violations about them can be new.
+focus(Ts, Focus) :-
+    findall(E, ( member(t(S, _, O), Ts), ( E = S ; atom(O), E = O ) ), Es),
+    sort(Es, Focus).
 
 		 /*******************************
 		 *          ARGUMENTS           *
@@ -411,9 +417,11 @@ resolve_or_new(Ref, I) :-
 
 % An object given by IRI or prefixed name is taken as written; a name is
 % resolved as a class where the property expects one, else preferably as
-% an individual.
+% an individual; plain text for a data property is a literal.
 resolve_object(_, iri(O), O) :- !.
 resolve_object(_, prefixed(Pf, L), O) :- !, triple_property(prefixed(Pf, L), O).
+resolve_object(P, name(Text), literal(Text)) :-
+    data_property(P), !.                 % a plain value of a data property
 resolve_object(P, Ref, O) :-
     class_valued(P), !,
     resolve_ref(class, Ref, O).

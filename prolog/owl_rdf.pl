@@ -32,6 +32,12 @@ cardinality. This module only reads told axioms; inference is owl_reasoner.pl.
 :- rdf_meta
     card_property(r, -, -),
     property_type(r, -).
+
+% Told axioms are read from the triples once per store generation
+% (kb_store:kb_sync/0 abolishes all tables when the store changes).
+:- table told_superexpr/2,
+         told_equivalent_expr/2,
+         told_disjoint/2.
 :- use_module(library(lists)).
 
 %!  rdf_expr(+Node, -Expr) is semidet.

@@ -59,15 +59,68 @@ nothing(T) :- rdf_equal(T, owl:'Nothing').
 %
 %   Named class C is a subclass of named class D (reflexive, transitive,
 %   through equivalences, intersections, unions and defined classes).
-subclass_of(C, C) :-
-    named_class(C).
 subclass_of(C, D) :-
+    (   var(C), nonvar(D)
+    ->  subclass_down(D, C)
+    ;   subclass_up(C, D)
+    ).
+
+% Upwards from a known class, or over all pairs.
+subclass_up(C, C) :-
+    named_class(C).
+subclass_up(C, D) :-
     subclass_edge(C, M),
     subclass_of(M, D).
-subclass_of(C, T) :-
+subclass_up(C, T) :-
     thing(T),
     named_class(C),
     C \== T.
+
+% Downwards from a known class: follow the told edges backwards (indexed
+% on the superclass), and ask each defined class that falls under D for
+% the classes its definition covers.
+subclass_down(D, C) :-
+    thing(D), !,
+    named_class(C).
+subclass_down(D, D) :-
+    named_class(D).
+subclass_down(D, C) :-
+    down_edge(D, M),
+    subclass_of(C, M).
+
+down_edge(D, M) :-
+    rdf(M, rdfs:subClassOf, D), \+ rdf_is_bnode(M).
+down_edge(D, M) :-
+    (   rdf(M, owl:equivalentClass, D) ; rdf(D, owl:equivalentClass, M) ),
+    \+ rdf_is_bnode(M), M \== D.
+down_edge(D, M) :-                       % M ⊑ (D and ...) or M ≡ (D and ...)
+    rdf(L, rdf:first, D),
+    intersection_owner(L, N),
+    (   rdf(M, rdfs:subClassOf, N) ; rdf(M, owl:equivalentClass, N) ; rdf(N, owl:equivalentClass, M) ),
+    \+ rdf_is_bnode(M).
+down_edge(D, A) :-                       % D ≡ A or B
+    told_equivalent_expr(D, or(Es)),
+    member(class(A), Es),
+    \+ rdf_is_bnode(A).
+down_edge(D, M) :-                       % M defined, M ≡ G, G ⊑ D
+    told_equivalent_expr(M, G),
+    G \= class(_),
+    M \== D,
+    subclass_of(M, D).
+down_edge(D, C) :-                       % D defined: the classes its definition covers
+    told_equivalent_expr(D, G),
+    G \= class(_),
+    defined_candidate(G, C),
+    C \== D,
+    \+ thing(C),
+    ce_subsumed(class(C), G).
+
+% intersection_owner(+Cell, -Node): Node's owl:intersectionOf list has Cell.
+intersection_owner(L, N) :-
+    (   rdf(P, rdf:rest, L)
+    ->  intersection_owner(P, N)
+    ;   rdf(N, owl:intersectionOf, L)
+    ).
 
 % subclass_edge(?C, ?D): one told or defined step C ⊑ D between named classes.
 subclass_edge(C, D) :-
@@ -82,10 +135,34 @@ subclass_edge(A, C) :-                   % C == A or B  gives  A ⊑ C
 subclass_edge(C, D) :-                   % D defined: D ≡ G, C ⊑ G
     told_equivalent_expr(D, G),
     G \= class(_),
-    named_class(C),
+    (   nonvar(C) -> named_class(C) ; defined_candidate(G, C) ),
     C \== D,
     \+ thing(C),
     ce_subsumed(class(C), G).
+
+% defined_candidate(+G, -C): named classes that may fall under G, a
+% superset of those that do (so that not every class need be tried).
+defined_candidate(class(P), C) :- !,
+    subclass_of(C, P).
+defined_candidate(and(Es), C) :- !,
+    (   memberchk(class(P), Es)
+    ->  subclass_of(C, P)
+    ;   Es = [E|_], defined_candidate(E, C)
+    ).
+defined_candidate(or(Es), C) :- !,
+    member(E, Es),
+    defined_candidate(E, C).
+defined_candidate(G, C) :-
+    restriction_term(G), !,
+    distinct(A, ( told_superexpr(A, R), restriction_term(R) )),
+    \+ rdf_is_bnode(A),
+    subclass_of(C, A).
+defined_candidate(_, C) :-
+    named_class(C).
+
+restriction_term(T) :-
+    functor(T, N, _),
+    memberchk(N, [some, only, value, min, max, exactly]).
 
 % expr_named_part(+E, -C): E ⊑ class(C) syntactically.
 expr_named_part(class(C), C) :- \+ rdf_is_bnode(C).
