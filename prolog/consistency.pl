@@ -104,11 +104,11 @@ violation_(F, unsatisfiable_class, Msg, Triples) :-
 
 disjoint_member(I, A, B) :-
     (   var(I)
-    ->  told_disjoint(class(A0), class(B0)),
-        instance_of(I, A0)
-    ;   instance_of(I, A0),
-        told_disjoint(class(A0), class(B0))
+    ->  named_individual(I)
+    ;   true
     ),
+    instance_of(I, A0),
+    told_disjoint(class(A0), class(B0)),
     instance_of(I, B0),
     most_specific_type(I, A0, A),
     most_specific_type(I, B0, B).

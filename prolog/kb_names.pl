@@ -285,6 +285,8 @@ error_message(unknown_name(Kind, Text), Msg) :- !,
     format(string(Msg), "unknown ~w '~w'", [W, Text]).
 error_message(already_open(Old, Dir), Msg) :- !,
     format(string(Msg), "cannot open ~w: this process has ~w open (close it first)", [Dir, Old]).
+error_message(rdf_syntax(Source, What), Msg) :- !,
+    format(string(Msg), "~w: ~w", [Source, What]).
 error_message(unknown_prefix(P, T), Msg) :- !,
     format(string(Msg), "unknown prefix '~w' in '~w'", [P, T]).
 error_message(ambiguous_name(Kind, Text, IRIs), Msg) :- !,

@@ -84,11 +84,79 @@ kb_load_file(File, Graph, Triples) :-
     ;   throw(error(existence_error(file, File), _))
     ),
     file_format(File, Format),
-    kb_write(( rdf_unload_graph(Graph),
-               rdf_load(File, [graph(Graph), format(Format), silent(true),
-                               cache(false), register_namespaces(false)])
-             )),
+    staged_load(File, Graph,
+                [format(Format), cache(false)],
+                rdf_load(File)),
     kb_graph_triples(Graph, Triples).
+
+%   staged_load(+Source, +Graph, +Options, :Load): parse into a scratch graph
+%   that is not persisted, failing on any syntax error (thrown, or only
+%   printed by a recovering parser); then replace Graph by the parsed triples
+%   in one journaled transaction. A broken file changes nothing.
+staged_load(Source, Graph, Options, Load) :-
+    format(atom(Scratch), 'homekb:staging:~w', [Graph]),
+    rdf_unload_graph(Scratch),
+    rdf_persistency(Scratch, false),
+    call_cleanup(
+        ( in_thread(checked_load(Source,
+                                 call(Load, [graph(Scratch), silent(true), on_error(error),
+                                             register_namespaces(false)|Options]))),
+          kb_write(( rdf_unload_graph(Graph),
+                     forall(rdf(S, P, O, Scratch), rdf_assert(S, P, O, Graph))
+                   ))
+        ),
+        rdf_unload_graph(Scratch)).
+
+:- meta_predicate checked_load(+, 0), staged_load(+, +, +, 1), in_thread(0).
+
+%   in_thread(:Goal): run Goal in a thread of its own and wait for it. A
+%   parser that failed half-way (RDF/XML) leaves state behind that crashed
+%   Prolog's shutdown; a finished thread takes it with it.
+in_thread(Goal) :-
+    thread_create(Goal, Id, []),
+    thread_join(Id, Status),
+    (   Status == true -> true
+    ;   Status = exception(E) -> throw(E)
+    ;   throw(homekb_error(internal, load_failed(Status)))
+    ).
+:- thread_local load_error/1.
+
+%   checked_load(+Source, :Goal): run a load so that any syntax error, thrown
+%   or only printed by the parser (RDF/XML recovers and prints), aborts it
+%   with homekb_error(invalid_argument, rdf_syntax(Source, What)).
+checked_load(Source, Goal) :-
+    retractall(load_error(_)),
+    setup_call_cleanup(
+        asserta((user:thread_message_hook(Term, Kind, Lines) :-
+                    kb_store:catch_load_message(Term, Kind, Lines)), Ref),
+        catch(Goal, E, load_exception(Source, E)),
+        erase(Ref)),
+    (   load_error(Msg)
+    ->  retractall(load_error(_)),
+        throw(homekb_error(invalid_argument, rdf_syntax(Source, Msg)))
+    ;   true
+    ).
+
+catch_load_message(_Term, error, Lines) :-
+    \+ load_error(_),
+    with_output_to(string(S), print_message_lines(current_output, '', Lines)),
+    split_string(S, "\n", " ", [First|_]),
+    assertz(load_error(First)),
+    fail.
+catch_load_message(_, Kind, _) :-
+    memberchk(Kind, [error, warning]),
+    load_error(_).                       % silence the rest of a failed load
+
+load_exception(Source, error(syntax_error(What), Ctx)) :- !,
+    (   Ctx = stream(_, Line, LinePos, _)
+    ->  format(string(Msg), "line ~w, column ~w: ~w", [Line, LinePos, What])
+    ;   Ctx = file(_, Line, LinePos, _)
+    ->  format(string(Msg), "line ~w, column ~w: ~w", [Line, LinePos, What])
+    ;   format(string(Msg), "~w", [What])
+    ),
+    throw(homekb_error(invalid_argument, rdf_syntax(Source, Msg))).
+load_exception(_, E) :-
+    throw(E).
 
 file_format(File, Format) :-
     file_name_extension(_, Ext0, File),
@@ -113,13 +181,10 @@ sniff_format(File, Format) :-
 %   Load RDF given as text (turtle or xml) into Graph, replacing it. Used for
 %   worlds: Python serialises a validated world to Turtle, which is data here.
 kb_load_text(Text, Format, Graph, Triples) :-
-    kb_write(( rdf_unload_graph(Graph),
-               setup_call_cleanup(
-                   open_string(Text, In),
-                   rdf_load(stream(In), [graph(Graph), format(Format), silent(true),
-                                         base_uri(Graph), register_namespaces(false)]),
-                   close(In))
-             )),
+    setup_call_cleanup(
+        open_string(Text, In),
+        staged_load(Graph, Graph, [format(Format), base_uri(Graph)], rdf_load(stream(In))),
+        close(In)),
     kb_graph_triples(Graph, Triples).
 
 %!  kb_drop_graph(+Graph) is det.

@@ -546,10 +546,22 @@ ce_disjoint(E, F) :-
     must_be(ground, F),
     disjoint(E, F).
 
-disjoint(E, F) :-
-    told_disjoint(A, B),
-    ce_subsumed(E, A),
-    ce_subsumed(F, B).
+disjoint(E, F) :-                        % told disjointness
+    (   E = class(C)                         % fast: through C's named superclasses
+    ->  (   subclass_of(C, A),
+            told_disjoint(class(A), X),
+            ce_subsumed(F, X)
+        ;   told_disjoint(X, Y),
+            X \= class(_),
+            ce_subsumed(E, X),
+            ce_subsumed(F, Y)
+        )
+    ;   F = class(_)
+    ->  disjoint(F, E)
+    ;   told_disjoint(A, B),
+        ce_subsumed(E, A),
+        ce_subsumed(F, B)
+    ).
 disjoint(E, F) :-                        % F ⊑ A, A ⊑ not(G), E ⊑ G
     told_superexpr(A, not(G)),
     ce_subsumed(F, class(A)),
@@ -572,7 +584,18 @@ class_unsatisfiable(C) :-
     \+ nothing(C),
     (   subclass_of(C, N), nothing(N)
     ->  true
-    ;   ce_disjoint(class(C), class(C))
+    ;   subclass_of(C, A),
+        told_disjoint(class(A), class(B)),
+        subclass_of(C, B)
+    ->  true
+    ;   subclass_of(C, A),
+        told_superexpr(A, not(G)),
+        ce_subsumed(class(C), G)
+    ->  true
+    ;   told_disjoint(X, Y),
+        X \= class(_),
+        ce_subsumed(class(C), X),
+        ce_subsumed(class(C), Y)
     ).
 
 		 /*******************************

@@ -27,6 +27,8 @@ ONTOLOGY_GRAPH = "ontology"
 WORLD_GRAPH = "world"
 OBSERVATIONS_GRAPH = "observations"
 SOURCES_FILE = "sources.json"
+HOME_NS = "https://w3id.org/homekb/ontology#"
+KNOWROB_NS = "http://knowrob.org/kb/knowrob.owl#"
 DL_KINDS = ("instances", "subclasses", "superclasses", "equivalent")
 
 _PREFIXED = re.compile(r"[A-Za-z][\w.-]*:[^\s/:]\S*\Z")
@@ -161,9 +163,18 @@ class KnowledgeBase:
         self._call("load_text", text="\n".join(texts), format="turtle", graph=ONTOLOGY_GRAPH)
 
     def _class_iri(self, name: str) -> str | None:
+        """A world file's class name: our ontology's class first when an import (e.g.
+        knowrob.owl) makes the name ambiguous."""
         try:
             return self._call("resolve", name=name, kind="class")["iri"]
-        except (errors.NotFound, errors.Ambiguous):
+        except errors.NotFound:
+            return None
+        except errors.Ambiguous:
+            found = [e.iri for e in self.candidates(name, kind="class")]
+            for ns in (HOME_NS, KNOWROB_NS):
+                ours = [iri for iri in found if iri.startswith(ns)]
+                if len(ours) == 1:
+                    return ours[0]
             return None
 
     # ------------------------------------------------------------------ DL queries

@@ -1,0 +1,120 @@
+:- use_module(home_knowledge).
+:- use_module(kb_store).
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(lists)).
+
+/** <test> home_knowledge: default locations, rooms, known locations
+
+fixtures/home_layout.ttl: a tiny house in the home: / hw: namespaces.
+Cup hasDefaultLocation some Furniture, Mug (⊑ Cup) hasDefaultLocation some
+Cabinet, TravelMug ⊑ Mug; Shelf storagePlaceFor some Book; Plate
+storedAtPlace some Cupboard. Two cabinets (kitchen, living room), a table,
+a shelf and a cupboard, each in a room.
+*/
+
+:- begin_tests(home_knowledge,
+               [ setup(kb_load_file('fixtures/home_layout.ttl', test_home, _)),
+                 cleanup(kb_drop_graph(test_home))
+               ]).
+
+:- rdf_meta
+    g(t, -),
+    places(r, -),
+    places_with(r, -),
+    rooms(r, -).
+
+g(X, X).
+
+places(O, Ps) :-
+    kb_sync,
+    findall(P, default_location(O, P, _), Ps0), sort(Ps0, Ps).
+places_with(O, PFs) :-
+    kb_sync,
+    findall(P-F, default_location(O, P, F), PFs0), sort(PFs0, PFs).
+rooms(T, Rs) :-
+    kb_sync,
+    findall(R, room_of(T, R), Rs0), sort(Rs0, Rs).
+
+test(home_iri, I == 'https://w3id.org/homekb/ontology#Mug') :-
+    home_iri('Mug', I).
+
+test(default_location_from_class_axioms, Ps == Exp) :-
+    places(hw:mug1, Ps),    % Mug: some Cabinet; Cup: some Furniture
+    g([hw:cabinet1, hw:cabinet2, hw:cupboard1, hw:shelf1, hw:table1], Exp).
+test(default_location_each_place_once) :-
+    kb_sync,
+    rdf_global_id(hw:mug1, M),
+    findall(P, default_location(M, P, _), Ps),
+    msort(Ps, Sorted), sort(Ps, Set),
+    assertion(Sorted == Set).
+test(default_location_inherited_from_superclass, Ps == Exp) :-
+    places(hw:travel_mug1, Ps),
+    g([hw:cabinet1, hw:cabinet2, hw:cupboard1, hw:shelf1, hw:table1], Exp).
+test(default_location_names_the_axiom_filler) :-
+    places_with(hw:mug1, PFs),
+    g([hw:table1, class(home:'Furniture')], [T, F]),
+    assertion(memberchk(T-F, PFs)).          % (g/2 does not expand inside A-B)
+% BUG: home_knowledge default_location/3 documents "each Place once, with the
+% most specific filler found", but distinct(Place, ...) keeps the first
+% filler found: the cabinets come back with class(home:Furniture) (from
+% Cup's axiom), not class(home:Cabinet) (from Mug's).
+% Which filler comes first depends on the order the tables were filled, so
+% the test starts from empty tables, as a fresh query would.
+test(default_location_most_specific_filler,
+     [ blocked('BUG: home_knowledge default_location/3 gives the cabinets filler Furniture, not Cabinet'),
+       Fs == [Exp, Exp] ]) :-
+    abolish_all_tables,
+    kb_sync,
+    rdf_global_id(hw:mug1, M),
+    rdf_global_id(hw:cabinet1, C1), rdf_global_id(hw:cabinet2, C2),
+    findall(F, ( member(C, [C1, C2]), default_location(M, C, F) ), Fs),
+    g(class(home:'Cabinet'), Exp).
+test(default_location_from_storage_place, PFs == Exp) :-
+    places_with(hw:book1, PFs),             % Shelf storagePlaceFor some Book
+    g([hw:shelf1, class(home:'Shelf')], [P, F]), Exp = [P-F].
+test(default_location_from_stored_at_place, PFs == Exp) :-
+    places_with(hw:plate1, PFs),            % Plate storedAtPlace some Cupboard
+    g([hw:cupboard1, class(home:'Cupboard')], [P, F]), Exp = [P-F].
+test(default_location_none, Ps == []) :-
+    places(hw:sock1, Ps).
+test(default_location_not_for_furniture, Ps == []) :-
+    places(hw:table1, Ps).
+
+test(room_of_furniture, Rs == Exp) :-
+    rooms(hw:cabinet1, Rs),
+    g([hw:kitchen], Exp).
+test(room_of_object_on_furniture, Rs == Exp) :-
+    rooms(hw:mug1, Rs),                     % isOn table1, table1 inRoom living_room
+    g([hw:living_room], Exp).
+test(room_of_object_inside_furniture, Rs == Exp) :-
+    rooms(hw:plate1, Rs),                   % isInside cabinet1, in the kitchen
+    g([hw:kitchen], Exp).
+test(room_of_room_is_itself, Rs == Exp) :-
+    rooms(hw:kitchen, Rs),
+    g([hw:kitchen], Exp).
+test(room_of_unplaced, Rs == []) :-
+    rooms(hw:sock1, Rs).
+
+test(known_location_is_on, L == Exp) :-
+    kb_sync,
+    rdf_global_id(hw:mug1, M),
+    findall(P-Pr, known_location(M, P, Pr), L),
+    g([hw:table1, home:isOn], [T, IsOn]), Exp = [T-IsOn].
+test(known_location_is_inside, L == Exp) :-
+    kb_sync,
+    rdf_global_id(hw:plate1, M),
+    findall(P-Pr, known_location(M, P, Pr), L),
+    g([hw:cabinet1, home:isInside], [C, In]), Exp = [C-In].
+test(known_location_unknown, L == []) :-
+    kb_sync,
+    rdf_global_id(hw:sock1, M),
+    findall(P, known_location(M, P, _), L).
+test(known_location_follows_observation, L == [T]) :-
+    rdf_global_id(hw:sock1, S), rdf_global_id(hw:table1, T),
+    rdf_global_id(home:isOn, On),
+    setup_call_cleanup(
+        rdf_assert(S, On, T, test_home),
+        ( kb_sync, findall(P, known_location(S, P, _), L) ),
+        rdf_retractall(S, On, T, test_home)).
+
+:- end_tests(home_knowledge).

@@ -1,0 +1,245 @@
+:- use_module(homekb_api).
+:- use_module(kb_store).
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(http/json)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+/** <test> homekb_api: JSON text in, JSON text out
+
+Round trips through api/2 over fixtures/mini.ttl (prefix t), the way
+Python calls it: requests are JSON text, responses are parsed back.
+*/
+
+:- rdf_register_prefix(t, 'https://w3id.org/homekb/test#').
+
+:- begin_tests(homekb_api,
+               [ setup(kb_load_file('fixtures/mini.ttl', test_mini, _)),
+                 cleanup(kb_drop_graph(test_mini))
+               ]).
+
+:- rdf_meta
+    g(t, -).
+
+g(X, X).
+
+% json(+RequestText, -Response): api/2, response parsed into a dict.
+json(Text, Resp) :-
+    api(Text, Out),
+    assertion(atom(Out)),
+    atom_json_dict(Out, Resp, []).
+
+% req(+Method, +Args, -Response): the request built from a dict, so that any
+% text in Args travels as JSON data.
+req(M, Args, Resp) :-
+    with_output_to(string(Text), json_write_dict(current_output, _{m: M, a: Args}, [width(0)])),
+    json(Text, Resp).
+
+ok(Resp, R) :-
+    (   get_dict(ok, Resp, R) -> true
+    ;   format(user_error, "expected ok, got ~q~n", [Resp]), fail
+    ).
+error_code(Resp, Code) :-
+    get_dict(error, Resp, E),
+    get_dict(code, E, C), atom_string(Code, C),
+    get_dict(message, E, Msg),
+    assertion(string(Msg)).
+error_message(Resp, Msg) :-
+    get_dict(error, Resp, E),
+    get_dict(message, E, Msg).
+
+iris(Entities, IRIs) :-
+    maplist(entity_iri, Entities, IRIs0),
+    sort(IRIs0, IRIs).
+
+entity_iri(E, I) :-
+    get_dict(iri, E, S),
+    atom_string(I, S).
+
+triple_strings(T, s(S, P, O)) :-
+    get_dict(s, T, S), get_dict(p, T, P), get_dict(o, T, O).
+
+% same_dict(+Dict, +Pairs): Dict has exactly these keys and values.
+same_dict(D, Pairs) :-
+    dict_pairs(D, _, P0),
+    msort(Pairs, P1),
+    P0 == P1.
+
+triple_count(N) :-
+    rdf_statistics(triples(N)).
+
+test(instances_of_named_class, Is == Exp) :-
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"name": "cup"}}, "direct": false}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:cup1, t:mug], Exp).
+test(instances_direct, Is == Exp) :-
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"name": "cup"}}, "direct": true}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:cup1], Exp).
+test(instances_entity_fields) :-
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"name": "mug"}}}}', R),
+    ok(R, [E]),
+    rdf_global_id(t:mug, I), atom_string(I, Iri),
+    assertion(same_dict(E, [iri-Iri, label-"mug", name-"mug"])).
+test(instances_of_restriction, Is == Exp) :-
+    json('{"m": "instances", "a": {"expr": {"op": "some",
+            "prop": {"ref": {"name": "is on"}, "inverse": false},
+            "filler": {"op": "class", "ref": {"name": "table"}}}}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:cup1, t:milk], Exp).
+test(instances_of_intersection_with_literal, Is == Exp) :-
+    json('{"m": "instances", "a": {"expr": {"op": "and", "args": [
+            {"op": "class", "ref": {"name": "object"}},
+            {"op": "value", "prop": {"ref": {"name": "graspable"}, "inverse": false},
+             "value": {"literal": {"value": "true", "datatype": "xsd:boolean", "lang": null}}}]}}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:milk, t:mug], Exp).
+test(instances_by_prefixed_and_iri_refs, [A, B] == [Exp, Exp]) :-
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"prefix": "t", "local": "Drink"}}}}', RA),
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"iri": "https://w3id.org/homekb/test#Drink"}}}}', RB),
+    ok(RA, EA), iris(EA, A),
+    ok(RB, EB), iris(EB, B),
+    g([t:milk], Exp).
+test(instances_of_unqualified_cardinality, Is == Exp) :-
+    json('{"m": "instances", "a": {"expr": {"op": "exactly", "n": 2,
+            "prop": {"ref": {"name": "holds item"}, "inverse": false}, "filler": null}}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:table1], Exp).
+test(subclasses_and_superclasses, [Subs, Supers] == [ExpSub, ExpSup]) :-
+    json('{"m": "subclasses", "a": {"expr": {"op": "class", "ref": {"name": "location"}}, "direct": true}}', R1),
+    json('{"m": "superclasses", "a": {"expr": {"op": "class", "ref": {"name": "milk"}}, "direct": true}}', R2),
+    ok(R1, E1), iris(E1, Subs),
+    ok(R2, E2), iris(E2, Supers),
+    g([t:'Furniture', t:'Room'], ExpSub),
+    g([t:'Drink'], ExpSup).
+test(equivalents, Is == Exp) :-
+    json('{"m": "equivalents", "a": {"expr": {"op": "class", "ref": {"name": "mug"}}, "direct": true}}', R),
+    ok(R, Es), iris(Es, Is),
+    g([t:'DrinkingMug'], Exp).
+
+test(unknown_name, Code == not_found) :-
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"name": "spaceship"}}}}', R),
+    error_code(R, Code),
+    error_message(R, Msg),
+    assertion(sub_string(Msg, _, _, _, "spaceship")).
+test(ambiguous_name, Code == ambiguous) :-
+    req(resolve, _{name: "kitchen"}, R),
+    error_code(R, Code).
+test(hostile_name_is_not_found, Code == not_found) :-
+    req(resolve, _{name: "x'), halt, ('"}, R),
+    error_code(R, Code).
+test(hostile_name_in_raw_json, Code == not_found) :-
+    json('{"m": "resolve", "a": {"name": "x\'), halt, (\'"}}', R),
+    error_code(R, Code).
+test(unknown_method, Code == invalid_argument) :-
+    json('{"m": "halt", "a": {}}', R),
+    error_code(R, Code),
+    error_message(R, Msg),
+    assertion(sub_string(Msg, _, _, _, "halt")).
+test(internal_predicate_is_not_a_method, Code == invalid_argument) :-
+    json('{"m": "guarded_write", "a": {}}', R),
+    error_code(R, Code).
+test(invalid_json, Code == invalid_argument) :-
+    json('{"m": "instances", "a": ', R),
+    error_code(R, Code).
+test(json_not_an_object, Code == invalid_argument) :-
+    json('[1, 2, 3]', R),
+    error_code(R, Code).
+test(missing_argument, Code == invalid_argument) :-
+    json('{"m": "instances", "a": {}}', R),
+    error_code(R, Code).
+test(unknown_operator, Code == invalid_argument) :-
+    json('{"m": "instances", "a": {"expr": {"op": "xor", "args": []}}}', R),
+    error_code(R, Code).
+
+test(resolve, [Iri, Name, Label] == [ExpIri, "Drink", "drink"]) :-
+    req(resolve, _{name: "beverage", kind: "class"}, R),
+    ok(R, E),
+    get_dict(iri, E, Iri), get_dict(name, E, Name), get_dict(label, E, Label),
+    rdf_global_id(t:'Drink', D), atom_string(D, ExpIri).
+test(individual_belongs_to_class, [Yes, No] == [true, false]) :-
+    req(individual_belongs_to_class, _{individual: "milk", class: "graspable"}, R1),
+    req(individual_belongs_to_class, _{individual: "thing1", class: "graspable"}, R2),
+    ok(R1, Yes), ok(R2, No).
+test(data_values_as_literals) :-
+    req(get_data_prop_values_of_indiv, _{individual: "milk", property: "graspable"}, R),
+    ok(R, [V]),
+    rdf_global_id(xsd:boolean, B), atom_string(B, DT),
+    assertion(same_dict(V, [datatype-DT, lang-null, literal-"true"])).
+test(check_names_rule_and_triples, [Rule, Ts] == ["unsatisfiable_class", ExpTs]) :-
+    req(check, _{}, R),
+    ok(R, [V]),                             % Broken ⊑ Furniture, Object
+    get_dict(rule, V, Rule),
+    get_dict(triples, V, VTs),
+    maplist(triple_strings, VTs, Ts0),
+    msort(Ts0, Ts),
+    maplist([L, S]>>(rdf_global_id(L, A), atom_string(A, S)),
+            [t:'Broken', rdfs:subClassOf, t:'Furniture', t:'Object'], [B, Sub, F, Obj]),
+    msort([s(B, Sub, F), s(B, Sub, Obj)], ExpTs).
+
+test(assert_consistent_triple, [Asserted, After] == [1, Expected]) :-
+    triple_count(Before), Expected is Before + 1,
+    rdf_global_id(t:thing1, I), rdf_global_id(t:'Cup', C),
+    atom_string(I, IS), atom_string(C, CS),
+    req(assert_triples,
+         _{graph: "test_mini",
+           triples: [_{s: _{iri: IS}, p: _{prefix: "rdf", local: "type"}, o: _{iri: CS}}]}, R),
+    ok(R, Res), get_dict(asserted, Res, Asserted),
+    triple_count(After),
+    req(individual_belongs_to_class, _{individual: "thing1", class: "cup"}, R2),
+    assertion(ok(R2, true)),
+    req(retract_triples,
+         _{graph: "test_mini",
+           triples: [_{s: _{iri: IS}, p: _{prefix: "rdf", local: "type"}, o: _{iri: CS}}]}, R3),
+    assertion(ok(R3, _)),
+    triple_count(Final),
+    assertion(Final == Before).
+test(assert_inconsistent_triple_is_refused, [Code, After, Belongs] == [failed_precondition, Before, false]) :-
+    triple_count(Before),
+    % milk is a Milk (an Object); Table is Furniture, disjoint with Object
+    json('{"m": "assert_triples", "a": {"graph": "test_mini", "triples": [
+            {"s": {"iri": "https://w3id.org/homekb/test#milk"},
+             "p": {"prefix": "rdf", "local": "type"},
+             "o": {"iri": "https://w3id.org/homekb/test#Table"}}]}}', R),
+    error_code(R, Code),
+    error_message(R, Msg),
+    assertion(sub_string(Msg, _, _, _, "disjoint")),
+    triple_count(After),
+    rdf_global_id(t:milk, M), rdf_global_id(t:'Table', T),
+    assertion(\+ rdf(M, rdf:type, T)),
+    req(individual_belongs_to_class, _{individual: "milk", class: "table"}, R2),
+    ok(R2, Belongs).
+test(assert_refused_literal_leaves_store, [Code, After] == [failed_precondition, Before]) :-
+    triple_count(Before),
+    % graspable is functional and milk already has true
+    json('{"m": "assert_triples", "a": {"graph": "test_mini", "triples": [
+            {"s": {"name": "milk"}, "p": {"name": "graspable"},
+             "o": {"literal": {"value": "false", "datatype": "xsd:boolean", "lang": null}}}]}}', R),
+    error_code(R, Code),
+    triple_count(After).
+
+test(load_text_round_trip, [Loaded, Is] == [2, Exp]) :-
+    req(load_text, _{graph: "test_api_text", format: "turtle",
+                      text: "@prefix : <https://w3id.org/homekb/test#> .\n:cup7 a :Cup ; :colour \"blue\" ."}, R),
+    ok(R, Res), get_dict(triples, Res, Loaded),
+    json('{"m": "instances", "a": {"expr": {"op": "class", "ref": {"name": "cup"}}, "direct": true}}', R2),
+    ok(R2, Es), iris(Es, Is),
+    g([t:cup1, t:cup7], Exp),
+    req(drop_graph, _{graph: "test_api_text"}, R3),
+    assertion(ok(R3, true)).
+test(load_text_syntax_error, [Code, After] == [invalid_argument, Before]) :-
+    triple_count(Before),
+    req(load_text, _{graph: "test_mini", format: "turtle", text: "this is not turtle"}, R),
+    error_code(R, Code),
+    triple_count(After).
+test(load_file_missing, Code == not_found) :-
+    req(load_file, _{graph: "test_api_file", path: "fixtures/no_such_file.ttl"}, R),
+    error_code(R, Code).
+
+test(api_call_with_dict, Is == Exp) :-
+    kb_sync,
+    api_call(instances, _{expr: _{op: "class", ref: "drink"}}, Es),
+    iris(Es, Is),
+    g([t:milk], Exp).
+
+:- end_tests(homekb_api).

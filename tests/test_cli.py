@@ -1,0 +1,120 @@
+"""The ``homekb`` command as a user runs it: real processes, real data directories."""
+
+from __future__ import annotations
+
+import json
+
+import rdflib
+
+from conftest import run_homekb
+
+
+def test_help_lists_the_subcommands(tmp_path):
+    out = run_homekb("--help", data_dir=tmp_path)
+    assert out.returncode == 0
+    for sub in ("ask", "kb", "repl", "demo"):
+        assert sub in out.stdout
+    kb_help = run_homekb("kb", "--help", data_dir=tmp_path)
+    for action in ("export", "import", "check", "info"):
+        assert action in kb_help.stdout
+
+
+def test_ask_prints_readably_and_as_json(tmp_path):
+    out = run_homekb("ask", "Drink and (hasDefaultLocation some Table)", data_dir=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("Instances of Drink and hasDefaultLocation some Table: ")
+    assert "hw:bottle_of_water" in out.stdout
+    js = run_homekb("ask", "Mug", "--superclasses", "--direct", "--json", data_dir=tmp_path)
+    answer = json.loads(js.stdout)
+    assert answer["kind"] == "superclasses" and answer["direct"] is True
+    assert [r["name"] for r in answer["results"]] == ["Cup"]
+    subs = json.loads(run_homekb("ask", "Drink", "--subclasses", "--json", data_dir=tmp_path).stdout)
+    assert {"Milk", "Wine"} <= {r["name"] for r in subs["results"]}
+    eq = json.loads(run_homekb("ask", "Mug", "--equivalent", "--json", data_dir=tmp_path).stdout)
+    assert "DrinkingMug" in {r["name"] for r in eq["results"]}
+
+
+def test_ask_errors_say_what_and_where(tmp_path):
+    bad = run_homekb("ask", "Drink and (hasDefaultLocation some", data_dir=tmp_path)
+    assert bad.returncode == 2
+    assert "column 35" in bad.stderr and "expected a class name" in bad.stderr
+    unknown = run_homekb("ask", "Durian", data_dir=tmp_path)
+    assert unknown.returncode == 1
+    assert "unknown class 'Durian'" in unknown.stderr
+    assert unknown.stdout == ""
+
+
+def test_export_is_turtle_that_rdflib_reads(tmp_path):
+    target = tmp_path / "house.ttl"
+    out = run_homekb("kb", "export", str(target), data_dir=tmp_path / "d")
+    assert out.returncode == 0, out.stderr
+    n = int(out.stdout.split()[1])
+    g = rdflib.Graph().parse(target, format="turtle")
+    assert len(g) == n
+    mug = rdflib.URIRef("https://w3id.org/homekb/world#mug")
+    assert (mug, rdflib.RDF.type, rdflib.URIRef("https://w3id.org/homekb/ontology#Mug")) in g
+
+
+def test_import_check_and_info(tmp_path):
+    data = tmp_path / "d"
+    extra = tmp_path / "extra.ttl"
+    extra.write_text("""
+        @prefix home: <https://w3id.org/homekb/ontology#> .
+        @prefix hw: <https://w3id.org/homekb/world#> .
+        @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+        hw:spare_mug a home:Mug ; rdfs:label "spare mug" .
+    """)
+    out = run_homekb("kb", "import", str(extra), data_dir=data)
+    assert out.returncode == 0, out.stderr
+    assert "imported 2 triples" in out.stdout
+    found = run_homekb("ask", "Cup", data_dir=data)
+    assert "spare mug" in found.stdout
+    assert run_homekb("kb", "check", data_dir=data).returncode == 0
+    info = json.loads(run_homekb("kb", "info", "--json", data_dir=data).stdout)
+    assert info["graphs"]["import:extra.ttl"] == 2
+    bad = tmp_path / "bad.ttl"
+    bad.write_text("""
+        @prefix home: <https://w3id.org/homekb/ontology#> .
+        @prefix hw: <https://w3id.org/homekb/world#> .
+        hw:mug a home:Sofa .
+    """)
+    assert run_homekb("kb", "import", str(bad), data_dir=data).returncode == 0
+    check = run_homekb("kb", "check", data_dir=data)
+    assert check.returncode == 1
+    assert "disjoint_classes" in check.stdout and "hw:mug" in check.stdout
+    report = json.loads(run_homekb("kb", "check", "--json", data_dir=data).stdout)
+    assert report["consistent"] is False
+    broken = tmp_path / "broken.ttl"
+    broken.write_text("this is not turtle .")
+    fail = run_homekb("kb", "import", str(broken), data_dir=data)
+    assert fail.returncode != 0 and "broken.ttl" in fail.stderr
+    assert run_homekb("kb", "info", "--json", data_dir=data).stdout.count("import:") == 2
+    missing = run_homekb("kb", "import", str(tmp_path / "nope.ttl"), data_dir=data)
+    assert missing.returncode == 1 and "no such file" in missing.stderr
+
+
+def test_repl_answers_queries(tmp_path):
+    session = "help.\ninstances(knowrob:'Drink', Is).\nplaces(hw:mug, P).\nnamed(\"couch\", I).\nhalt.\n"
+    out = run_homekb("repl", data_dir=tmp_path, stdin=session)
+    assert out.returncode == 0, out.stderr
+    assert "instances(+E, -Is)" in out.stdout
+    assert "hw:bottle_of_water" in out.stdout
+    assert "hw:kitchen_cabinet-hw:kitchen" in out.stdout
+    assert "ambiguous" in out.stdout + out.stderr
+
+
+def test_demo_runs_on_the_built_in_house(tmp_path):
+    out = run_homekb("demo", data_dir=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "the shelf in the living room; the shelf in the bedroom" in out.stdout
+    assert "Is the knowledge consistent?\n   yes" in out.stdout
+
+
+def test_broken_world_file_is_reported_with_its_path(tmp_path):
+    world = tmp_path / "w.yaml"
+    world.write_text("world: w\nrooms:\n  - id: kitchen\n    class: Kitchen\n    extent: [0, 0, 4, 4]\n"
+                     "furniture:\n  - id: t\n    class: Table\n    room: kitchn\n    pose: [1, 1, 0]\n"
+                     "    size: [1, 1, 1]\n")
+    out = run_homekb("ask", "Drink", "--world", str(world), data_dir=tmp_path / "d")
+    assert out.returncode == 1
+    assert "furniture[0].room" in out.stderr and "kitchn" in out.stderr
