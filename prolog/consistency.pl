@@ -57,7 +57,7 @@ violation(Focus, Rule, Msg, Triples) :-
 % violation_(?Focus, ...): Focus, if bound, is the individual (or class)
 % the violation is about.
 violation_(I, disjoint_classes, Msg, Triples) :-
-    distinct(I-A-B, disjoint_member(I, A, B)),
+    distinct(I-A-B, ( disjoint_member(I, A0, B0), msort([A0, B0], [A, B]) )),
     \+ domain_range_caused(I, A, B),
     why_member(I, A, TA),
     why_member(I, B, TB),
@@ -69,14 +69,10 @@ violation_(X, Rule, Msg, [t(S, P, O)|Why]) :-
     (Side == subject -> X = S ; X = O),
     rdf(S, P, O),
     atom(O),
-    instance_of(X, Other),
-    Other \== C,
-    ce_disjoint(class(C), class(Other)),
-    why_member(X, Other, Why0),
-    exclude(==(t(S, P, O)), Why0, Why),
-    Why \== [],
+    once(domain_range_conflict(X, C, S, P, O, Other, Why)),
     fmt(Msg, '~w of ~w makes ~w a ~w, but it is a ~w, which is disjoint',
         [P, S, X, C, Other]).
+
 violation_(S, datatype_range, Msg, [t(S, P, literal(L))]) :-
     rdf(P, rdfs:range, DT),
     data_property(P),
@@ -101,6 +97,18 @@ violation_(F, unsatisfiable_class, Msg, Triples) :-
     findall(t(C, rdfs:subClassOf, D), rdf(C, rdfs:subClassOf, D), Ts0),
     maplist(global_triple, Ts0, Triples),
     fmt(Msg, 'class ~w can have no instances', [C]).
+
+% The most specific class of X that conflicts with C (one report a triple).
+domain_range_conflict(X, C, S, P, O, Other, Why) :-
+    instance_of(X, Other),
+    Other \== C,
+    ce_disjoint(class(C), class(Other)),
+    why_member(X, Other, Why0),
+    exclude(==(t(S, P, O)), Why0, Why),
+    Why \== [],
+    \+ ( instance_of(X, Lower), Lower \== Other,
+         subclass_of(Lower, Other), \+ subclass_of(Other, Lower),
+         ce_disjoint(class(C), class(Lower)) ).
 
 disjoint_member(I, A, B) :-
     (   var(I)
@@ -159,20 +167,24 @@ global_triple(t(S0, P0, O0), t(S, P, O)) :-
     rdf_global_id(S0, S), rdf_global_id(P0, P),
     (   O0 = literal(_) -> O = O0 ; rdf_global_id(O0, O) ).
 
-literal_fits(type(T, _), DT) :- T == DT, !.
-literal_fits(L, DT) :- rdf_equal(DT, rdfs:'Literal'), L \= type(_, _), !.
+% literal_fits(+Literal, +Range): the value is of the range datatype, with a
+% valid lexical form (integers fit decimal and double ranges, not the reverse).
 literal_fits(L, DT) :- rdf_equal(DT, rdfs:'Literal'), !, ground(L).
-literal_fits(L, DT) :- atom(L), rdf_equal(DT, xsd:string), !.
-literal_fits(L, DT) :- \+ xsd_like(DT), ground(L), !.   % a user datatype: not checked
+literal_fits(L, DT) :- atom(L), !, ( rdf_equal(DT, xsd:string) ; \+ xsd_like(DT) ), !.
+literal_fits(lang(_, _), DT) :- !, ( rdf_equal(DT, rdf:langString) ; rdf_equal(DT, xsd:string) ), !.
 literal_fits(type(T, V), DT) :-
-    kb_methods_numeric(T), kb_methods_numeric(DT),
-    atom_number(V, _).
+    (   T == DT -> true
+    ;   numeric(T), numeric(DT) -> true
+    ;   \+ xsd_like(DT)                   % a user datatype: not checked
+    ),
+    lexical_fits(DT, V).
 
 xsd_like(DT) :- rdf_global_id(xsd:_, DT), !.
 xsd_like(DT) :- rdf_equal(DT, rdfs:'Literal').
 
-kb_methods_numeric(T) :-
-    member(L, [double, float, decimal, integer, int, long, short]),
+numeric(T) :-
+    member(L, [double, float, decimal, integer, int, long, short, byte,
+               nonNegativeInteger, positiveInteger]),
     rdf_global_id(xsd:L, T), !.
 
 same_value(literal(A), literal(B)) :- !, literal_matches(A, B).

@@ -71,8 +71,7 @@ test(disjoint_classes, Rules == [disjoint_classes]) :-
 % ("weird is both Cup and Table" and "... both Table and Cup"), since
 % told_disjoint/2 yields both orders and distinct(I-A-B, ...) keeps both.
 test(disjoint_classes_reported_once,
-     [ blocked('BUG: consistency disjoint_classes reports the same pair in both orders'),
-       N == 1 ]) :-
+     [ N == 1 ]) :-
     broken(disjoint_classes, Vs),
     length(Vs, N).
 
@@ -88,8 +87,7 @@ test(domain_offending_triple_first, T == Exp) :-
 % the individual has that is disjoint with the domain (Table and its
 % superclass Furniture), all naming the same triples.
 test(domain_reported_once,
-     [ blocked('BUG: consistency domain/range report one violation per disjoint superclass'),
-       N == 1 ]) :-
+     [ N == 1 ]) :-
     broken(domain, Vs),
     length(Vs, N).
 
@@ -115,18 +113,15 @@ test(datatype_range_number_for_string, Rules == [datatype_range]) :-
 % range: "maybe"^^xsd:boolean, "abc"^^xsd:integer and 2.5 for xsd:integer
 % all pass.
 test(datatype_range_ill_typed_boolean,
-     [ blocked('BUG: consistency literal_fits/2 accepts "maybe"^^xsd:boolean'),
-       Rules == [datatype_range] ]) :-
+     [ Rules == [datatype_range] ]) :-
     broken_text(":bad2 a :Cup ; :graspable \"maybe\"^^xsd:boolean .", Vs),
     rules(Vs, Rules).
 test(datatype_range_ill_typed_integer,
-     [ blocked('BUG: consistency literal_fits/2 accepts "abc"^^xsd:integer'),
-       Rules == [datatype_range] ]) :-
+     [ Rules == [datatype_range] ]) :-
     broken_text(":bad3 a :Cup ; :count \"abc\"^^xsd:integer .", Vs),
     rules(Vs, Rules).
 test(datatype_range_fraction_for_integer,
-     [ blocked('BUG: consistency literal_fits/2 accepts 2.5 (xsd:decimal) for range xsd:integer'),
-       Rules == [datatype_range] ]) :-
+     [ Rules == [datatype_range] ]) :-
     broken_text(":bad4 a :Cup ; :count 2.5 .", Vs),
     rules(Vs, Rules).
 

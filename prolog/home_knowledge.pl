@@ -30,7 +30,13 @@ home_iri(Local, IRI) :-
 %   (e.g. the mug's Cabinet instances, by "Mug hasDefaultLocation some
 %   Cabinet"). Each Place once, with the most specific filler found.
 default_location(Obj, Place, Filler) :-
-    distinct(Place, default_location_(Obj, Place, Filler)).
+    findall(P-F, default_location_(Obj, P, F), Pairs0),
+    sort(Pairs0, Pairs),
+    member(Place-Filler, Pairs),
+    \+ ( member(Place-F2, Pairs), F2 \== Filler,
+         ce_subsumed(F2, Filler), \+ ce_subsumed(Filler, F2) ),
+    \+ ( member(Place-F3, Pairs), F3 @< Filler,        % equivalent fillers: the first
+         ce_subsumed(F3, Filler), ce_subsumed(Filler, F3) ).
 
 default_location_(Obj, Place, Filler) :-
     location_property(P),

@@ -61,8 +61,7 @@ test(default_location_names_the_axiom_filler) :-
 % Which filler comes first depends on the order the tables were filled, so
 % the test starts from empty tables, as a fresh query would.
 test(default_location_most_specific_filler,
-     [ blocked('BUG: home_knowledge default_location/3 gives the cabinets filler Furniture, not Cabinet'),
-       Fs == [Exp, Exp] ]) :-
+     [ Fs == [Exp, Exp] ]) :-
     abolish_all_tables,
     kb_sync,
     rdf_global_id(hw:mug1, M),

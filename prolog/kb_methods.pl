@@ -53,6 +53,7 @@ told equivalences (the thesis's "directly stated").
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
 :- use_module(kb_names).
+:- use_module(kb_store, [kb_prefix/2]).
 
 		 /*******************************
 		 *     TABLE 2.1: REASONING     *
@@ -93,7 +94,20 @@ told_equivalent(class(C), D) :-
     told_equivalent_expr(C, class(D)), D \== C.
 told_equivalent(E, C) :-
     E \= class(_),
-    told_equivalent_expr(C, E).
+    canonical(E, K),
+    told_equivalent_expr(C, E2),
+    E2 \= class(_),
+    canonical(E2, K).
+
+% canonical(+E, -K): E with the operands of and/or/oneof sorted, so that
+% "Room or Furniture" matches a told "Furniture or Room".
+canonical(E, K) :-
+    (   E =.. [Op, Args], memberchk(Op, [and, or, oneof]), is_list(Args)
+    ->  maplist(canonical, Args, Ks0), msort(Ks0, Ks), K =.. [Op, Ks]
+    ;   compound(E)
+    ->  E =.. [F|As], maplist(canonical, As, Ks), K =.. [F|Ks]
+    ;   K = E
+    ).
 
 %!  get_first_type_of_individual(+I, +Direct, -C) is semidet.
 %
@@ -108,7 +122,7 @@ get_first_type_of_individual(I, Direct, C) :-
     ->  exclude(has_lower(All), All, Cands)
     ;   Cands = All
     ),
-    map_list_to_pairs(specificity_key(All), Cands, Keyed),
+    map_list_to_pairs(specificity_key(I, All), Cands, Keyed),
     keysort(Keyed, [_-C|_]).
 
 is_thing(C) :- rdf_equal(C, owl:'Thing').
@@ -117,9 +131,12 @@ has_lower(All, C) :-
     member(D, All), D \== C,
     subclass_of(D, C), \+ subclass_of(C, D).
 
-specificity_key(All, C, k(Above, Label)) :-
+% Most specific first; among equals a stated type, then our namespace, then label.
+specificity_key(I, All, C, k(Above, Told, NS, Label)) :-
     aggregate_all(count, ( member(D, All), D \== C, subclass_of(C, D) ), Above0),
     Above is -Above0,
+    (   rdf(I, rdf:type, C) -> Told = 0 ; Told = 1 ),
+    (   kb_prefix(home, H), sub_atom(C, 0, _, _, H) -> NS = 0 ; NS = 1 ),
     label_of(C, Label).
 
 %!  get_individuals_of_class(+C, +Direct, -Is) is det.

@@ -65,8 +65,7 @@ test(get_equivalent_classes_inferred_from_other_spelling, Cs == Exp) :-
 % so a union written in the other order ("Room or Furniture") is not the told
 % "Furniture or Room" when Direct = true (OWL unions are sets).
 test(get_equivalent_classes_direct_ignores_operand_order,
-     [ blocked('BUG: kb_methods told_equivalent/2 compares unions/intersections as ordered lists'),
-       Cs == Exp ]) :-
+     [ Cs == Exp ]) :-
     m(get_equivalent_classes_of_class_expression(or([class(t:'Room'), class(t:'Furniture')]), true), Cs),
     g([t:'Location'], Exp).
 test(get_equivalent_classes_only_itself, [D, A] == [[], Exp]) :-

@@ -265,8 +265,16 @@ sep(0'-).
 word([C|Cs]) --> [C], { \+ sep(C) }, word_rest(C, Cs).
 
 word_rest(Prev, [C|Cs]) -->
-    [C], { \+ sep(C), \+ boundary(Prev, C) }, !, word_rest(C, Cs).
+    [C], peek(Next), { \+ sep(C), \+ boundary(Prev, C, Next) }, !, word_rest(C, Cs).
 word_rest(_, []) --> [].
+
+peek(Next), [Next] --> [Next], !.
+peek(none) --> [].
+
+boundary(Prev, C, _) :- boundary(Prev, C), !.
+boundary(Prev, C, Next) :-                   % "HTTPServer": split before the S
+    code_type(Prev, upper), code_type(C, upper),
+    Next \== none, code_type(Next, lower).
 
 boundary(Prev, C) :-
     code_type(Prev, lower), code_type(C, upper), !.

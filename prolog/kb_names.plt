@@ -33,8 +33,7 @@ test(empty, K == '') :-
     normalize_name('   ', K).
 % BUG: kb_names.pl documents a split "before the last capital of a capital run
 % ("HTTPServer")", but boundary/2 only splits lower-to-upper: 'httpserver'.
-test(capital_run, [ blocked('BUG: normalize_name(\'HTTPServer\') gives httpserver, documented http server'),
-                    K == 'http server' ]) :-
+test(capital_run, [ K == 'http server' ]) :-
     normalize_name('HTTPServer', K).
 test(not_text, throws(error(type_error(text, 42), _))) :-
     normalize_name(42, _).

@@ -13,7 +13,8 @@
             expr_subclasses/3,          % +Expr, +Direct, -Classes
             expr_superclasses/3,        % +Expr, +Direct, -Classes
             expr_equivalents/2,         % +Expr, -Classes
-            literal_matches/2           % +Stored, +Wanted
+            literal_matches/2,          % +Stored, +Wanted
+            lexical_fits/2              % +Datatype, +Lexical
           ]).
 /** <module> OWL inference over the rdf_db triples
 
@@ -388,8 +389,30 @@ literal_in(_, class(T)) :- thing(T), !.
 literal_in(type(T, _), class(T)) :- !.
 literal_in(L, class(T)) :- atom(L), rdf_equal(T, xsd:string), !.
 literal_in(lang(_, _), class(T)) :- rdf_equal(T, rdf:'langString'), !.
-literal_in(type(T0, _), class(T)) :- numeric_type(T0), numeric_type(T), !.
+literal_in(type(T0, V), class(T)) :- numeric_type(T0), numeric_type(T), !,
+    lexical_fits(T, V).
 literal_in(L, oneof(Ls)) :- member(literal(L2), Ls), literal_matches(L, L2), !.
+
+%!  lexical_fits(+Datatype, +Lexical) is semidet.
+%
+%   Lexical is a valid lexical form of Datatype: booleans, integers (no
+%   fraction) and other numbers are checked; other datatypes accept any text.
+lexical_fits(T, V) :-
+    (   rdf_equal(T, xsd:boolean)
+    ->  memberchk(V, [true, false, '1', '0', 1, 0])
+    ;   integer_type(T)
+    ->  to_number0(V, N), integer(N)
+    ;   numeric_type(T)
+    ->  to_number0(V, _)
+    ;   true
+    ).
+
+to_number0(V, N) :- number(V), !, N = V.
+to_number0(V, N) :- atom(V), catch(atom_number(V, N), _, fail).
+
+integer_type(T) :-
+    member(L, [integer, int, long, short, byte, nonNegativeInteger, positiveInteger]),
+    rdf_global_id(xsd:L, T), !.
 
 numeric_type(T) :-
     member(L, [double, float, decimal, integer, int, long, short,
@@ -636,12 +659,14 @@ expr_subclasses(E, Direct, Cs) :-
 strict_subclass(C, class(D)) :- !,
     subclass_of(C, D),
     \+ subclass_of(D, C),
-    \+ nothing(C).
+    \+ nothing(C),
+    \+ class_unsatisfiable(C).          % the OWL API puts those with owl:Nothing
 strict_subclass(C, E) :-
     named_class(C),
     \+ nothing(C),
     ce_subsumed(class(C), E),
-    \+ ce_subsumed(E, class(C)).
+    \+ ce_subsumed(E, class(C)),
+    \+ class_unsatisfiable(C).
 
 has_between_sub(All, C) :-
     member(M, All),

@@ -292,6 +292,9 @@ test(unsatisfiable_classes, Cs == Exp) :-
     kb_sync,
     findall(C, class_unsatisfiable(C), Cs0), sort(Cs0, Cs),
     g([t:'Broken'], Exp).
+test(unsatisfiable_class_not_a_subclass_answer, Cs == Exp) :-
+    subs(class(t:'Object'), true, Cs),           % the OWL API puts Broken with owl:Nothing
+    g([t:'Book', t:'Cup', t:'Drink', t:'Graspable'], Exp).
 
 % --- answers: instances, subclasses, superclasses, equivalents
 
@@ -490,8 +493,7 @@ test(some_datatype_decimal_includes_integer) :-
 % BUG: literal_in/2 (owl_reasoner.pl) puts any numeric literal in any numeric
 % datatype, so 2.5^^xsd:double counts as an xsd:integer.
 test(some_datatype_integer_excludes_fraction,
-     [ blocked('BUG: owl_reasoner literal_in/2 treats 2.5^^xsd:double as xsd:integer'),
-       fail ]) :-
+     [ fail ]) :-
     ce(x:cupB, some(x:weight, class(xsd:integer))).
 
 % domain and range typing through an inverse and a sub-property

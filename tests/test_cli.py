@@ -106,7 +106,8 @@ def test_repl_answers_queries(tmp_path):
 def test_demo_runs_on_the_built_in_house(tmp_path):
     out = run_homekb("demo", data_dir=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert "the shelf in the living room; the shelf in the bedroom" in out.stdout
+    books = out.stdout.split("Where are books usually kept?\n")[1].splitlines()[0]
+    assert sorted(books.strip().split("; ")) == ["the shelf in the bedroom", "the shelf in the living room"]
     assert "Is the knowledge consistent?\n   yes" in out.stdout
 
 
