@@ -269,7 +269,9 @@ def test_no_default_location(tbox, cls):
 def test_cupboard_is_a_storage_place_for_food_vessels(tbox):
     # thesis Fig. 2.2, relation 3R
     assert KNOWROB.FoodVessel in restriction_fillers(tbox, KNOWROB.Cupboard, HOME.storagePlaceFor)
-    assert KNOWROB.FoodVessel in restriction_fillers(tbox, HOME.KitchenCabinet, HOME.storagePlaceFor)
+    # The kitchen cabinet is no cupboard, so the salad bowl keeps no inferable place
+    # (the thesis's "Bring me the salad bowl" dialog asks where it is).
+    assert KNOWROB.FoodVessel not in restriction_fillers(tbox, HOME.KitchenCabinet, HOME.storagePlaceFor)
 
 
 def test_many_classes_carry_a_wordnet_sense(tbox):

@@ -1,0 +1,176 @@
+"""Grounding: from the words of a noun phrase to what they denote in the KB.
+
+The grammar knows no house: it hands over phrases like "the bottle of water",
+"a drink" or "the shelf in the bedroom". Here they are looked up in the KB's
+lexicon (labels, alternative labels, local names), with WordNet lemmas for
+plurals ("books" -> "book"), and typed as Listing 2.1 requires: an object must
+be graspable, a furniture a Furniture, a room a Room. A phrase denotes an
+individual ("the bottle of water") or a class ("a bottle", "the book" when no
+individual is called that), and a class comes with the individuals it covers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from . import errors
+from .command_parser import NounPhrase
+from .kbtypes import Entity
+from .knowledge import KnowledgeBase
+
+HOME = "https://w3id.org/homekb/ontology#"
+GRASPABLE = HOME + "GraspableObject"
+FURNITURE = HOME + "Furniture"
+ROOM = HOME + "Room"
+
+#: role -> (class IRIs the denoted things must fall under, how to say it)
+ROLE_TYPES: dict[str, tuple[tuple[str, ...], str]] = {
+    "object": ((GRASPABLE,), "something I can pick up"),
+    "furniture": ((FURNITURE,), "a piece of furniture"),
+    "room": ((ROOM,), "a room"),
+    "location": ((FURNITURE, ROOM), "a room or a piece of furniture"),
+}
+
+
+class GroundingError(errors.KBError):
+    """A phrase that names nothing the robot knows, or something of the wrong type."""
+
+    code = "not_found"
+
+
+class UnknownWord(GroundingError):
+    """The KB has no concept for the words; they can be taught."""
+
+    def __init__(self, words: str):
+        article = "an" if words[:1] in "aeiou" else "a"
+        super().__init__(f"I don't know what {article} '{words}' is. You can teach me with "
+                         f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
+        self.words = words
+
+
+class WrongType(GroundingError):
+    """The words name something, but not of the type the command needs."""
+
+    code = "invalid_argument"
+
+
+@dataclass(frozen=True)
+class Referent:
+    """What a phrase denotes: one individual, or a class and the individuals it covers."""
+
+    words: str                       # as said: "bottle of water"
+    kind: str                        # "individual" | "class"
+    entity: Entity                   # the individual, or the class
+    members: tuple[Entity, ...]      # the individuals it may mean (one for an individual)
+    role: str                        # object | furniture | room | location
+    located: Referent | None = None  # "the shelf in the bedroom": the bedroom
+    definite: bool = True
+
+    @property
+    def unique(self) -> bool:
+        return len(self.members) == 1
+
+    def describe(self) -> str:
+        """How the robot says it: "the bottle of water", "a drink"."""
+        if self.kind == "individual" or self.definite:
+            return f"the {self.words}"
+        return f"{'an' if self.words[:1] in 'aeiou' else 'a'} {self.words}"
+
+
+@dataclass
+class Grounder:
+    """Grounds noun phrases against one KB. Caches type checks for one interpretation."""
+
+    kb: KnowledgeBase
+    _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
+
+    def ground(self, np: NounPhrase, role: str) -> Referent:
+        """The referent of ``np`` in ``role``; raises UnknownWord or WrongType."""
+        located = None
+        if np.location is not None:
+            located = self.ground(np.location.phrase, "location")
+        words = np.text
+        entities = self._lookup(words)
+        if not entities:
+            raise UnknownWord(words)
+        allowed, what = ROLE_TYPES[role]
+        individuals = [e for e in entities if self._is_individual(e)]
+        classes = [e for e in entities if not self._is_individual(e)]
+        definite = np.determiner in (None, "the", "my", "this", "that")
+        typed_individuals = [e for e in individuals if self._fits(e, allowed)]
+        typed_classes = [c for c in classes if self._class_fits(c, allowed)]
+        if typed_individuals and (definite or not typed_classes):
+            members = tuple(typed_individuals)
+            if located is not None:
+                members = self._filter_located(members, located) or members
+            entity = members[0]
+            kind = "individual" if len(members) == 1 else "class"
+            if kind == "class":
+                entity = typed_classes[0] if typed_classes else entity
+            return Referent(words, kind, entity, members, role, located, definite)
+        if typed_classes:
+            cls = typed_classes[0]
+            members = tuple(m for m in self.kb.ask(f"<{cls.iri}>").results if self._fits(m, allowed))
+            if located is not None:
+                members = self._filter_located(members, located)
+            return Referent(words, "class", cls, members, role, located, definite)
+        thing = (individuals or classes)[0]
+        raise WrongType(f"the {words} is not {what}" if individuals
+                        else f"{_plural(words)} are not {what}", details=thing)
+
+    # ------------------------------------------------------------------ helpers
+
+    def _lookup(self, words: str) -> list[Entity]:
+        found = self._candidates(words)
+        if not found:
+            from .wordnet import lemma
+
+            parts = words.split()
+            singular = " ".join(parts[:-1] + [lemma(parts[-1])]) if parts else words
+            if singular != words:
+                found = self._candidates(singular)
+        return found
+
+    def _candidates(self, words: str) -> list[Entity]:
+        out = []
+        for kind in ("individual", "class"):
+            out.extend(self.kb.candidates(words, kind=kind))
+        return out
+
+    def _is_individual(self, e: Entity) -> bool:
+        key = (e.iri, "individual")
+        if key not in self._type_cache:
+            self._type_cache[key] = self.kb.check_individual_exists(f"<{e.iri}>")
+        return self._type_cache[key]
+
+    def _fits(self, e: Entity, allowed: tuple[str, ...]) -> bool:
+        return any(self._member(e.iri, cls) for cls in allowed)
+
+    def _member(self, iri: str, cls: str) -> bool:
+        key = (iri, cls)
+        if key not in self._type_cache:
+            self._type_cache[key] = self.kb.individual_belongs_to_class(f"<{iri}>", f"<{cls}>")
+        return self._type_cache[key]
+
+    def _class_fits(self, c: Entity, allowed: tuple[str, ...]) -> bool:
+        key = (c.iri, "class:" + "|".join(allowed))
+        if key not in self._type_cache:
+            supers = {s.iri for s in self.kb.get_super_classes_of_class_expression(f"<{c.iri}>")}
+            supers.add(c.iri)
+            self._type_cache[key] = bool(supers & set(allowed))
+        return self._type_cache[key]
+
+    def _filter_located(self, members: tuple[Entity, ...], where: Referent) -> tuple[Entity, ...]:
+        """The members stated or observed to be at one of the places ``where`` denotes."""
+        places = {p.iri for p in where.members}
+        return tuple(m for m in members
+                     if places & {p.iri for p in self.kb.get_object_property_of_individual(
+                         f"<{m.iri}>", "home:locatedIn")})
+
+
+def _plural(words: str) -> str:
+    if words.endswith(("s", "x", "ch", "sh")):
+        return words + "es"
+    if words.endswith("y") and words[-2:-1] not in "aeiou":
+        return words[:-1] + "ies"
+    return words + "s"
