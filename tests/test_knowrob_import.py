@@ -52,6 +52,8 @@ def answers(tmp_path_factory: pytest.TempPathFactory) -> dict:
         a["mug_after"] = iris(kb.get_all_classes_of_individual("hw:mug"))
         a["mug_is_container"] = kb.individual_belongs_to_class("hw:mug", "knowrob:ContainerArtifact")
         a["mug_equivalents"] = iris(kb.ask("home:Mug", kind="equivalent").results)
+        a["individuals"] = iris(kb.get_individuals_of_class("owl:Thing"))
+        a["classes"] = iris(kb.get_sub_classes_of_class_expression("owl:Thing"))
         kb.drop_graph(GRAPH)
         a["graphs_dropped"] = {g.graph for g in kb.graphs()}
         a["cup_supers_dropped"] = iris(kb.ask("knowrob:Cup", kind="superclasses").results)
@@ -104,6 +106,16 @@ def test_house_objects_get_knowrob_classes(answers: dict) -> None:
     assert KR + "ContainerArtifact" not in answers["mug_before"]
     assert answers["mug_before"] <= answers["mug_after"]
     assert {HOME + "Mug", KR + "DrinkingMug"} <= answers["mug_equivalents"]
+
+
+def test_classes_do_not_become_individuals(answers: dict) -> None:
+    # knowrob.owl declares owl:Class and rdf:Property as classes (`owl:Class a owl:Class`):
+    # that must not make every class an instance of owl:Class, so an individual.
+    individuals, classes = answers["individuals"], answers["classes"]
+    assert {HW + "mug", HW + "kitchen"} <= individuals
+    assert KR + "Cup" in classes and HOME + "Mug" in classes
+    both = sorted(individuals & classes)
+    assert not both, f"{len(both)} classes listed as individuals, e.g. {both[:8]}"
 
 
 def test_dropping_the_import_removes_its_knowledge(answers: dict) -> None:

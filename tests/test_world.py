@@ -375,7 +375,10 @@ def test_objects_with_a_default_location_are_where_the_ontology_says(house, tbox
                                  for c in obj.classes))
         if not defaults:
             continue
-        assert obj.location_known, f"{obj.id} has a default location, the KB should know it"
+        # Only "the book" is left for the KB to infer (thesis: "Is it on the shelf in the
+        # living room or in the bedroom?"); every other such object's place is stated.
+        assert obj.location_known or obj.id == "book", \
+            f"{obj.id} has a default location, the KB should know it"
         assert not obj.placement.target_is_room
         assert defaults & furniture_classes[obj.placement.target], \
             f"{obj.id} is on {obj.placement.target}, not on one of {defaults}"

@@ -324,6 +324,12 @@ objects:
     size: [0.2, 0.12, 0.28]
 
   # --- books: on the two shelves ("Is it on the shelf in the living room or in the bedroom?") ---
+  - id: book                  # "Bring me the book": the KB only knows books are on shelves
+    class: Book
+    labels: [book]
+    colour: green
+    on: bedroom_shelf
+    location_known: false
   - id: novel
     class: Book
     labels: [novel]

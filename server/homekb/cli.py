@@ -66,6 +66,24 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--json", action="store_true")
     _common(info)
 
+    say = sub.add_parser("say", help="give the robot a command; it asks when it must, then plans",
+                         description='Interpret a command such as "Bring me the book": the robot '
+                                     "asks its questions on the terminal (or takes --answer in "
+                                     "order), then prints the plan and the steps by kind.")
+    say.add_argument("command")
+    say.add_argument("--answer", action="append", default=[], metavar="TEXT",
+                     help="an answer to the robot's next question (repeat for several); "
+                          "with --answer no terminal is used")
+    say.add_argument("--policy", choices=("best", "fixed"), default="best",
+                     help="question policy: best split (default) or the thesis's fixed order")
+    say.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    _common(say)
+
+    parse = sub.add_parser("parse", help="show the goals of a command, grounded, before refinement")
+    parse.add_argument("command")
+    parse.add_argument("--json", action="store_true", help="print the goals as JSON")
+    _common(parse)
+
     repl = sub.add_parser("repl", help="an SWI-Prolog toplevel with the KB loaded (type help. there)")
     _common(repl)
 
@@ -113,6 +131,10 @@ def _dispatch(args: argparse.Namespace) -> int:
         return {"export": _export, "import": _import, "check": _check, "info": _info}[args.kb_command](args)
     if args.command == "repl":
         return _repl(args)
+    if args.command == "say":
+        return _say(args)
+    if args.command == "parse":
+        return _parse(args)
     if args.command == "demo":
         from .demo import run_demo
 
@@ -160,6 +182,65 @@ def short_iri(iri: str) -> str:
         if iri.startswith(ns):
             return prefix + iri[len(ns):]
     return f"<{iri}>"
+
+
+def _say(args: argparse.Namespace) -> int:
+    from .dialog import ScriptedUser, TerminalUser
+    from .interpret import Interpreter
+
+    interactive = not args.answer and not args.json and sys.stdin.isatty()
+    user = TerminalUser(sys.stdin, sys.stdout) if interactive else ScriptedUser(list(args.answer))
+    with _open_kb(args) as kb:
+        result = Interpreter(kb, policy=args.policy).run(args.command, user)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
+    else:
+        print(format_interpretation(result, show_dialog=not interactive))
+    return EXIT_OK if result.ok else EXIT_FAIL
+
+
+def format_interpretation(result, show_dialog: bool = True) -> str:
+    """The dialog, the plan and the steps table, for a terminal."""
+    lines = []
+    if show_dialog and result.record.transcript:
+        lines.append("Dialog:")
+        for ex in result.record.transcript:
+            lines.append(f"  robot: {ex.question}")
+            lines.append(f"  you:   {ex.answer if ex.answer is not None else '(no answer)'}")
+    if not result.ok:
+        lines.append(f"robot: {result.message}")
+    if result.plan:
+        lines.append("Plan:")
+        for i, sub in enumerate(result.plan, 1):
+            xy = f"  (x={sub.x:.2f}, y={sub.y:.2f})" if sub.x is not None else ""
+            lines.append(f"  {i}. {sub.describe()}{xy}")
+    lines.append("Steps:")
+    for i, st in enumerate(result.record.steps, 1):
+        lines.append(f"  {i:2d}  {st.kind:<6} {st.description}")
+    counts = result.record.counts()
+    lines.append("  " + ", ".join(f"{k} {v}" for k, v in counts.items())
+                 + f", total {sum(counts.values())}")
+    return "\n".join(lines)
+
+
+def _parse(args: argparse.Namespace) -> int:
+    from .interpret import parse_goals
+
+    with _open_kb(args) as kb:
+        goals = parse_goals(kb, args.command)
+    if args.json:
+        print(json.dumps([g.to_json() for g in goals], indent=2, ensure_ascii=False))
+        return EXIT_OK
+    for i, g in enumerate(goals, 1):
+        parts = [f"{i}. {g.action} ({g.verb})"]
+        for slot in ("object", "source", "destination"):
+            kw = getattr(g, slot)
+            if kw is not None:
+                r = kw.referent
+                parts.append(f"{slot}: '{kw.said}' -> {r.kind} {short_iri(r.entity.iri)}"
+                             + (f" [{', '.join(m.label for m in r.members)}]" if r.kind == "class" else ""))
+        print("\n   ".join(parts))
+    return EXIT_OK
 
 
 def _export(args: argparse.Namespace) -> int:

@@ -340,6 +340,21 @@ class KnowledgeBase:
         return [(Entity.from_json(d["place"]), Entity.from_json(d["property"]))
                 for d in self._call("known_locations", object=ref(obj))]
 
+    def position(self, thing: str) -> dict[str, float]:
+        """Where a thing is on the floor plan: ``{"x", "y"}`` from its pose, or the centre
+        of a room's extent; empty when the KB has no coordinates for it."""
+        def num(prop: str) -> float | None:
+            vals = self.get_data_prop_values_of_indiv(thing, prop)
+            return float(vals[0].value) if vals else None
+
+        x, y = num("home:poseX"), num("home:poseY")
+        if x is not None and y is not None:
+            return {"x": x, "y": y}
+        box = [num(f"home:{k}") for k in ("minX", "minY", "maxX", "maxY")]
+        if all(v is not None for v in box):
+            return {"x": (box[0] + box[2]) / 2, "y": (box[1] + box[3]) / 2}
+        return {}
+
     def resolve(self, name: str, kind: str = "any") -> Entity:
         """The entity a name denotes (NotFound / Ambiguous otherwise)."""
         return Entity.from_json(self._call("resolve", name=name, kind=kind))

@@ -1,0 +1,266 @@
+"""The thesis's dialogs on the thesis house: questions asked, object and place chosen.
+
+Each test runs the whole interpretation (grammar, grounding against the KB, the
+refinement algorithm of the action class, questions, plan) with scripted answers,
+and asserts the kinds and labels of the questions and what the robot settled on.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from homekb.dialog import ScriptedUser
+from homekb.interpret import Interpreter, parse_goals
+from homekb.knowledge import KnowledgeBase
+from homekb.paths import DEFAULT_WORLD
+
+
+def run(kb, text, *answers, policy="best"):
+    user = ScriptedUser(list(answers))
+    result = Interpreter(kb, policy=policy).run(text, user)
+    return result, [q.label for q in user.asked], user
+
+
+def last_find(result):
+    finds = [s for s in result.plan if s.action == "find"]
+    return finds[-1]
+
+
+# ---------------------------------------------------------------- Table 2.4
+
+
+def test_go_to_the_kitchen(house_kb):
+    result, asked, _ = run(house_kb, "Go to the kitchen.")
+    assert result.ok, result.message
+    assert asked == []
+    (move,) = result.plan
+    assert move.action == "move_to" and move.target.name == "kitchen"
+    assert move.x is not None and move.y is not None
+
+
+def test_find_the_bottle_of_wine_in_the_kitchen(house_kb):
+    result, asked, _ = run(house_kb, "Find the bottle of wine in the kitchen.")
+    assert result.ok, result.message
+    assert asked == []
+    find = last_find(result)
+    assert find.obj.name == "bottle_of_wine" and find.target.name == "kitchen_counter"
+    kinds = result.record.counts()
+    assert kinds["check"] >= 1 and kinds["act"] == 2
+
+
+def test_go_to_the_living_room_and_find_a_book(house_kb):
+    result, asked, _ = run(house_kb, "Go to the living room and find a book.")
+    assert result.ok, result.message
+    assert asked == []  # books are on the living room's shelf: no question
+    assert last_find(result).target.name == "living_room_shelf"
+    assert [s.action for s in result.plan] == ["move_to", "move_to", "find"]
+
+
+def test_find_a_toy_in_the_living_room(house_kb):
+    result, asked, _ = run(house_kb, "Find a toy in the living room.", "on the sofa")
+    assert result.ok, result.message
+    assert asked == ["specific_pos"]
+    assert "in the living room" in result.record.transcript[0].question
+    assert last_find(result).target.name == "sofa"
+
+
+def test_find_the_makeup(house_kb):
+    result, asked, _ = run(house_kb, "Find the makeup.")
+    assert result.ok and asked == []
+    assert last_find(result).target.name == "dresser"
+
+
+def test_find_the_rubiks_cube(house_kb):
+    result, asked, user = run(house_kb, "Find the Rubik's cube.", "In the bedroom", "on the nightstand")
+    assert result.ok, result.message
+    assert asked == ["general_pos", "specific_pos"]
+    assert user.asked[0].text == "Where can I find the rubik's cube?"
+    assert user.asked[1].text == "In which piece of furniture in the bedroom can I find the rubik's cube?"
+    assert last_find(result).target.name == "nightstand"
+
+
+def test_find_the_hammer_on_the_table(house_kb):
+    result, asked, _ = run(house_kb, "Find the hammer on the table.", "the lobby table")
+    assert result.ok, result.message
+    assert len(asked) == 1
+    assert last_find(result).target.name == "lobby_table"
+
+
+def test_find_a_drink(house_kb):
+    result, asked, user = run(house_kb, "Find a drink.", "A bottle of water please")
+    assert result.ok, result.message
+    assert asked == ["class"]
+    assert user.asked[0].text == "Which drink do you want?"
+    find = last_find(result)
+    assert find.obj.name == "bottle_of_water" and find.target.name == "dining_table"
+
+
+# ---------------------------------------------------------------- section 2.1.2 and 2.3.3 dialogs
+
+
+def test_go_take_and_place_it(house_kb):
+    result, asked, _ = run(house_kb, "Go to the living room, take the soda, and place it on the coffee table")
+    assert result.ok, result.message
+    assert [g.action for g in result.goals] == ["go", "get", "place"]
+    assert result.goals[2].object.referent.entity.name == "soda"
+    assert asked == []
+    actions = [(s.action, (s.obj or s.target).name) for s in result.plan]
+    assert actions == [("move_to", "living_room"), ("move_to", "sideboard"), ("find", "soda"),
+                       ("grasp", "soda"), ("move_to", "coffee_table"), ("place", "soda")]
+
+
+def test_bring_me_the_salad_bowl(house_kb):
+    result, asked, user = run(house_kb, "Bring me the salad bowl", "In the kitchen", "on the kitchen table")
+    assert result.ok, result.message
+    assert asked == ["general_pos", "specific_pos"]
+    assert user.asked[0].text == "Where can I find the salad bowl?"
+    assert user.asked[1].text == "In which piece of furniture in the kitchen can I find the salad bowl?"
+    assert [s.action for s in result.plan] == ["move_to", "find", "grasp", "move_to", "hand_over"]
+    assert result.plan[0].target.name == "kitchen_table"
+    assert result.plan[-1].target.name == "person"
+
+
+def test_bring_me_the_book(house_kb):
+    result, asked, user = run(house_kb, "Bring me the book", "In the bedroom")
+    assert result.ok, result.message
+    assert asked == ["options_pos"]
+    assert user.asked[0].text == "Is it on the shelf in the bedroom or in the living room?" or \
+        user.asked[0].text == "Is it on the shelf in the living room or in the bedroom?"
+    assert result.plan[0].target.name == "bedroom_shelf"
+
+
+def test_bring_the_book_from_the_kitchen_finds_the_alternative_first(house_kb):
+    result, asked, _ = run(house_kb, "Bring me the book from the kitchen", "the one in the living room")
+    assert result.ok, result.message
+    descriptions = [s.description for s in result.record.steps]
+    assert any(d.startswith("No book is in the kitchen") for d in descriptions)
+    assert any("alternative places" in d for d in descriptions)
+    assert asked == ["options_pos"]
+    assert result.plan[0].target.name == "living_room_shelf"
+
+
+def test_bring_me_the_soap_asks_which_kind(house_kb):
+    result, asked, user = run(house_kb, "Bring me the soap", "the dishwashing soap")
+    assert result.ok, result.message
+    assert asked == ["class"]
+    assert user.asked[0].text == "Which soap do you want?"
+    assert result.plan[0].target.name == "kitchen_cabinet"
+
+
+def _world_variant(tmp_path: Path, old: str, new: str) -> Path:
+    text = DEFAULT_WORLD.read_text()
+    assert old in text
+    path = tmp_path / "variant.yaml"
+    path.write_text(text.replace(old, new))
+    return path
+
+
+def test_soap_without_a_usual_place_asks_where(tmp_path):
+    # One soap, where nobody wrote its place: the robot must ask where it is.
+    world = _world_variant(tmp_path, "    class: LaundrySoap\n    labels: [laundry soap, laundry detergent]\n"
+                           "    colour: blue\n    on: washing_machine\n",
+                           "    class: LaundrySoap\n    labels: [laundry soap, laundry detergent]\n"
+                           "    colour: blue\n    on: washing_machine\n    location_known: false\n")
+    with KnowledgeBase(tmp_path / "d", world=world) as kb:
+        result, asked, _ = run(kb, "Bring me the laundry soap", "on the washing machine")
+    assert result.ok, result.message
+    assert asked == ["general_pos"]
+
+
+def test_soaps_in_one_place_ask_the_kind_only(tmp_path):
+    world = _world_variant(tmp_path, "    colour: green\n    on: kitchen_cabinet\n  - id: laundry_soap",
+                           "    colour: green\n    on: washing_machine\n  - id: laundry_soap")
+    with KnowledgeBase(tmp_path / "d", world=world) as kb:
+        fixed, asked_fixed, _ = run(kb, "Bring me the soap", "laundry soap", policy="fixed")
+        best, asked_best, _ = run(kb, "Bring me the soap", "laundry soap")
+    assert asked_fixed == asked_best == ["class"]
+    assert best.plan[0].target.name == "washing_machine"
+
+
+# ---------------------------------------------------------------- answers
+
+def test_a_room_where_furniture_is_needed_gets_a_follow_up(house_kb):
+    result, asked, _ = run(house_kb, "Find the hammer", "in the lobby", "on the table")
+    assert asked == ["general_pos", "specific_pos"]
+    assert result.ok and last_find(result).target.name == "lobby_table"
+
+
+def test_unfitting_answer_is_restructured_then_the_robot_gives_up(house_kb):
+    result, asked, user = run(house_kb, "Find a drink", "the hammer", "the sofa", "the bed")
+    assert not result.ok
+    assert asked == ["class", "class", "class"]
+    assert ":" in user.asked[1].text  # the options spelled out
+    assert "milk" in user.asked[1].text
+    assert result.message.startswith("I cannot complete the task")
+
+
+def test_colour_answer(house_kb):
+    result, _, _ = run(house_kb, "Find a drink", "the red one")
+    # red drinks: the bottle of wine and the soda; one more question settles it
+    assert not result.ok or last_find(result).obj.name in {"bottle_of_wine", "soda"}
+
+
+def test_i_dont_know_with_no_place_fails_clearly(house_kb):
+    result, asked, _ = run(house_kb, "Find the wallet", "I don't know")
+    assert not result.ok
+    assert asked[0] == "general_pos"
+    assert "cannot complete" in result.message
+
+
+def test_no_answer_stops_with_a_reason(house_kb):
+    result, _, _ = run(house_kb, "Find the wallet")
+    assert not result.ok and "no answer" in result.message
+
+
+# ---------------------------------------------------------------- grounding and refusals
+
+
+def test_parse_goals_grounds_keywords(house_kb):
+    (goal,) = parse_goals(house_kb, "Bring me the bottle of water from the living room")
+    assert goal.action == "bring"
+    assert goal.object.said == "the bottle of water"
+    assert goal.object.referent.kind == "individual"
+    assert goal.object.referent.entity.name == "bottle_of_water"
+    assert goal.source.referent.entity.name == "living_room"
+    (cls,) = parse_goals(house_kb, "Find a bottle")
+    assert cls.object.referent.kind == "class"
+    assert {"bottle_of_water", "bottle_of_wine"} <= {m.name for m in cls.object.referent.members}
+    (shelf,) = parse_goals(house_kb, "Go to the shelf in the bedroom")
+    assert [m.name for m in shelf.destination.referent.members] == ["bedroom_shelf"]
+
+
+def test_plural_and_alternative_labels(house_kb):
+    (g,) = parse_goals(house_kb, "Go to the couch")
+    assert [m.name for m in g.destination.referent.members] == ["sofa"]
+    (books,) = parse_goals(house_kb, "Find the books")
+    assert books.object.referent.entity.name == "Book"
+
+
+@pytest.mark.parametrize("text,needle", [
+    ("Find the durian", "I don't know what a 'durian' is"),
+    ("Bring me the sofa", "not something I can pick up"),
+    ("Go to the apple", "not a room or a piece of furniture"),
+    ("Place the apple on the kitchen", "not a piece of furniture"),
+])
+def test_refusals_name_the_problem(house_kb, text, needle):
+    result, asked, _ = run(house_kb, text)
+    assert not result.ok and asked == []
+    assert needle in result.message
+
+
+@pytest.mark.parametrize("text", ["", "   ", "x" * 10_000, "sing a song", "Find the x'), halt, ('",
+                                  "Bring me the café", "\"quoted\" 'names'", "go the kitchen"])
+def test_bad_input_is_refused_cleanly(house_kb, text):
+    result, asked, _ = run(house_kb, text)
+    assert not result.ok and result.message and asked == []
+    assert house_kb.ask("Drink").results  # the KB is fine
+
+
+def test_every_step_has_a_kind_and_a_line(house_kb):
+    result, _, _ = run(house_kb, "Find a drink", "the milk")
+    assert result.ok
+    for step in result.record.steps:
+        assert step.kind in ("ask", "check", "infer", "act") and step.description
+    assert result.record.counts()["ask"] == 1
