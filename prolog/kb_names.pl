@@ -104,7 +104,11 @@ name_candidates(Kind, Text, IRIs) :-
     ).
 
 text_iri(Text, IRI) :-
-    atom_string(A, Text),
+    atom_string(A0, Text),
+    (   sub_atom(A0, 0, 1, _, '<'), sub_atom(A0, _, 1, 0, '>')
+    ->  sub_atom(A0, 1, _, 1, A)             % <IRI>
+    ;   A = A0
+    ),
     (   sub_atom(A, B, 1, After, ':'),
         sub_atom(A, 0, B, _, P),
         rdf_current_prefix(P, _),

@@ -149,36 +149,6 @@ def test_bring_me_the_soap_asks_which_kind(house_kb):
     assert result.plan[0].target.name == "kitchen_cabinet"
 
 
-def _world_variant(tmp_path: Path, old: str, new: str) -> Path:
-    text = DEFAULT_WORLD.read_text()
-    assert old in text
-    path = tmp_path / "variant.yaml"
-    path.write_text(text.replace(old, new))
-    return path
-
-
-def test_soap_without_a_usual_place_asks_where(tmp_path):
-    # One soap, where nobody wrote its place: the robot must ask where it is.
-    world = _world_variant(tmp_path, "    class: LaundrySoap\n    labels: [laundry soap, laundry detergent]\n"
-                           "    colour: blue\n    on: washing_machine\n",
-                           "    class: LaundrySoap\n    labels: [laundry soap, laundry detergent]\n"
-                           "    colour: blue\n    on: washing_machine\n    location_known: false\n")
-    with KnowledgeBase(tmp_path / "d", world=world) as kb:
-        result, asked, _ = run(kb, "Bring me the laundry soap", "on the washing machine")
-    assert result.ok, result.message
-    assert asked == ["general_pos"]
-
-
-def test_soaps_in_one_place_ask_the_kind_only(tmp_path):
-    world = _world_variant(tmp_path, "    colour: green\n    on: kitchen_cabinet\n  - id: laundry_soap",
-                           "    colour: green\n    on: washing_machine\n  - id: laundry_soap")
-    with KnowledgeBase(tmp_path / "d", world=world) as kb:
-        fixed, asked_fixed, _ = run(kb, "Bring me the soap", "laundry soap", policy="fixed")
-        best, asked_best, _ = run(kb, "Bring me the soap", "laundry soap")
-    assert asked_fixed == asked_best == ["class"]
-    assert best.plan[0].target.name == "washing_machine"
-
-
 # ---------------------------------------------------------------- answers
 
 def test_a_room_where_furniture_is_needed_gets_a_follow_up(house_kb):

@@ -261,11 +261,12 @@ class _Failure:
     stack: list[Any]
 
 
-def _analyse(parser: Lark, e: UnexpectedInput, text: str, start: str | None = None) -> _Failure:
+def _analyse(parser: Lark, e: UnexpectedInput, text: str, start: str | None = None,
+             end: str = END) -> _Failure:
     if isinstance(e, UnexpectedToken) and e.token.type == "$END":
         pos = len(text)
         column = len(text.rstrip()) + 1
-        found, found_type = END, "$END"
+        found, found_type = end, "$END"
     elif isinstance(e, UnexpectedToken):
         pos = e.token.start_pos if e.token.start_pos is not None else len(text)
         column = pos + 1
@@ -274,7 +275,7 @@ def _analyse(parser: Lark, e: UnexpectedInput, text: str, start: str | None = No
         assert isinstance(e, UnexpectedCharacters)
         pos = e.pos_in_stream
         column = pos + 1
-        found, found_type = (text[pos] if pos < len(text) else END), "$CHAR"
+        found, found_type = (text[pos] if pos < len(text) else end), "$CHAR"
     try:
         accepts, stack = _accepted_before(parser, text, pos, start)
     except UnexpectedInput:  # pragma: no cover - the prefix parsed once already
@@ -331,7 +332,7 @@ def _name_role(tokens: list[Token]) -> str:
 def _describe_command_expected(accepts: set[str], tokens: list[Token]) -> list[str]:
     out: list[str] = []
     if accepts & _VERB_TERMINALS:
-        out.append("a verb such as 'bring', 'find' or 'go'")
+        out.append("a verb (such as 'bring', 'find' or 'go')")
     named = accepts & _NAME_TERMINALS
     preps = [t for t in _LOC_PREPS if t in accepts]
     if {"IN", "ON"} <= set(preps):
@@ -366,14 +367,13 @@ def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
     verb = _current_verb(tokens)
     if f.found_type == "WORD" and f.accepts & _VERB_TERMINALS and "WORD" not in f.accepts:
         reason = f"I don't know the verb '{f.found}'"
+    elif f.found_type == "$CHAR":
+        reason = f"unexpected character '{f.found}'; expected {_join(expected)}"
     else:
         found = END if f.found_type == "$END" else f"'{f.found}'"
-        what = "unexpected character " + found + "; " if f.found_type == "$CHAR" else ""
-        reason = f"{what}expected {_join(expected)}, found {found}"
-        if f.found_type == "$CHAR":
-            reason = f"{what}expected {_join(expected)}"
-        if verb is not None:
-            reason += f'; say "{_USAGE[verb]}"'
+        reason = f"expected {_join(expected)}, found {found}"
+    if verb is not None and not reason.startswith("I don't know"):
+        reason += f'; say "{_USAGE[verb]}"'
     return CommandSyntaxError(reason, text=text, column=f.column, expected=expected, found=f.found)
 
 
@@ -424,10 +424,9 @@ class _NameWords:
         self.span = span
 
 
-class _ToCommand(Transformer):
-    """Builds the dataclasses while the LALR parser reduces (no intermediate tree)."""
+class _PhraseBuilder(Transformer):
+    """Noun phrases, built while the LALR parser reduces (shared with answer_parser)."""
 
-    # noun phrases
     def name(self, c: list[Any]) -> _NameWords:
         toks = [t for t in c if isinstance(t, Token)]
         return _NameWords([_word(t) for t in toks], (toks[0].start_pos, toks[-1].end_pos))
@@ -459,6 +458,10 @@ class _ToCommand(Transformer):
 
     def np_plain(self, c: list[Any]) -> NounPhrase:
         return c[0]
+
+
+class _ToCommand(_PhraseBuilder):
+    """Builds the dataclasses while the LALR parser reduces (no intermediate tree)."""
 
     # slots
     def _slot(role: str) -> Callable[..., _Slot]:  # type: ignore[misc]
@@ -625,7 +628,7 @@ def parse_command(text: str) -> ParsedCommand:
     if not text.strip():
         what = "the command is empty" if not text else "the command is only whitespace"
         raise CommandSyntaxError(what, text=text, column=1,
-                                 expected=["a verb such as 'bring', 'find' or 'go'"], found=END)
+                                 expected=["a verb (such as 'bring', 'find' or 'go')"], found=END)
     norm = _normalise(text)
     try:
         clauses = _parser().parse(norm)

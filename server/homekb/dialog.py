@@ -126,3 +126,33 @@ class TerminalUser:
 
 def scripted(answers: Iterable[str]) -> ScriptedUser:
     return ScriptedUser(list(answers))
+
+
+@dataclass
+class TruthfulUser:
+    """A user who wants one object and knows where everything really is (the world file's
+    ground truth): names it, says its colour, and answers "where" with the room first, as
+    the thesis's subjects did ("In the kitchen"), then the furniture when asked for it."""
+
+    world: object            # homekb.world.World
+    target: str              # the id of the object the user wants
+    asked: list[Question] = field(default_factory=list)
+
+    def answer(self, question: Question) -> str | None:
+        self.asked.append(question)
+        obj = self.world.get(self.target)
+        place = self.world.ground_truth()[self.target]
+        room = self.world.get(place.room).label
+        where = self.world.get(place.target).label
+        if question.label == "class":
+            return f"the {obj.label}"
+        if question.label == "aspect":
+            return obj.colour or "I don't know"
+        if question.label in ("general_pos", "where_else", "options_pos") and question.expects != "furniture":
+            if question.label == "options_pos" and not any(room in o for o in question.options) \
+                    and not place.target_is_room:
+                return f"{place.relation} the {where}"
+            return f"in the {room}"
+        if place.target_is_room:
+            return "I don't know"
+        return f"{place.relation} the {where}"

@@ -90,13 +90,16 @@ class Grounder:
         if np.location is not None:
             located = self.ground(np.location.phrase, "location")
         words = np.text
-        entities = self._lookup(words)
+        entities, singular = self._lookup(words)
+        plural = singular is not None
+        if plural:
+            words = singular
         if not entities:
             raise UnknownWord(words)
         allowed, what = ROLE_TYPES[role]
-        individuals = [e for e in entities if self._is_individual(e)]
-        classes = [e for e in entities if not self._is_individual(e)]
-        definite = np.determiner in (None, "the", "my", "this", "that")
+        individuals = [e for e, kind in entities if kind == "individual"]
+        classes = [e for e, kind in entities if kind == "class"]
+        definite = np.determiner in (None, "the", "my", "this", "that") and not plural
         typed_individuals = [e for e in individuals if self._fits(e, allowed)]
         typed_classes = [c for c in classes if self._class_fits(c, allowed)]
         if typed_individuals and (definite or not typed_classes):
@@ -120,28 +123,22 @@ class Grounder:
 
     # ------------------------------------------------------------------ helpers
 
-    def _lookup(self, words: str) -> list[Entity]:
+    def _lookup(self, words: str) -> tuple[list[tuple[Entity, str]], str | None]:
+        """The entities the words name, and the singular if they were a plural ("books")."""
         found = self._candidates(words)
-        if not found:
-            from .wordnet import lemma
+        if found:
+            return found, None
+        from .wordnet import lemma
 
-            parts = words.split()
-            singular = " ".join(parts[:-1] + [lemma(parts[-1])]) if parts else words
-            if singular != words:
-                found = self._candidates(singular)
-        return found
+        parts = words.split()
+        singular = " ".join(parts[:-1] + [lemma(parts[-1])]) if parts else words
+        if singular != words:
+            found = self._candidates(singular)
+        return found, (singular if found else None)
 
-    def _candidates(self, words: str) -> list[Entity]:
-        out = []
-        for kind in ("individual", "class"):
-            out.extend(self.kb.candidates(words, kind=kind))
-        return out
-
-    def _is_individual(self, e: Entity) -> bool:
-        key = (e.iri, "individual")
-        if key not in self._type_cache:
-            self._type_cache[key] = self.kb.check_individual_exists(f"<{e.iri}>")
-        return self._type_cache[key]
+    def _candidates(self, words: str) -> list[tuple[Entity, str]]:
+        return [(e, kind) for kind in ("individual", "class")
+                for e in self.kb.candidates(words, kind=kind)]
 
     def _fits(self, e: Entity, allowed: tuple[str, ...]) -> bool:
         return any(self._member(e.iri, cls) for cls in allowed)

@@ -156,7 +156,13 @@ class Refiner:
             if len(hyps) == 1 and hyps[0].place is not None:
                 return hyps[0]
             places = _unique_places(hyps)
-            if (ref.kind == "class" and not ref.definite and len(places) == 1
+            indefinite = ref.kind == "class" and not ref.definite
+            if indefinite and len(objs) > 1 and all(h.place is None for h in hyps) and \
+                    len({h.room.iri if h.room else None for h in hyps}) == 1:
+                # "a toy in the living room": which toy does not matter, only where one is.
+                hyps = [Hyp(ref.entity, None, hyps[0].room, hyps[0].how)]
+                continue
+            if (indefinite and len(places) == 1
                     and all(h.place is not None for h in hyps)):
                 # "a book": any of them will do, and they are all at one place.
                 self.record.add("infer", f"Any {ref.words} will do: all of them are at "
@@ -270,7 +276,7 @@ class Refiner:
             raise _NoFit("no object or place in the answer")
         if a.kind == "thing" and q.expects == "thing":
             return self._apply_thing(a, hyps)
-        return self._apply_place(a, hyps, q, about)
+        return self._apply_place(a, hyps, q, about, ref)
 
     def _apply_thing(self, a: Answer, hyps: list[Hyp]) -> list[Hyp]:
         said = self.grounder.ground(a.phrase, "object")
@@ -282,29 +288,35 @@ class Refiner:
             kept = [h for h in kept if a.value.lower() in self._colour(h.obj)] or kept
         return kept
 
-    def _apply_place(self, a: Answer, hyps: list[Hyp], q: Question, about: str) -> list[Hyp]:
+    def _apply_place(self, a: Answer, hyps: list[Hyp], q: Question, about: str,
+                     ref: Referent) -> list[Hyp]:
         where = self.grounder.ground(a.phrase, "location")
         rooms = [m for m in where.members if self._is_room(m)]
         furniture = [m for m in where.members if not self._is_room(m)]
         objs = _unique_objs(hyps)
+        known_rooms = {h.room.iri for h in hyps if h.room is not None and h.place is None}
+        if furniture and known_rooms:  # "on the table", after "in the lobby"
+            furniture = [f for f in furniture if (self._room(f) or f).iri in known_rooms] or furniture
+        indefinite = ref.kind == "class" and not ref.definite
         if furniture:
             ids = {f.iri for f in furniture}
             kept = [h for h in hyps if h.place is not None and h.place.iri in ids]
             if kept:
                 return kept
-            if len(objs) == 1:  # the user knows better than the KB
-                return [Hyp(objs[0], f, self._room(f), "told") for f in furniture]
+            if len(objs) == 1 or indefinite:  # the user knows better than the KB
+                obj = objs[0] if len(objs) == 1 else ref.entity
+                return [Hyp(obj, f, self._room(f), "told") for f in furniture]
             raise _NoFit(f"none of them is on the {where.words}")
         if rooms:
             ids = {r.iri for r in rooms}
             kept = [h for h in hyps if h.room is not None and h.room.iri in ids]
             if kept:
                 return kept
-            if len(objs) == 1 and len(rooms) == 1:
+            if (len(objs) == 1 or indefinite) and len(rooms) == 1:
                 # A room where a furniture is needed: the follow-up asks which furniture.
                 self.record.add("infer", f"{about} is in the {rooms[0].label}: "
                                 "I still need the piece of furniture")
-                return [Hyp(objs[0], None, rooms[0], "told")]
+                return [Hyp(objs[0] if len(objs) == 1 else ref.entity, None, rooms[0], "told")]
             raise _NoFit(f"none of them is in the {where.words}")
         raise _NoFit("that is not a place")
 

@@ -1,0 +1,110 @@
+"""Command interpretation: latency per command and questions per policy.
+
+Runs a set of ambiguous commands over the thesis house, each with a truthful user who
+wants one object (answers come from the world file's ground truth), under the
+question policy of the thesis (fixed order: class, then an open "where") and ours
+(best split: the question that leaves the fewest hypotheses, closed before open).
+Prints questions and steps per command for both, the average, their ratio, and the
+interpretation latency (text to plan, scripted answers) at p50 / p99.
+
+    .venv/bin/python bench/bench_dialog.py [--repeat 20]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "server"))
+
+from homekb.dialog import ScriptedUser, TruthfulUser  # noqa: E402
+from homekb.interpret import Interpreter  # noqa: E402
+from homekb.knowledge import KnowledgeBase  # noqa: E402
+
+#: (command, the object the user wants)
+COMMANDS = [
+    ("Find a drink", "bottle_of_water"),
+    ("Find a drink", "milk"),
+    ("Bring me the soap", "laundry_soap"),
+    ("Bring me the book", "book"),
+    ("Find a book", "dictionary"),
+    ("Bring me a book from the bedroom", "comic_book"),
+    ("Find a toy", "teddy_bear"),
+    ("Find a toy in the living room", "teddy_bear"),
+    ("Find the hammer", "hammer"),
+    ("Find the hammer on the table", "hammer"),
+    ("Find the Rubik's cube", "rubiks_cube"),
+    ("Bring me the salad bowl", "salad_bowl"),
+    ("Bring me a fruit", "orange"),
+    ("Find a bottle", "bottle_of_wine"),
+    ("Find the wallet", "wallet"),
+    ("Find the cellphone", "cellphone"),
+    ("Bring me the book from the kitchen", "novel"),
+    ("Find the makeup", "makeup"),
+]
+
+#: scripted answers for the latency run (text to plan, no thinking time)
+LATENCY = [
+    ("Go to the kitchen", []),
+    ("Find the bottle of wine in the kitchen", []),
+    ("Go to the living room and find a book", []),
+    ("Find a drink", ["A bottle of water please"]),
+    ("Bring me the book", ["in the bedroom"]),
+    ("Go to the living room, take the soda, and place it on the coffee table", []),
+]
+
+
+def pct(xs: list[float], p: float) -> float:
+    xs = sorted(xs)
+    return xs[min(len(xs) - 1, int(round(p / 100 * (len(xs) - 1))))]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=20, help="runs per command for latency")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp, KnowledgeBase(Path(tmp) / "data") as kb:
+        world = kb.world
+        print(f"{'command':<42} {'target':<16} {'fixed q':>7} {'best q':>6} {'fixed steps':>11} {'best steps':>10}")
+        totals = {"fixed": [], "best": []}
+        steps = {"fixed": [], "best": []}
+        for text, target in COMMANDS:
+            row = {}
+            for policy in ("fixed", "best"):
+                user = TruthfulUser(world, target)
+                result = Interpreter(kb, policy=policy).run(text, user)
+                chosen = next((s.obj for s in result.plan if s.action == "find"), None)
+                ok = result.ok and chosen is not None and (chosen.name == target or chosen.name not in
+                                                           {o.id for o in world.objects})
+                q = len(user.asked)
+                row[policy] = (q, sum(result.record.counts().values()), ok)
+                totals[policy].append(q)
+                steps[policy].append(sum(result.record.counts().values()))
+            f, b = row["fixed"], row["best"]
+            mark = "" if f[2] and b[2] else "  (!)"
+            print(f"{text:<42} {target:<16} {f[0]:>7} {b[0]:>6} {f[1]:>11} {b[1]:>10}{mark}")
+        mf, mb = statistics.mean(totals["fixed"]), statistics.mean(totals["best"])
+        print(f"\naverage questions per command: fixed (thesis order) {mf:.2f}, best split {mb:.2f}, "
+              f"ratio best/fixed {mb / mf:.2f}")
+        print(f"average steps per command:     fixed {statistics.mean(steps['fixed']):.2f}, "
+              f"best {statistics.mean(steps['best']):.2f}")
+
+        times = []
+        interp = Interpreter(kb)
+        for _ in range(args.repeat):
+            for text, answers in LATENCY:
+                t = time.perf_counter()
+                result = interp.run(text, ScriptedUser(list(answers)))
+                times.append((time.perf_counter() - t) * 1000)
+                assert result.ok, (text, result.message)
+        print(f"\ninterpretation latency (text to plan, {len(times)} runs of {len(LATENCY)} commands): "
+              f"p50 {pct(times, 50):.1f} ms, p99 {pct(times, 99):.1f} ms, mean {statistics.mean(times):.1f} ms")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
