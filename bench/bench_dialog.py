@@ -43,8 +43,11 @@ COMMANDS = [
     ("Find a bottle", "bottle_of_wine"),
     ("Find the wallet", "wallet"),
     ("Find the cellphone", "cellphone"),
-    ("Bring me the book from the kitchen", "novel"),
+    ("Bring me the book from the kitchen", "book"),
     ("Find the makeup", "makeup"),
+    ("Bring me the cup", "blue_cup"),
+    ("Find a cup", "red_cup"),
+    ("Go to the living room and find a toy", "teddy_bear"),
 ]
 
 #: scripted answers for the latency run (text to plan, no thinking time)

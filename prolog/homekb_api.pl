@@ -183,6 +183,13 @@ call_method(known_locations, A, R) :-
             ( known_location(O, P, Pr), entity(P, PE), entity(Pr, PrE) ), R).
 
 
+call_method(facts, A, R) :-
+    (   get_dict(things, A, L), is_list(L) -> true
+    ;   throw(error(existence_error(key, things, A), _))
+    ),
+    maplist([J, I]>>(json_ref(J, Ref), resolve_ref(any, Ref, I)), L, Is),
+    maplist(thing_facts, Is, R).
+
 % Names and labels
 call_method(resolve, A, R) :-
     text_arg(A, name, N),
@@ -438,6 +445,40 @@ class_valued(P) :- rdf_equal(P, owl:disjointWith).
 		 *******************************/
 
 entities(Is, R) :- maplist(entity, Is, R).
+
+% facts(+IRI, -Dict): what the dialog needs to know of one thing, in one go.
+thing_facts(I, _{iri: I, label: L, name: N, is: Is, room: RoomE, known: Known,
+                 defaults: Defaults, colours: Colours, x: X, y: Y}) :-
+    entity(I, _{iri: _, name: N, label: L}),
+    findall(K, ( member(K-Local, [graspable-'GraspableObject', furniture-'Furniture',
+                                  room-'Room']),
+                 home_iri(Local, C), instance_of(I, C) ), Is),
+    (   room_of(I, Rm) -> entity(Rm, RoomE) ; RoomE = null ),
+    findall(PE, ( known_location(I, P, _), entity(P, PE) ), Known0), list_to_set(Known0, Known),
+    findall(_{place: PE, room: RE},
+            ( default_location(I, P, _), entity(P, PE),
+              ( room_of(P, R) -> entity(R, RE) ; RE = null ) ), Defaults),
+    home_iri(colour, CP),
+    findall(S, ( data_value(I, CP, Lit), literal_text_of(Lit, S) ), Colours),
+    position(I, X, Y).
+
+literal_text_of(type(_, V), S) :- !, text(V, S).
+literal_text_of(lang(_, V), S) :- !, text(V, S).
+literal_text_of(V, S) :- text(V, S).
+
+position(I, X, Y) :-
+    (   coord(I, poseX, X0), coord(I, poseY, Y0)
+    ->  X = X0, Y = Y0
+    ;   coord(I, minX, A), coord(I, minY, B), coord(I, maxX, C), coord(I, maxY, D)
+    ->  X is (A + C) / 2, Y is (B + D) / 2
+    ;   X = null, Y = null
+    ).
+
+coord(I, Local, V) :-
+    home_iri(Local, P),
+    data_value(I, P, Lit), !,
+    ( Lit = type(_, A) -> true ; A = Lit ),
+    ( number(A) -> V = A ; atom_number(A, V) ).
 
 filler_text(class(C), E) :- !, entity(C, E).
 filler_text(F, _{expression: S}) :- format(string(S), "~q", [F]).

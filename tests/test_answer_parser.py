@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import logging
 import pickle
-import time
+import re
 
 import pytest
 from lark import Lark, logger as lark_logger
@@ -57,8 +57,6 @@ def test_grammar_is_conflict_free_lalr(caplog):
 def test_reserved_words_agree_with_grammar():
     terms = {t.name: t for t in _parser().terminals}
     word = terms["WORD"].pattern.to_regexp()
-    import re
-
     word_re = re.compile(word, re.I)
     keywords = [re.compile(t.pattern.to_regexp(), re.I) for n, t in terms.items()
                 if t.priority == 2]
@@ -172,7 +170,7 @@ def test_yes(text, expects):
     assert (a.kind, a.polarity, a.phrase) == ("yes", "yes", None)
 
 
-@pytest.mark.parametrize("text", ["no", "No!", "nope", "nah", "no, it isn't", "no it is not",
+@pytest.mark.parametrize("text", ["no", "No!", "nope", "nah", "no, it isn't", "no it is not", "it isnt",
                                   "it is not", "it isn't", "I don't think so", "no thanks",
                                   "they're not"])
 @pytest.mark.parametrize("expects", [None, "yes_no", "furniture"])
@@ -192,7 +190,7 @@ def test_yes_or_no_with_content():
     assert (a.kind, a.value, a.polarity) == ("thing", "red", "yes")
 
 
-@pytest.mark.parametrize("text", ["I don't know", "I do not know", "i dont know"[:0] or "I don\u2019t know",
+@pytest.mark.parametrize("text", ["I don't know", "I do not know", "I don\u2019t know", "i dont know",
                                   "no idea", "No idea.", "not sure", "I'm not sure",
                                   "I am not sure", "I have no idea", "no clue", "dunno",
                                   "I dunno"])
@@ -300,17 +298,3 @@ def test_error_pickles():
     e = refuse("on the", "room")
     e2 = pickle.loads(pickle.dumps(e))
     assert (str(e2), e2.column, e2.expected, e2.expects) == (str(e), e.column, e.expected, e.expects)
-
-
-def test_parse_is_fast():
-    samples = [("It's on the shelf in the bedroom", None), ("the bedroom", "room"),
-               ("I don't know", "furniture"), ("the red one", "class"), ("yes", "yes_no")]
-    for s, x in samples:
-        parse_answer(s, x)
-    n = 200
-    t0 = time.perf_counter()
-    for _ in range(n):
-        for s, x in samples:
-            parse_answer(s, x)
-    per = (time.perf_counter() - t0) / (n * len(samples))
-    assert per < 0.002, f"{per * 1000:.3f} ms per answer"

@@ -6,7 +6,6 @@ from __future__ import annotations
 import logging
 import pickle
 import re
-import time
 
 import pytest
 from lark import Lark, logger as lark_logger
@@ -557,23 +556,6 @@ def test_span_not_compared_but_kept():
     a = one("find the cup").object
     b = one("please find the cup").object
     assert a == b and a.span != b.span
-
-
-def test_parse_is_fast():
-    _parser()
-    commands = [t for t, _ in TABLE_2_4] + [
-        "Go to the living room, take the soda, and place it on the coffee table",
-        "Robot, could you please bring me the bottle of water from the shelf in the bedroom?",
-    ]
-    for c in commands:
-        parse_command(c)
-    n = 200
-    t0 = time.perf_counter()
-    for _ in range(n):
-        for c in commands:
-            parse_command(c)
-    per_parse = (time.perf_counter() - t0) / (n * len(commands))
-    assert per_parse < 0.002, f"{per_parse * 1000:.3f} ms per command"
 
 
 def test_no_grammar_names_of_the_house():

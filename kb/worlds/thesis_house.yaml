@@ -234,6 +234,18 @@ objects:
     colour: silver
     in: kitchen_cabinet
     size: [0.03, 0.19, 0.02]
+  - id: red_cup               # two cups by one name: only the colour tells them apart
+    class: Cup
+    labels: [cup]
+    colour: red
+    on: kitchen_table
+    size: [0.08, 0.08, 0.1]
+  - id: blue_cup
+    class: Cup
+    labels: [cup]
+    colour: blue
+    on: dining_table
+    size: [0.08, 0.08, 0.1]
   - id: salad_bowl            # no default location: the KB must ask where it is
     class: SaladBowl
     labels: [salad bowl]

@@ -83,7 +83,8 @@ RESERVED_WORDS = frozenset(
     in inside into on onto at near under beside behind next to of
     the an a some my your our this that these those one
     first second third fourth fifth sixth seventh eighth ninth tenth last
-    it it's its is isn't they they're are not i i'm i'd am do does don't doesn't
+    it it's its is isn't isnt they they're theyre are not i i'm im i'd am do does
+    don't dont doesn't doesnt
     have know idea clue dunno sure mind matter think so maybe probably want would like
     yes yeah yep yup okay ok correct no nope nah
     any anything either whatever neither none them please thanks thank

@@ -368,7 +368,8 @@ def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
     if f.found_type == "WORD" and f.accepts & _VERB_TERMINALS and "WORD" not in f.accepts:
         reason = f"I don't know the verb '{f.found}'"
     elif f.found_type == "$CHAR":
-        reason = f"unexpected character '{f.found}'; expected {_join(expected)}"
+        ch = f'"{f.found}"' if f.found == "'" else f"'{f.found}'"
+        reason = f"unexpected character {ch}; expected {_join(expected)}"
     else:
         found = END if f.found_type == "$END" else f"'{f.found}'"
         reason = f"expected {_join(expected)}, found {found}"

@@ -145,6 +145,9 @@ class TruthfulUser:
         room = self.world.get(place.room).label
         where = self.world.get(place.target).label
         if question.label == "class":
+            namesakes = [o for o in self.world.objects if o.label == obj.label and o.id != obj.id]
+            if namesakes and obj.colour:
+                return f"the {obj.colour} one"
             return f"the {obj.label}"
         if question.label == "aspect":
             return obj.colour or "I don't know"

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from . import errors
 from .command_parser import NounPhrase
+from .factcache import FactCache
 from .kbtypes import Entity
 from .knowledge import KnowledgeBase
 
@@ -82,7 +83,12 @@ class Grounder:
     """Grounds noun phrases against one KB. Caches type checks for one interpretation."""
 
     kb: KnowledgeBase
+    facts: FactCache = None  # type: ignore[assignment]
     _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.facts is None:
+            self.facts = FactCache(self.kb)
 
     def ground(self, np: NounPhrase, role: str) -> Referent:
         """The referent of ``np`` in ``role``; raises UnknownWord or WrongType."""
@@ -100,6 +106,7 @@ class Grounder:
         individuals = [e for e, kind in entities if kind == "individual"]
         classes = [e for e, kind in entities if kind == "class"]
         definite = np.determiner in (None, "the", "my", "this", "that") and not plural
+        self.facts.prefetch(individuals)
         typed_individuals = [e for e in individuals if self._fits(e, allowed)]
         typed_classes = [c for c in classes if self._class_fits(c, allowed)]
         if typed_individuals and (definite or not typed_classes):
@@ -113,7 +120,9 @@ class Grounder:
             return Referent(words, kind, entity, members, role, located, definite)
         if typed_classes:
             cls = typed_classes[0]
-            members = tuple(m for m in self.kb.ask(f"<{cls.iri}>").results if self._fits(m, allowed))
+            found = self.kb.ask(f"<{cls.iri}>").results
+            self.facts.prefetch(found)
+            members = tuple(m for m in found if self._fits(m, allowed))
             if located is not None:
                 members = self._filter_located(members, located)
             return Referent(words, "class", cls, members, role, located, definite)
@@ -141,13 +150,11 @@ class Grounder:
                 for e in self.kb.candidates(words, kind=kind)]
 
     def _fits(self, e: Entity, allowed: tuple[str, ...]) -> bool:
-        return any(self._member(e.iri, cls) for cls in allowed)
+        return any(self._member(e.iri, cls, e) for cls in allowed)
 
-    def _member(self, iri: str, cls: str) -> bool:
-        key = (iri, cls)
-        if key not in self._type_cache:
-            self._type_cache[key] = self.kb.individual_belongs_to_class(f"<{iri}>", f"<{cls}>")
-        return self._type_cache[key]
+    def _member(self, iri: str, cls: str, e: Entity | None = None) -> bool:
+        f = self.facts.of(e or Entity(iri, "", ""))
+        return {GRASPABLE: f.is_graspable, FURNITURE: f.is_furniture, ROOM: f.is_room}[cls]
 
     def _class_fits(self, c: Entity, allowed: tuple[str, ...]) -> bool:
         key = (c.iri, "class:" + "|".join(allowed))
@@ -160,9 +167,14 @@ class Grounder:
     def _filter_located(self, members: tuple[Entity, ...], where: Referent) -> tuple[Entity, ...]:
         """The members stated or observed to be at one of the places ``where`` denotes."""
         places = {p.iri for p in where.members}
-        return tuple(m for m in members
-                     if places & {p.iri for p in self.kb.get_object_property_of_individual(
-                         f"<{m.iri}>", "home:locatedIn")})
+        self.facts.prefetch(members)
+        kept = []
+        for m in members:
+            f = self.facts.of(m)
+            at = {k.iri for k in f.known} | ({f.room.iri} if f.room else set())
+            if places & at:
+                kept.append(m)
+        return tuple(kept)
 
 
 def _plural(words: str) -> str:

@@ -144,6 +144,7 @@ class Interpreter:
             result.message = str(exc)
             return result
         refiner = Refiner(self.kb, user, result.record, self.policy, grounder)
+        self._facts = grounder.facts
         held: Entity | None = None
         self._here = None
         try:
@@ -218,10 +219,12 @@ class Interpreter:
     def _xy(self, e: Entity | None) -> dict:
         if e is None:
             return {}
-        return self.kb.position(f"<{e.iri}>")
+        f = self._facts.of(e)
+        return {"x": f.x, "y": f.y} if f.x is not None else {}
 
     def _room(self, e: Entity) -> Entity | None:
-        return self.kb.room_of(f"<{e.iri}>")
+        f = self._facts.of(e)
+        return e if f.is_room else f.room
 
     def _person(self) -> Entity:
         return self.kb.get_one_individual("hw:person")

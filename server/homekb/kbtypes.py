@@ -115,6 +115,36 @@ class PlaceCandidate:
 
 
 @dataclass(frozen=True)
+class Facts:
+    """What the dialog needs to know of one thing, fetched in one call: its types
+    (graspable / furniture / room), room, known places, default places (with rooms),
+    colours and floor-plan position."""
+
+    entity: Entity
+    is_graspable: bool
+    is_furniture: bool
+    is_room: bool
+    room: Entity | None
+    known: tuple[Entity, ...]
+    defaults: tuple[tuple[Entity, Entity | None], ...]
+    colours: tuple[str, ...]
+    x: float | None
+    y: float | None
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Facts:
+        return cls(entity=Entity.from_json(d), is_graspable="graspable" in d["is"],
+                   is_furniture="furniture" in d["is"], is_room="room" in d["is"],
+                   room=Entity.from_json(d["room"]) if d["room"] else None,
+                   known=tuple(Entity.from_json(k) for k in d["known"]),
+                   defaults=tuple((Entity.from_json(p["place"]),
+                                   Entity.from_json(p["room"]) if p["room"] else None)
+                                  for p in d["defaults"]),
+                   colours=tuple(c.lower() for c in d["colours"]),
+                   x=d["x"], y=d["y"])
+
+
+@dataclass(frozen=True)
 class GraphInfo:
     """A named graph of the store and its size."""
 

@@ -19,7 +19,7 @@ from typing import Any
 
 from . import errors, manchester
 from .engine import PrologEngine, get_engine
-from .kbtypes import (DLAnswer, Entity, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value,
+from .kbtypes import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value,
                       Violation, value_from_json)
 from .paths import DEFAULT_WORLD, ONTOLOGY_DIR, default_data_dir
 
@@ -339,6 +339,15 @@ class KnowledgeBase:
         """(place, property) pairs: where the KB knows the object is now."""
         return [(Entity.from_json(d["place"]), Entity.from_json(d["property"]))
                 for d in self._call("known_locations", object=ref(obj))]
+
+    def facts(self, iris: Iterable[str]) -> dict[str, Facts]:
+        """Types, room, known and default places, colours and position of each thing
+        (by IRI), in one call to the reasoner."""
+        iris = list(dict.fromkeys(iris))
+        if not iris:
+            return {}
+        found = self._call("facts", things=[{"iri": i} for i in iris])
+        return {d["iri"]: Facts.from_json(d) for d in found}
 
     def position(self, thing: str) -> dict[str, float]:
         """Where a thing is on the floor plan: ``{"x", "y"}`` from its pose, or the centre

@@ -17,12 +17,12 @@ before open ones, so it needs fewer questions on average (bench/bench_dialog.py)
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 from . import dialog
 from .answer_parser import Answer, AnswerSyntaxError, parse_answer
 from .dialog import Question, User
-from .grounding import Grounder, GroundingError, Referent, ROOM, FURNITURE
+from .grounding import Grounder, GroundingError, Referent
 from .kbtypes import Entity
 from .knowledge import KnowledgeBase
 from .steps import Exchange, Record
@@ -55,7 +55,6 @@ class Refiner:
     record: Record
     policy: str = "best"
     grounder: Grounder = None  # type: ignore[assignment]
-    _colours: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -91,17 +90,18 @@ class Refiner:
     def _hypotheses(self, ref: Referent) -> list[Hyp]:
         hyps: list[Hyp] = []
         known_any, default_any = [], []
+        facts = self.grounder.facts
+        facts.prefetch(ref.members)
         for obj in ref.members:
-            known = self.kb.known_locations(f"<{obj.iri}>")
-            if known:
-                for place, _prop in known:
+            f = facts.of(obj)
+            if f.known:
+                facts.prefetch(f.known)
+                for place in f.known:
                     hyps.append(Hyp(obj, place, self._room(place), "known"))
                 known_any.append(obj)
-                continue
-            defaults = self.kb.default_locations(f"<{obj.iri}>")
-            if defaults:
-                for c in defaults:
-                    hyps.append(Hyp(obj, c.place, c.room, "default"))
+            elif f.defaults:
+                for place, room in f.defaults:
+                    hyps.append(Hyp(obj, place, room, "default"))
                 default_any.append(obj)
             else:
                 hyps.append(Hyp(obj, None, None, "unknown"))
@@ -156,7 +156,9 @@ class Refiner:
             if len(hyps) == 1 and hyps[0].place is not None:
                 return hyps[0]
             places = _unique_places(hyps)
-            indefinite = ref.kind == "class" and not ref.definite
+            # The thesis's Algorithm 5 always asks which object when there are several;
+            # the best-split policy knows that for "a toy" any one will do.
+            indefinite = ref.kind == "class" and not ref.definite and self.policy == "best"
             if indefinite and len(objs) > 1 and all(h.place is None for h in hyps) and \
                     len({h.room.iri if h.room else None for h in hyps}) == 1:
                 # "a toy in the living room": which toy does not matter, only where one is.
@@ -183,7 +185,8 @@ class Refiner:
         n = len(hyps)
         if len(objs) > 1:
             q = dialog.ask_class(ref.words if ref.kind == "class" else ref.entity.label)
-            options.append((_split(hyps, lambda h: h.obj.iri), 0, q))
+            # A name splits only what the user can tell apart by name.
+            options.append((_split(hyps, lambda h: h.obj.label.lower()), 0, q))
             colours = {o.iri: self._colour(o) for o in objs}
             if len({c for c in colours.values()}) > 1 and all(colours.values()):
                 q = dialog.ask_aspect("colour", about)
@@ -346,6 +349,7 @@ class Refiner:
                             + self._in_room(ref.members[0]))
             return ref.members[0]
         self.record.add("check", f"Check which are {_plural(ref.words)}: " + _labels(ref.members))
+        self.grounder.facts.prefetch(ref.members)
         hyps = [Hyp(m, m, self._room(m), "known") for m in ref.members]
         return self._disambiguate_places(hyps, ref, what)
 
@@ -368,9 +372,8 @@ class Refiner:
         return list(self.kb.ask(f"Furniture and (locatedIn value <{room.iri}>)").results)
 
     def _room(self, place: Entity) -> Entity | None:
-        if self._is_room(place):
-            return place
-        return self.kb.room_of(f"<{place.iri}>")
+        f = self.grounder.facts.of(place)
+        return place if f.is_room else f.room
 
     def _room_label(self, place: Entity) -> str:
         room = self._room(place)
@@ -381,13 +384,10 @@ class Refiner:
         return f" in the {room.label}" if room and room.iri != place.iri else ""
 
     def _is_room(self, e: Entity) -> bool:
-        return self.grounder._member(e.iri, ROOM)
+        return self.grounder.facts.of(e).is_room
 
     def _colour(self, obj: Entity) -> tuple[str, ...]:
-        if obj.iri not in self._colours:
-            self._colours[obj.iri] = tuple(v.value.lower() for v in
-                                           self.kb.get_data_prop_values_of_indiv(f"<{obj.iri}>", "home:colour"))
-        return self._colours[obj.iri]
+        return self.grounder.facts.of(obj).colours
 
 
 class _NoFit(Exception):
