@@ -119,3 +119,48 @@ def test_broken_world_file_is_reported_with_its_path(tmp_path):
     out = run_homekb("ask", "Drink", "--world", str(world), data_dir=tmp_path / "d")
     assert out.returncode == 1
     assert "furniture[0].room" in out.stderr and "kitchn" in out.stderr
+
+
+def test_say_with_answers_prints_dialog_plan_and_steps(tmp_path):
+    out = run_homekb("say", "Find a drink", "--answer", "A bottle of water please", data_dir=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "robot: Which drink do you want?" in out.stdout
+    assert "you:   A bottle of water please" in out.stdout
+    assert "Move to the dining table in the living room" in out.stdout
+    assert "ask 1," in out.stdout and "act 2" in out.stdout
+
+
+def test_say_json_and_the_terminal_dialog(tmp_path):
+    js = run_homekb("say", "Bring me the book", "--answer", "in the bedroom", "--json", data_dir=tmp_path)
+    result = json.loads(js.stdout)
+    assert result["ok"] is True
+    assert [e["label"] for e in result["transcript"]] == ["options_pos"]
+    assert result["plan"][0]["target"]["name"] == "bedroom_shelf"
+    assert result["counts"]["ask"] == 1
+    # questions on stdout, answers from stdin (no --answer): piped like a terminal session
+    piped = run_homekb("say", "Find the Rubik's cube", data_dir=tmp_path,
+                       stdin="In the bedroom\non the nightstand\n")
+    assert piped.returncode == 0, piped.stderr
+    assert "Where can I find the rubik's cube?" in piped.stdout
+    assert "Find the rubik's cube at the nightstand" in piped.stdout
+
+
+def test_say_refuses_and_fails_with_a_reason(tmp_path):
+    refused = run_homekb("say", "sing a song", data_dir=tmp_path)
+    assert refused.returncode == 1
+    assert "I can bring" in refused.stdout
+    failed = run_homekb("say", "Find the wallet", data_dir=tmp_path, stdin="")
+    assert failed.returncode == 1 and "no answer" in failed.stdout
+
+
+def test_parse_json_gives_goals_with_words_and_groundings(tmp_path):
+    out = run_homekb("parse", "--json", "Go to the living room, take the soda, and place it on the coffee table",
+                     data_dir=tmp_path)
+    assert out.returncode == 0, out.stderr
+    goals = json.loads(out.stdout)
+    assert [g["action"] for g in goals] == ["go", "get", "place"]
+    assert goals[1]["object"]["said"] == "the soda"
+    assert goals[1]["object"]["grounded"]["iri"].endswith("#soda")
+    assert goals[2]["destination"]["grounded"]["label"] == "coffee table"
+    bad = run_homekb("parse", "--json", "Find the durian", data_dir=tmp_path)
+    assert bad.returncode == 2 and "durian" in bad.stderr

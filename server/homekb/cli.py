@@ -70,7 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
                          description='Interpret a command such as "Bring me the book": the robot '
                                      "asks its questions on the terminal (or takes --answer in "
                                      "order), then prints the plan and the steps by kind.")
-    say.add_argument("command")
+    say.add_argument("text", metavar="COMMAND", help='what you say, e.g. "Bring me the book"')
     say.add_argument("--answer", action="append", default=[], metavar="TEXT",
                      help="an answer to the robot's next question (repeat for several); "
                           "with --answer no terminal is used")
@@ -80,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     _common(say)
 
     parse = sub.add_parser("parse", help="show the goals of a command, grounded, before refinement")
-    parse.add_argument("command")
+    parse.add_argument("text", metavar="COMMAND")
     parse.add_argument("--json", action="store_true", help="print the goals as JSON")
     _common(parse)
 
@@ -188,10 +188,13 @@ def _say(args: argparse.Namespace) -> int:
     from .dialog import ScriptedUser, TerminalUser
     from .interpret import Interpreter
 
-    interactive = not args.answer and not args.json and sys.stdin.isatty()
-    user = TerminalUser(sys.stdin, sys.stdout) if interactive else ScriptedUser(list(args.answer))
+    # Without --answer the questions go to the terminal (stderr with --json, to keep
+    # stdout JSON) and the answers come from stdin, a terminal or a pipe.
+    interactive = not args.answer
+    user = (TerminalUser(sys.stdin, sys.stderr if args.json else sys.stdout) if interactive
+            else ScriptedUser(list(args.answer)))
     with _open_kb(args) as kb:
-        result = Interpreter(kb, policy=args.policy).run(args.command, user)
+        result = Interpreter(kb, policy=args.policy).run(args.text, user)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
     else:
@@ -227,7 +230,7 @@ def _parse(args: argparse.Namespace) -> int:
     from .interpret import parse_goals
 
     with _open_kb(args) as kb:
-        goals = parse_goals(kb, args.command)
+        goals = parse_goals(kb, args.text)
     if args.json:
         print(json.dumps([g.to_json() for g in goals], indent=2, ensure_ascii=False))
         return EXIT_OK
