@@ -234,3 +234,34 @@ def test_every_step_has_a_kind_and_a_line(house_kb):
     for step in result.record.steps:
         assert step.kind in ("ask", "check", "infer", "act") and step.description
     assert result.record.counts()["ask"] == 1
+
+
+@pytest.mark.parametrize("text,answers,plan", [
+    ("Deliver the apple to the dining table", [],
+     [("move_to", "kitchen_table"), ("find", "apple"), ("grasp", "apple"),
+      ("move_to", "dining_table"), ("place", "apple")]),
+    ("Take the mug to the coffee table", [],
+     [("move_to", "kitchen_cabinet"), ("find", "mug"), ("grasp", "mug"),
+      ("move_to", "coffee_table"), ("place", "mug")]),
+    ("Pick up the remote", [],
+     [("move_to", "coffee_table"), ("find", "remote_control"), ("grasp", "remote_control")]),
+    ("Put the novel on the desk", [],
+     [("move_to", "living_room_shelf"), ("find", "novel"), ("grasp", "novel"),
+      ("move_to", "desk"), ("place", "novel")]),
+    ("Navigate to the lobby", [], [("move_to", "lobby")]),
+    ("Give me the milk", [],
+     [("move_to", "fridge"), ("find", "milk"), ("grasp", "milk"), ("move_to", "person"),
+      ("hand_over", "milk")]),
+])
+def test_each_action_class_plans_its_subtasks(house_kb, text, answers, plan):
+    result, asked, _ = run(house_kb, text, *answers)
+    assert result.ok, result.message
+    assert [(s.action, (s.obj or s.target).name) for s in result.plan] == plan
+
+
+def test_placing_on_an_ambiguous_table_asks_which(house_kb):
+    result, asked, user = run(house_kb, "Take the soda and place it on the table", "the dining table")
+    assert result.ok, result.message
+    assert asked == ["class"]
+    assert "Which table do you mean" in user.asked[0].text
+    assert result.plan[-1].action == "place" and result.plan[-1].target.name == "dining_table"

@@ -361,7 +361,7 @@ class Refiner:
                          "place", tuple(f"the {ref.words} in the {r.label}" for r in rooms), ref.describe())
         else:
             q = dialog.ask_class(ref.words, [h.obj.label for h in hyps])
-            q = replace(q, text=q.text.replace("do you want", "do you mean"))
+            q = replace(q, text=q.text.replace("do you want", "do you mean"), expects="place")
         kept = self._ask_and_apply(q, hyps, ref, ref.describe())
         kept = _dedupe(kept)
         if len(kept) != 1:
