@@ -45,7 +45,7 @@ from homekb.command_parser import (
     _shown,
     _word,
 )
-from homekb.paths import GRAMMAR_DIR
+from homekb.grammars import lalr_parser
 
 __all__ = [
     "MAX_ANSWER_LENGTH",
@@ -62,7 +62,6 @@ MAX_ANSWER_LENGTH = 1_000
 
 KINDS = ("place", "thing", "property", "yes", "no", "unknown", "neither", "any", "ordinal")
 
-GRAMMAR_FILE = GRAMMAR_DIR / "answer.lark"
 
 _START_FOR = {
     "place": "place_answer",
@@ -283,15 +282,7 @@ def _attach_polarity(c: list[Any]) -> _Partial:
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
     """The LALR parser with one start rule per expected type, built once."""
-    return Lark(
-        GRAMMAR_FILE.read_text(encoding="utf-8"),
-        parser="lalr",
-        lexer="contextual",
-        transformer=_ToAnswer(),
-        maybe_placeholders=True,
-        propagate_positions=False,
-        start=sorted(set(_START_FOR.values())),
-    )
+    return lalr_parser("answer.lark", _ToAnswer(), start=sorted(set(_START_FOR.values())))
 
 
 # ---- errors -------------------------------------------------------------------------

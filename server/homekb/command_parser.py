@@ -46,7 +46,7 @@ from typing import Any, Callable, Iterable
 from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from homekb.paths import GRAMMAR_DIR
+from homekb.grammars import lalr_parser
 
 __all__ = [
     "MAX_COMMAND_LENGTH",
@@ -68,7 +68,6 @@ MAX_COMMAND_LENGTH = 1_000
 ACTIONS = ("bring", "deliver", "find", "go", "get", "place")
 """The action classes of thesis Listing 2.1 (``take`` maps to deliver or get)."""
 
-GRAMMAR_FILE = GRAMMAR_DIR / "command.lark"
 
 RESERVED_WORDS = frozenset(
     """
@@ -568,14 +567,7 @@ def _clause(action: str, verb: str, c: list[Any], recipient: str | None = None) 
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
     """The LALR parser, built once (building costs tens of milliseconds; a parse, less than one)."""
-    return Lark(
-        GRAMMAR_FILE.read_text(encoding="utf-8"),
-        parser="lalr",
-        lexer="contextual",
-        transformer=_ToCommand(),
-        maybe_placeholders=True,
-        propagate_positions=False,
-    )
+    return lalr_parser("command.lark", _ToCommand())
 
 
 def _normalise(text: str) -> str:

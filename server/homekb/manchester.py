@@ -26,7 +26,7 @@ from typing import Any, ClassVar, Literal as _Lit, Union
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from homekb.paths import GRAMMAR_DIR
+from homekb.grammars import lalr_parser
 
 __all__ = [
     "MAX_QUERY_LENGTH",
@@ -58,7 +58,6 @@ MAX_DEPTH = 100
 """Deepest nesting accepted; keeps every tree walk (and the Prolog reader) far from any
 recursion limit while leaving room for any query a person or program would write."""
 
-GRAMMAR_FILE = GRAMMAR_DIR / "manchester.lark"
 
 KEYWORDS = frozenset(
     {"and", "or", "not", "some", "only", "value", "min", "max", "exactly", "inverse", "true", "false"}
@@ -727,14 +726,7 @@ class _CardinalityError(Exception):
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
     """The LALR parser, built once (grammar analysis costs milliseconds; a parse, microseconds)."""
-    return Lark(
-        GRAMMAR_FILE.read_text(encoding="utf-8"),
-        parser="lalr",
-        lexer="contextual",
-        transformer=_ToAst(),
-        maybe_placeholders=True,
-        propagate_positions=False,
-    )
+    return lalr_parser("manchester.lark", _ToAst())
 
 
 def _depth(expr: ClassExpression) -> int:
