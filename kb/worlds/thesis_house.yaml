@@ -154,7 +154,7 @@ furniture:
     class: DiningTable
     labels: [dining table]
     room: living_room
-    pose: [8.5, 5.5, 0]
+    pose: [7.9, 5.5, 0]          # leaves room for the robot in front of the sideboard
     size: [1.6, 0.9, 0.75]
     colour: brown
   - id: sideboard

@@ -128,10 +128,13 @@ def _said(np: NounPhrase) -> str:
 
 @dataclass
 class Interpreter:
-    """Interprets commands on one KB; ``policy`` chooses questions ("best" or "fixed")."""
+    """Interprets commands on one KB; ``policy`` chooses questions ("best" or "fixed").
+    ``plan_acts``: count each planned subtask as an act step (off when an executor, such
+    as the simulation, records the acts it really performs)."""
 
     kb: KnowledgeBase
     policy: str = "best"
+    plan_acts: bool = True
 
     def run(self, text: str, user: User) -> Interpretation:
         """Interpret ``text``, asking ``user`` when needed. Never raises for bad input:
@@ -153,8 +156,9 @@ class Interpreter:
         except TaskFailed as exc:
             result.message = str(exc)
             return result
-        for sub in result.plan:
-            result.record.add("act", sub.describe())
+        if self.plan_acts:
+            for sub in result.plan:
+                result.record.add("act", sub.describe())
         result.ok = True
         result.message = "Done: " + "; ".join(g.text for g in result.goals)
         return result

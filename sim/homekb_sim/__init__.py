@@ -1,2 +1,3 @@
-"""homekb_sim: the pybullet robot client (house builder, robot, navigation, perception,
-executor, episode runner). Not built yet: see sim/README.md."""
+"""homekb_sim: the pybullet robot client -- house builder, robot, navigation, perception,
+executor and episode runner (sim/README.md). It knows geometry and physics, not ontology:
+everything it asks the knowledge base goes through ``homekb_sim.reasoner.Reasoner``."""

@@ -1,0 +1,106 @@
+"""``homekb episode run FILE...``: run scripted episodes in the simulated house.
+
+Kept here so ``homekb.cli`` only wires it in (``add_parser(sub)``, ``run(args)``).
+A FILE may be a folder: its ``*.yaml`` episodes run in name order. The exit status is
+0 when every episode passes, 1 when one fails, 2 for a broken episode file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TextIO
+
+from homekb.paths import ROOT
+
+from .episode import Episode, EpisodeError, load_episode
+
+EPISODES_DIR = ROOT / "episodes"
+#: The thesis's chapter 2 experiment: Table 2.4, then the dialog examples.
+EXPERIMENT = (EPISODES_DIR / "table_2_4", EPISODES_DIR / "dialogs")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    episode = sub.add_parser("episode", help="run scripted episodes in the simulated house (pybullet)")
+    esub = episode.add_subparsers(dest="episode_command", metavar="ACTION")
+    run = esub.add_parser("run", help="run episode files; exit status 1 when one fails",
+                          description="Run episodes (YAML, format in episodes/README.md): the robot "
+                                      "interprets each command, asks its questions, executes the plan "
+                                      "in pybullet and checks the expectations.")
+    run.add_argument("files", nargs="+", type=Path, metavar="FILE",
+                     help="episode files, or folders of them")
+    run.add_argument("--report", type=Path, metavar="OUT.json", help="write the full results as JSON")
+    run.add_argument("--map", type=Path, metavar="OUT.png", help="draw a top-down map of each episode")
+    run.add_argument("--seed", type=int, default=None, help="override every episode's seed")
+    run.add_argument("--gui", action="store_true", help="show pybullet's window (needs a display)")
+    run.add_argument("--quiet", action="store_true", help="print only the table of steps")
+    return episode
+
+
+def collect(paths: Sequence[Path]) -> list[Path]:
+    """Episode files, folders expanded to their ``*.yaml`` in name order."""
+    out: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            out += sorted(path.glob("*.yaml"))
+        else:
+            out.append(path)
+    return out
+
+
+def load_all(paths: Sequence[Path]) -> list[Episode]:
+    """Every episode, or EpisodeError naming the first broken file (all are checked first)."""
+    files = collect(paths)
+    if not files:
+        raise EpisodeError(" ".join(str(p) for p in paths), "file", "no episode files found")
+    return [load_episode(f) for f in files]
+
+
+def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | None = None,
+                 map_path: Path | None = None, gui: bool = False, quiet: bool = False) -> int:
+    """Run, print, write the report and the map; the exit status."""
+    from .report import format_episode, steps_table, write_report
+    from .runner import run_episode
+
+    runs = []
+    for ep in episodes:
+        result = run_episode(ep, gui=gui)
+        runs.append(result)
+        if not quiet:
+            out.write(format_episode(result) + "\n\n")
+            out.flush()
+    out.write(steps_table(runs) + "\n")
+    if report is not None:
+        write_report(runs, report)
+        out.write(f"report: {report}\n")
+    if map_path is not None:
+        from .mapdraw import write_map
+
+        write_map(runs, map_path)
+        out.write(f"map: {map_path}\n")
+    return 0 if all(r.ok for r in runs) else 1
+
+
+def run(args: argparse.Namespace) -> int:
+    if getattr(args, "episode_command", None) != "run":
+        print("usage: homekb episode run FILE... [--report OUT.json] [--map OUT.png]", file=sys.stderr)
+        return 2
+    try:
+        episodes = load_all(args.files)
+    except EpisodeError as exc:
+        print(f"homekb: {exc}", file=sys.stderr)
+        for more in exc.errors[1:]:
+            print(f"homekb: {more}", file=sys.stderr)
+        return 2
+    if args.seed is not None:
+        from dataclasses import replace
+
+        episodes = [replace(ep, seed=args.seed) for ep in episodes]
+    for target in (args.report, args.map):
+        if target is not None and not target.parent.exists():
+            print(f"homekb: no such directory: {target.parent}", file=sys.stderr)
+            return 2
+    return run_episodes(episodes, sys.stdout, report=args.report, map_path=args.map,
+                        gui=args.gui, quiet=args.quiet)

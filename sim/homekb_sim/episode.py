@@ -1,0 +1,373 @@
+"""Episode files: a scripted run of the robot in a simulated house (format: ``episodes/README.md``).
+
+An episode names a world file and a seed, gives one or more commands, says who
+answers the robot's questions (answers in order, answers keyed by question label, or
+a truthful user who wants one object and knows where everything really is), and what
+must hold afterwards (the object in the person's hand, an object on a furniture, the
+robot in a room, what the KB believes). Loading checks everything, and an error names
+the file, the entry and the problem, as the world loader's do.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from homekb.dialog import LABELS
+from homekb.paths import DEFAULT_WORLD
+from homekb.world import ID_PATTERN, Placement, World, WorldError, _StrictLoader, load_world
+
+USER_KINDS = ("answers", "keyed", "truthful")
+EXPECT_KINDS = ("person_has", "object", "robot_in", "found", "believed", "fails")
+_TOP = ("episode", "label", "world", "seed", "randomize", "place", "policy", "limits", "commands", "expect")
+_COMMAND = ("say", "user", "expect")
+_LIMITS = ("sim_seconds", "max_steps")
+
+
+class EpisodeError(ValueError):
+    """A broken episode file: ``"<file>: <path>: <message>"``; ``errors`` lists all problems."""
+
+    def __init__(self, file: str, path: str, message: str) -> None:
+        self.file, self.path, self.message = file, path, message
+        self.errors: list[EpisodeError] = [self]
+        super().__init__(f"{file}: {path}: {message}")
+
+
+@dataclass(frozen=True)
+class UserSpec:
+    """Who answers: ``none``, ``answers`` (in order), ``keyed`` (by question label) or
+    ``truthful`` (wants ``target``, answers from the simulation's truth)."""
+
+    kind: str = "none"
+    answers: tuple[str, ...] = ()
+    keyed: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    target: str | None = None
+
+
+@dataclass(frozen=True)
+class Expectation:
+    """Something that must hold: ``person_has`` object; ``object`` ``relation`` place
+    (on a furniture, in a furniture or a room); ``robot_in`` room; ``found`` object (the
+    camera saw it for a find); ``believed`` object ``at`` place (the KB believes it);
+    ``fails`` (the command must fail with ``text`` in its message)."""
+
+    kind: str
+    path: str
+    object: str | None = None
+    place: str | None = None
+    relation: str | None = None
+    text: str | None = None
+
+
+@dataclass(frozen=True)
+class Command:
+    say: str
+    user: UserSpec
+    expect: tuple[Expectation, ...]
+    path: str
+
+
+@dataclass(frozen=True)
+class Limits:
+    sim_seconds: float = 600.0      # simulated seconds for the whole episode
+    max_steps: int = 60             # steps (ask / check / infer / act) per command
+
+
+@dataclass(frozen=True)
+class Episode:
+    name: str
+    label: str
+    file: str
+    world: World
+    world_path: Path
+    seed: int
+    randomize: bool
+    pins: Mapping[str, Placement]
+    policy: str
+    limits: Limits
+    commands: tuple[Command, ...]
+    expect: tuple[Expectation, ...]
+
+
+def load_episode(path: str | Path) -> Episode:
+    """Read and check an episode file (and the world file it names). Raises EpisodeError."""
+    file = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise EpisodeError(file, "file", "no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise EpisodeError(file, "file", f"cannot read it: {exc}") from None
+    try:
+        data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
+        raise EpisodeError(file, where, f"YAML error: {exc.problem or exc.context}") from None
+    except yaml.YAMLError as exc:
+        raise EpisodeError(file, "YAML", f"YAML error: {exc}") from None
+    return _Checker(file, Path(path)).episode(data)
+
+
+class _Checker:
+    def __init__(self, file: str, path: Path) -> None:
+        self.file = file
+        self.dir = path.resolve().parent
+        self.stem = path.stem
+        self.errors: list[EpisodeError] = []
+        self.world: World | None = None
+
+    def err(self, path: str, message: str) -> None:
+        self.errors.append(EpisodeError(self.file, path, message))
+
+    def keys(self, path: str, item: dict, allowed: tuple[str, ...], required: tuple[str, ...] = ()) -> None:
+        for key in item:
+            if key not in allowed:
+                hint = difflib.get_close_matches(str(key), allowed, n=1)
+                sub = f"{path}.{key}" if path else str(key)
+                self.err(sub, "unknown key" + (f" (did you mean '{hint[0]}'?)" if hint
+                                               else f" (expected one of: {', '.join(allowed)})"))
+        for key in required:
+            if key not in item:
+                self.err(f"{path}.{key}" if path else key, "required key is missing")
+
+    def episode(self, data: Any) -> Episode:
+        if not isinstance(data, dict):
+            raise EpisodeError(self.file, "file", "expected a mapping with keys episode, world, seed, commands")
+        self.keys("", data, _TOP, ("commands",))
+        name = data.get("episode", self.stem.lower().replace("-", "_"))
+        if not isinstance(name, str) or not ID_PATTERN.match(name):
+            self.err("episode", f"{name!r} is not a valid name (lower-case letters, digits and _)")
+        label = data.get("label", name)
+        world_path = self.world_file(data.get("world"))
+        if self.world is None:
+            raise self.first()
+        seed = data.get("seed", 0)
+        if not isinstance(seed, int) or isinstance(seed, bool):
+            self.err("seed", f"expected an integer, got {seed!r}")
+            seed = 0
+        randomize = data.get("randomize", True)
+        if not isinstance(randomize, bool):
+            self.err("randomize", f"expected true or false, got {randomize!r}")
+            randomize = True
+        policy = data.get("policy", "best")
+        if policy not in ("best", "fixed"):
+            self.err("policy", f"expected best or fixed, got {policy!r}")
+        pins = self.pins(data.get("place"))
+        limits = self.limits(data.get("limits"))
+        commands = self.commands(data.get("commands"))
+        expect = self.expectations("expect", data.get("expect"), per_command=False)
+        if self.errors:
+            raise self.first()
+        return Episode(name, str(label), self.file, self.world, world_path, seed, randomize, pins,
+                       policy, limits, commands, expect)
+
+    def first(self) -> EpisodeError:
+        first = self.errors[0]
+        first.errors = list(self.errors)
+        return first
+
+    # -- the world -------------------------------------------------------------------------
+
+    def world_file(self, value: Any) -> Path:
+        if value is None:
+            path = DEFAULT_WORLD
+        elif not isinstance(value, str) or not value.strip():
+            self.err("world", f"expected a world file path or name, got {value!r}")
+            return DEFAULT_WORLD
+        elif "/" not in value and not value.endswith((".yaml", ".yml")):
+            path = DEFAULT_WORLD.parent / f"{value}.yaml"
+        else:
+            path = (self.dir / value).resolve()
+        try:
+            # The simulation reads geometry only: class names are the KB's to check.
+            self.world = load_world(path, resolve_class=lambda name: name)
+        except WorldError as exc:
+            self.err("world", f"the world file does not load: {exc}")
+        return Path(path)
+
+    def object_id(self, path: str, value: Any) -> str | None:
+        ids = [o.id for o in self.world.objects]
+        return self.ref(path, value, ids, "object")
+
+    def place_id(self, path: str, value: Any, rooms: bool = True) -> str | None:
+        ids = [f.id for f in self.world.furniture] + ([r.id for r in self.world.rooms] if rooms else [])
+        return self.ref(path, value, ids, "furniture or room" if rooms else "furniture")
+
+    def ref(self, path: str, value: Any, ids: list[str], what: str) -> str | None:
+        if not isinstance(value, str):
+            self.err(path, f"expected the id of a {what}, got {value!r}")
+            return None
+        if value not in ids:
+            hint = difflib.get_close_matches(value, ids, n=1)
+            self.err(path, f"no {what} '{value}' in world '{self.world.name}'"
+                           + (f" (did you mean '{hint[0]}'?)" if hint else ""))
+            return None
+        return value
+
+    # -- sections ----------------------------------------------------------------------------
+
+    def pins(self, value: Any) -> dict[str, Placement]:
+        out: dict[str, Placement] = {}
+        if value is None:
+            return out
+        if not isinstance(value, dict):
+            self.err("place", "expected a mapping: object id -> {on: furniture} or {in: furniture or room}")
+            return out
+        rooms = {r.id for r in self.world.rooms}
+        for key, spec in value.items():
+            path = f"place.{key}"
+            oid = self.object_id(path, key)
+            if not isinstance(spec, dict) or len({"on", "in"} & set(spec)) != 1:
+                self.err(path, "expected {on: furniture} or {in: furniture or room}, optionally with at: [x, y]")
+                continue
+            self.keys(path, spec, ("on", "in", "at"))
+            relation = "on" if "on" in spec else "in"
+            target = self.place_id(f"{path}.{relation}", spec[relation], rooms=relation == "in")
+            at = spec.get("at")
+            if at is not None and not (isinstance(at, list) and len(at) == 2
+                                       and all(isinstance(v, (int, float)) for v in at)):
+                self.err(f"{path}.at", f"expected [x, y], got {at!r}")
+                at = None
+            if oid and target:
+                is_room = target in rooms
+                room = target if is_room else self.world.room_of(target)
+                out[oid] = Placement(relation, target, is_room, room,
+                                     (float(at[0]), float(at[1])) if at else None)
+        return out
+
+    def limits(self, value: Any) -> Limits:
+        if value is None:
+            return Limits()
+        if not isinstance(value, dict):
+            self.err("limits", "expected a mapping with sim_seconds and max_steps")
+            return Limits()
+        self.keys("limits", value, _LIMITS)
+        seconds = value.get("sim_seconds", Limits.sim_seconds)
+        steps = value.get("max_steps", Limits.max_steps)
+        if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or seconds <= 0:
+            self.err("limits.sim_seconds", f"expected a positive number of seconds, got {seconds!r}")
+            seconds = Limits.sim_seconds
+        if not isinstance(steps, int) or isinstance(steps, bool) or steps <= 0:
+            self.err("limits.max_steps", f"expected a positive integer, got {steps!r}")
+            steps = Limits.max_steps
+        return Limits(float(seconds), steps)
+
+    def commands(self, value: Any) -> tuple[Command, ...]:
+        if not isinstance(value, list) or not value:
+            self.err("commands", "expected a non-empty list of commands")
+            return ()
+        out = []
+        for i, item in enumerate(value):
+            path = f"commands[{i}]"
+            if isinstance(item, str):
+                item = {"say": item}
+            if not isinstance(item, dict):
+                self.err(path, f"expected a command (a mapping with say, user, expect), got {item!r}")
+                continue
+            self.keys(path, item, _COMMAND, ("say",))
+            say = item.get("say")
+            if "say" in item and (not isinstance(say, str) or not say.strip()):
+                self.err(f"{path}.say", f"expected what the user says, got {say!r}")
+            user = self.user(f"{path}.user", item.get("user"))
+            expect = self.expectations(f"{path}.expect", item.get("expect"), per_command=True)
+            if isinstance(say, str) and say.strip():
+                out.append(Command(say.strip(), user, expect, path))
+        return tuple(out)
+
+    def user(self, path: str, value: Any) -> UserSpec:
+        if value is None:
+            return UserSpec()
+        if not isinstance(value, dict) or len(value) != 1:
+            self.err(path, "expected one of {answers: [...]}, {keyed: {label: [...]}}, {truthful: object}")
+            return UserSpec()
+        kind, spec = next(iter(value.items()))
+        if kind not in USER_KINDS:
+            hint = difflib.get_close_matches(str(kind), USER_KINDS, n=1)
+            self.err(f"{path}.{kind}", "unknown user" + (f" (did you mean '{hint[0]}'?)" if hint
+                                                          else f" (expected one of: {', '.join(USER_KINDS)})"))
+            return UserSpec()
+        if kind == "truthful":
+            target = self.object_id(f"{path}.truthful", spec)
+            return UserSpec("truthful", target=target)
+        if kind == "answers":
+            if not isinstance(spec, list) or not all(isinstance(a, str) for a in spec):
+                self.err(f"{path}.answers", f"expected a list of answers (text), got {spec!r}")
+                return UserSpec()
+            return UserSpec("answers", answers=tuple(spec))
+        if not isinstance(spec, dict):
+            self.err(f"{path}.keyed", f"expected question label -> list of answers, got {spec!r}")
+            return UserSpec()
+        keyed = {}
+        for label, answers in spec.items():
+            if label not in LABELS:
+                hint = difflib.get_close_matches(str(label), LABELS, n=1)
+                self.err(f"{path}.keyed.{label}", "unknown question label"
+                         + (f" (did you mean '{hint[0]}'?)" if hint else f" (expected one of: {', '.join(LABELS)})"))
+                continue
+            if isinstance(answers, str):
+                answers = [answers]
+            if not isinstance(answers, list) or not all(isinstance(a, str) for a in answers):
+                self.err(f"{path}.keyed.{label}", f"expected a list of answers (text), got {answers!r}")
+                continue
+            keyed[label] = tuple(answers)
+        return UserSpec("keyed", keyed=keyed)
+
+    def expectations(self, path: str, value: Any, per_command: bool) -> tuple[Expectation, ...]:
+        if value is None:
+            return ()
+        if not isinstance(value, list):
+            self.err(path, "expected a list of expectations")
+            return ()
+        out = []
+        for i, item in enumerate(value):
+            sub = f"{path}[{i}]"
+            if not isinstance(item, dict):
+                self.err(sub, f"expected an expectation such as {{person_has: soda}}, got {item!r}")
+                continue
+            kinds = [k for k in EXPECT_KINDS if k in item]
+            if len(kinds) != 1:
+                self.err(sub, f"expected exactly one of {', '.join(EXPECT_KINDS)}")
+                continue
+            kind = kinds[0]
+            e = self.expectation(sub, kind, item, per_command)
+            if e is not None:
+                out.append(e)
+        return tuple(out)
+
+    def expectation(self, path: str, kind: str, item: dict, per_command: bool) -> Expectation | None:
+        if kind == "person_has" or kind == "found":
+            self.keys(path, item, (kind,))
+            oid = self.object_id(f"{path}.{kind}", item[kind])
+            return Expectation(kind, path, object=oid) if oid else None
+        if kind == "robot_in":
+            self.keys(path, item, (kind,))
+            rid = self.ref(f"{path}.robot_in", item[kind], [r.id for r in self.world.rooms], "room")
+            return Expectation(kind, path, place=rid) if rid else None
+        if kind == "object":
+            self.keys(path, item, ("object", "on", "in"))
+            oid = self.object_id(f"{path}.object", item["object"])
+            rel = [r for r in ("on", "in") if r in item]
+            if len(rel) != 1:
+                self.err(path, "expected 'on: furniture' or 'in: furniture or room'")
+                return None
+            place = self.place_id(f"{path}.{rel[0]}", item[rel[0]], rooms=rel[0] == "in")
+            return Expectation(kind, path, object=oid, place=place, relation=rel[0]) if oid and place else None
+        if kind == "believed":
+            self.keys(path, item, ("believed", "at"), ("at",))
+            oid = self.object_id(f"{path}.believed", item["believed"])
+            place = self.place_id(f"{path}.at", item.get("at")) if "at" in item else None
+            return Expectation(kind, path, object=oid, place=place) if oid and place else None
+        self.keys(path, item, ("fails",))
+        if not per_command:
+            self.err(f"{path}.fails", "'fails' belongs to a command's expect, not the episode's")
+            return None
+        if not isinstance(item["fails"], str):
+            self.err(f"{path}.fails", f"expected a text the failure message contains, got {item['fails']!r}")
+            return None
+        return Expectation(kind, path, text=item["fails"])

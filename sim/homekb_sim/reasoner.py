@@ -1,0 +1,158 @@
+"""The sim's only way to the knowledge base: a narrow client interface.
+
+The simulation knows geometry, not ontology (DESIGN.md §3). Whatever it needs from
+the reasoner goes through :class:`Reasoner`: interpret a command (with its dialog),
+say which objects a find accepts, turn a spoken place into furniture or a room, list
+the furniture of a room, say where the KB believes an object is, and take
+observations. :class:`InProcessReasoner` implements it over a
+:class:`homekb.knowledge.KnowledgeBase` in this process; a gRPC client can implement
+the same methods (``homekb episode run --server HOST:PORT``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from homekb import errors
+from homekb.answer_parser import AnswerSyntaxError, parse_answer
+from homekb.dialog import User
+from homekb.grounding import Grounder, GroundingError
+from homekb.interpret import Interpretation, Interpreter
+from homekb.kbtypes import Entity
+from homekb.knowledge import OBSERVATIONS_GRAPH, KnowledgeBase
+
+HOME = "https://w3id.org/homekb/ontology#"
+#: How an observed relation is stated: on a furniture, inside one, on the floor of a room.
+PROPERTIES = {"on": HOME + "isOn", "in": HOME + "isInside", "room": HOME + "inRoom"}
+
+
+class PlaceNotUnderstood(ValueError):
+    """An answer that names no room or piece of furniture ("I don't know" included)."""
+
+
+@dataclass(frozen=True)
+class Place:
+    """A furniture or a room, as the reasoner names it."""
+
+    iri: str
+    label: str
+    is_room: bool
+    room_label: str | None = None
+
+    def describe(self) -> str:
+        if self.is_room or not self.room_label:
+            return f"the {self.label}"
+        return f"the {self.label} in the {self.room_label}"
+
+
+@dataclass(frozen=True)
+class Observation:
+    """The robot saw ``object`` ``relation`` ("on", "in" or "room") ``place``; ``place``
+    None: the object is no longer where it was (the robot took it away)."""
+
+    object: str
+    place: str | None
+    relation: str = "on"
+
+
+@dataclass(frozen=True)
+class BeliefChange:
+    """What an observation changed in the KB: the places forgotten and the one stated."""
+
+    object: str
+    forgot: tuple[str, ...]
+    stated: str | None
+
+
+class Reasoner(Protocol):
+    """What the simulation asks of the knowledge base."""
+
+    def interpret(self, text: str, user: User) -> Interpretation:
+        """Understand a command, asking ``user``; the plan's acts are left to the executor."""
+
+    def members(self, iri: str) -> frozenset[str]:
+        """The objects a find for ``iri`` accepts: the individual itself, or a class's instances."""
+
+    def resolve_place(self, text: str) -> list[Place]:
+        """The places an answer to "where" names; raises PlaceNotUnderstood."""
+
+    def furniture_in(self, room_iri: str) -> list[Place]:
+        """The furniture of a room."""
+
+    def known_places(self, object_iri: str) -> list[Place]:
+        """Where the KB believes an object is (stated or observed)."""
+
+    def observe(self, observations: Sequence[Observation]) -> list[BeliefChange]:
+        """Write what the robot saw; old beliefs that differ are retracted first."""
+
+
+class InProcessReasoner:
+    """:class:`Reasoner` over a KnowledgeBase in this process."""
+
+    def __init__(self, kb: KnowledgeBase, policy: str = "best") -> None:
+        self.kb = kb
+        self.policy = policy
+
+    def interpret(self, text: str, user: User) -> Interpretation:
+        return Interpreter(self.kb, policy=self.policy, plan_acts=False).run(text, user)
+
+    def members(self, iri: str) -> frozenset[str]:
+        try:
+            found = self.kb.ask(f"<{iri}>").results
+        except errors.NotFound:  # not a class: an individual
+            return frozenset({iri})
+        return frozenset(e.iri for e in found)
+
+    def resolve_place(self, text: str) -> list[Place]:
+        try:
+            answer = parse_answer(text, expects="place")
+        except AnswerSyntaxError as exc:
+            raise PlaceNotUnderstood(f"I did not understand '{text}' as a place ({exc})") from None
+        if answer.phrase is None:
+            raise PlaceNotUnderstood(f"'{text}' names no room or piece of furniture")
+        grounder = Grounder(self.kb)
+        try:
+            ref = grounder.ground(answer.phrase, "location")
+        except GroundingError as exc:
+            raise PlaceNotUnderstood(str(exc)) from None
+        return self._places(ref.members, grounder)
+
+    def furniture_in(self, room_iri: str) -> list[Place]:
+        found = self.kb.ask(f"Furniture and (locatedIn value <{room_iri}>)").results
+        return self._places(found, Grounder(self.kb))
+
+    def known_places(self, object_iri: str) -> list[Place]:
+        grounder = Grounder(self.kb)
+        facts = grounder.facts.of(Entity(object_iri, "", ""))
+        return self._places(facts.known, grounder)
+
+    def observe(self, observations: Sequence[Observation]) -> list[BeliefChange]:
+        if not observations:
+            return []
+        facts = self.kb.facts([o.object for o in observations])
+        retract, state, changes = [], [], []
+        for o in observations:
+            known = [k.iri for k in facts[o.object].known] if o.object in facts else []
+            if o.place is not None and o.place in known:
+                continue
+            for old in known:
+                retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
+            if o.place is not None:
+                state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
+            if known or o.place is not None:
+                changes.append(BeliefChange(o.object, tuple(known), o.place))
+        if retract:
+            self.kb.retract_triples(retract)
+        if state:
+            self.kb.assert_triples(state, graph=OBSERVATIONS_GRAPH)
+        return changes
+
+    def _places(self, entities: Sequence[Entity], grounder: Grounder) -> list[Place]:
+        grounder.facts.prefetch(entities)
+        out = []
+        for e in entities:
+            f = grounder.facts.of(e)
+            out.append(Place(e.iri, e.label, f.is_room, f.room.label if f.room and not f.is_room else None))
+        return out

@@ -1,0 +1,228 @@
+"""Runs an episode end to end: the KB interprets each command, the robot executes it in
+pybullet, and the expectations are checked against the simulated world.
+
+Each episode gets a knowledge base of its own (a fresh data directory on the
+episode's world) unless a reasoner is passed in, so episodes do not leak
+observations into each other and the same seed always gives the same run.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from homekb.dialog import KeyedUser, ScriptedUser, TruthfulUser, User
+from homekb.interpret import Interpretation
+from homekb.world import HW as _HW
+from homekb.world import World
+
+from .episode import Command, Episode, Expectation, UserSpec
+from .executor import Event, Execution, Executor
+from .reasoner import InProcessReasoner, Reasoner
+from .simulation import Simulation
+
+HW = str(_HW)
+
+
+@dataclass(frozen=True)
+class Check:
+    """One expectation and whether it held."""
+
+    expectation: str
+    ok: bool
+    detail: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"expectation": self.expectation, "ok": self.ok, "detail": self.detail}
+
+
+@dataclass
+class CommandRun:
+    """One command of an episode: what the robot understood, did, and whether it held."""
+
+    say: str
+    interpretation: Interpretation
+    execution: Execution
+    ok: bool
+    message: str
+    checks: list[Check]
+    wall_seconds: float
+    sim_seconds: float
+
+    def counts(self) -> dict[str, int]:
+        return self.interpretation.record.counts()
+
+    def to_json(self) -> dict[str, Any]:
+        rec = self.interpretation.record
+        return {"say": self.say, "ok": self.ok, "message": self.message,
+                "understood": self.interpretation.ok,
+                "understanding": self.interpretation.message,
+                "plan": [s.to_json() for s in self.interpretation.plan],
+                "executed": [d.to_json() for d in self.execution.done],
+                "events": [e.to_json() for e in self.execution.events],
+                "learned": self.execution.beliefs,
+                "checks": [c.to_json() for c in self.checks],
+                "wall_seconds": round(self.wall_seconds, 3),
+                "sim_seconds": round(self.sim_seconds, 2),
+                **rec.to_json()}
+
+
+@dataclass
+class EpisodeRun:
+    """A whole episode's outcome, with what the map needs."""
+
+    episode: Episode
+    commands: list[CommandRun] = field(default_factory=list)
+    checks: list[Check] = field(default_factory=list)
+    ok: bool = False
+    wall_seconds: float = 0.0
+    sim_seconds: float = 0.0
+    physics_steps: int = 0
+    path: list[tuple[float, float]] = field(default_factory=list)
+    objects: dict[str, tuple[float, float]] = field(default_factory=dict)
+    moved: dict[str, str] = field(default_factory=dict)   # objects not where they started -> now
+
+    def to_json(self) -> dict[str, Any]:
+        ep = self.episode
+        return {"episode": ep.name, "label": ep.label, "file": ep.file, "world": ep.world.name,
+                "seed": ep.seed, "ok": self.ok,
+                "commands": [c.to_json() for c in self.commands],
+                "checks": [c.to_json() for c in self.checks],
+                "wall_seconds": round(self.wall_seconds, 3), "sim_seconds": round(self.sim_seconds, 2),
+                "physics_steps": self.physics_steps,
+                "path": [[round(x, 3), round(y, 3)] for x, y in self.path]}
+
+
+def make_user(spec: UserSpec, sim: Simulation) -> User:
+    """The episode's user for one command; a truthful one answers from the world as it is now."""
+    if spec.kind == "answers":
+        return ScriptedUser(list(spec.answers))
+    if spec.kind == "keyed":
+        return KeyedUser({k: list(v) for k, v in spec.keyed.items()})
+    if spec.kind == "truthful":
+        return TruthfulUser(sim.truth_world(), spec.target)
+    return ScriptedUser([])
+
+
+def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool = False,
+                on_event: Callable[[Event], None] | None = None) -> EpisodeRun:
+    """Run every command of the episode and check its expectations."""
+    start = time.perf_counter()
+    if reasoner is not None:
+        return _run(episode, reasoner, gui, on_event, start)
+    from homekb.knowledge import KnowledgeBase
+
+    with tempfile.TemporaryDirectory(prefix="homekb-episode-") as data:
+        with KnowledgeBase(data, world=episode.world_path) as kb:
+            return _run(episode, InProcessReasoner(kb, episode.policy), gui, on_event, start)
+
+
+def _run(episode: Episode, reasoner: Reasoner, gui: bool,
+         on_event: Callable[[Event], None] | None, start: float) -> EpisodeRun:
+    run = EpisodeRun(episode)
+    with Simulation(episode.world, episode.seed, episode.randomize, episode.pins,
+                    time_limit=episode.limits.sim_seconds, gui=gui) as sim:
+        initial = {oid: sim.support(oid).holder for oid in sim.house.objects}
+        for command in episode.commands:
+            run.commands.append(_command(command, episode, sim, reasoner, on_event))
+        found = {oid for c in run.commands for oid in c.execution.found.values()}
+        run.checks = [check(e, sim, reasoner, found, None) for e in episode.expect]
+        run.ok = all(c.ok for c in run.commands) and all(c.ok for c in run.checks)
+        run.sim_seconds = sim.time
+        run.physics_steps = sim.steps
+        run.path = list(sim.path)
+        for oid in sim.house.objects:
+            x, y, _ = sim.house.position(oid)
+            run.objects[oid] = (x, y)
+            now = sim.support(oid).holder
+            if now != initial[oid]:
+                run.moved[oid] = now
+    run.wall_seconds = time.perf_counter() - start
+    return run
+
+
+def _command(command: Command, episode: Episode, sim: Simulation, reasoner: Reasoner,
+             on_event: Callable[[Event], None] | None) -> CommandRun:
+    t0, s0 = time.perf_counter(), sim.time
+    user = make_user(command.user, sim)
+    interp = reasoner.interpret(command.say, user)
+    execution = Execution()
+    if interp.ok:
+        execution = Executor(sim, reasoner, user, interp.record, on_event).run(interp.plan)
+    ok = interp.ok and execution.ok
+    message = execution.message if interp.ok and not execution.ok else interp.message
+    if ok:
+        message = "Done: " + command.say
+    steps = sum(interp.record.counts().values())
+    if ok and steps > episode.limits.max_steps:
+        ok, message = False, f"took {steps} steps, more than the limit of {episode.limits.max_steps}"
+    expects_failure = [e for e in command.expect if e.kind == "fails"]
+    checks = [check(e, sim, reasoner, set(execution.found.values()), (ok, message)) for e in command.expect]
+    if expects_failure:
+        ok = all(c.ok for c in checks)
+    else:
+        ok = ok and all(c.ok for c in checks)
+    return CommandRun(command.say, interp, execution, ok, message, checks,
+                      time.perf_counter() - t0, sim.time - s0)
+
+
+def check(e: Expectation, sim: Simulation, reasoner: Reasoner, found: set[str],
+          outcome: tuple[bool, str] | None) -> Check:
+    """Whether an expectation holds in the simulation (or the KB, for ``believed``)."""
+    world = sim.world
+    label = describe(e, world)
+    if e.kind == "person_has":
+        ok = sim.person_holds(e.object)
+        return Check(label, ok, "in the person's hand" if ok else f"it is {_where(sim, e.object)}")
+    if e.kind == "object":
+        s = sim.support(e.object)
+        is_room = e.place in {r.id for r in world.rooms}
+        ok = (s.room == e.place) if is_room else (s.holder == e.place)
+        return Check(label, ok, f"it is {_where(sim, e.object)}")
+    if e.kind == "robot_in":
+        room = sim.robot_room()
+        where = f"the {world.room(room).label}" if room else "no room"
+        return Check(label, room == e.place, f"the robot is in {where}")
+    if e.kind == "found":
+        ok = e.object in found
+        return Check(label, ok, "seen by the camera" if ok else "not found")
+    if e.kind == "believed":
+        places = reasoner.known_places(HW + e.object)
+        ok = any(p.iri == HW + e.place for p in places)
+        return Check(label, ok, "the KB believes " + (", ".join(p.describe() for p in places) or "nothing"))
+    failed_ok = outcome is not None and not outcome[0] and e.text.lower() in outcome[1].lower()
+    return Check(label, failed_ok, outcome[1] if outcome else "")
+
+
+def describe(e: Expectation, world: World) -> str:
+    """The expectation in words, with the world's names for things."""
+    def name(entity_id: str | None) -> str:
+        try:
+            return "the " + world.get(entity_id).label
+        except KeyError:
+            return str(entity_id)
+
+    return {
+        "person_has": f"the person has {name(e.object)}",
+        "object": f"{name(e.object)} is {e.relation} {name(e.place)}",
+        "robot_in": f"the robot is in {name(e.place)}",
+        "found": f"the robot found {name(e.object)}",
+        "believed": f"the KB believes {name(e.object)} is at {name(e.place)}",
+        "fails": f"the command fails with '{e.text}'",
+    }[e.kind]
+
+
+def _where(sim: Simulation, object_id: str) -> str:
+    s = sim.support(object_id)
+    if s.holder == "robot":
+        return "in the robot's hand"
+    if s.holder == "person":
+        return "in the person's hand"
+    if s.holder == "floor":
+        return f"on the floor of the {s.room}"
+    if s.holder == "none":
+        return "nowhere I can tell"
+    return f"{s.relation} the {sim.world.get(s.holder).label}"
