@@ -201,6 +201,15 @@ call_method(candidates, A, R) :-
     name_candidates(K, N, Is), entities(Is, R).
 call_method(lexicon, _, R) :-
     findall(_{key: K, iri: I, kind: Kind}, lexicon_entry(K, I, Kind), R).
+call_method(annotation_values, A, R) :-
+    % Every (named subject, literal) of one property given by IRI: concept learning
+    % reads the classes' home:wordnetSense annotations with it.
+    text_arg(A, property, P),
+    findall(_{subject: SJ, value: VJ},
+            ( rdf(S, P, literal(L)), atom(S), \+ rdf_is_bnode(S),
+              entity(S, SJ), literal_dict(L, VJ) ),
+            R0),
+    list_to_set(R0, R).
 call_method(describe, A, R) :-
     ref_arg(A, name, any, I), describe(I, R).
 
@@ -415,7 +424,7 @@ triple_property(Ref, P) :- resolve_ref(property, Ref, P).
 
 % Subjects may be new individuals, given by IRI or prefixed name.
 resolve_or_new(iri(I), I) :- !.
-resolve_or_new(prefixed(P, L), I) :- !, rdf_global_id(P:L, I).
+resolve_or_new(prefixed(P, L), I) :- !, triple_property(prefixed(P, L), I).
 resolve_or_new(Ref, I) :-
     (   catch(resolve_ref(individual, Ref, I0), homekb_error(not_found, _), fail)
     ->  I = I0

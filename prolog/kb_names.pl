@@ -295,6 +295,9 @@ boundary(Prev, C) :-
 error_message(unknown_name(Kind, Text), Msg) :- !,
     kind_word(Kind, W),
     format(string(Msg), "unknown ~w '~w'", [W, Text]).
+error_message(locked(Dir), Msg) :- !,
+    format(string(Msg), "the data directory ~w is in use by another homekb process (a server?): \c
+                         stop it, or use --server, or another --data-dir", [Dir]).
 error_message(already_open(Old, Dir), Msg) :- !,
     format(string(Msg), "cannot open ~w: this process has ~w open (close it first)", [Dir, Old]).
 error_message(rdf_syntax(Source, What), Msg) :- !,

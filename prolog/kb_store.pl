@@ -57,9 +57,17 @@ kb_open(Dir) :-
         ;   throw(homekb_error(failed_precondition, already_open(Old, Dir)))
         )
     ;   make_directory_path(Dir),
-        rdf_attach_db(Dir, [silent(true)]),
+        catch(rdf_attach_db(Dir, [silent(true), access(read_write)]), E,
+              locked(Dir, E)),
         assertz(open_dir(Dir))
     ).
+
+% Another process holds the directory's lock: refuse, rather than open it
+% read-only and lose every change made here.
+locked(Dir, error(permission_error(_, _, _), _)) :- !,
+    throw(homekb_error(failed_precondition, locked(Dir))).
+locked(_, E) :-
+    throw(E).
 
 %!  kb_close is det.
 %

@@ -11,7 +11,8 @@
             symmetric_property/1,       % ?Property
             functional_property/1,      % ?Property
             told_disjoint/2,            % ?Class1, ?Class2
-            iri_local_name/2            % +IRI, -Local
+            iri_local_name/2,           % +IRI, -Local
+            schema_type/1               % ?Class
           ]).
 /** <module> Reading OWL's RDF encoding as class-expression terms
 
@@ -165,6 +166,10 @@ is_individual(I) :-
     \+ schema_type(C),
     \+ rdf_equal(C, owl:'NamedIndividual').
 
+%!  schema_type(?C) is nondet.
+%
+%   C is one of the vocabulary's own classes (owl:Class, owl:ObjectProperty,
+%   ...): being typed with it makes a class or a property, not an individual.
 schema_type(C) :- rdf_equal(C, owl:'Class').
 schema_type(C) :- rdf_equal(C, rdfs:'Class').
 schema_type(C) :- rdf_equal(C, owl:'Ontology').

@@ -250,9 +250,11 @@ data_value(S, P, L) :-
 instance_of(I, C) :-
     (   var(I), nonvar(C)
     ->  subclass_of(T, C),
+        \+ schema_type(T),               % knowrob.owl says owl:Class a owl:Class
         rdf(I, rdf:type, T)
     ;   rdf(I, rdf:type, T),
         \+ rdf_is_bnode(T),
+        \+ schema_type(T),
         subclass_of(T, C)
     ),
     \+ rdf_is_bnode(I).

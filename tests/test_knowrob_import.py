@@ -114,8 +114,15 @@ def test_classes_do_not_become_individuals(answers: dict) -> None:
     individuals, classes = answers["individuals"], answers["classes"]
     assert {HW + "mug", HW + "kitchen"} <= individuals
     assert KR + "Cup" in classes and HOME + "Mug" in classes
-    both = sorted(individuals & classes)
-    assert not both, f"{len(both)} classes listed as individuals, e.g. {both[:8]}"
+    both = individuals & classes
+    # OWL 2 punning: knowrob.owl also declares a few classes owl:NamedIndividual (e.g.
+    # Reaching, used in its action-ordering assertions). Those, and only those, are both.
+    import rdflib
+    from rdflib.namespace import OWL, RDF
+
+    punned = {str(s) for s in rdflib.Graph().parse(KNOWROB_OWL).subjects(RDF.type, OWL.NamedIndividual)}
+    assert len(both) < 20, f"{len(both)} classes listed as individuals, e.g. {sorted(both)[:8]}"
+    assert both <= punned, f"not declared individuals: {sorted(both - punned)[:8]}"
 
 
 def test_dropping_the_import_removes_its_knowledge(answers: dict) -> None:

@@ -43,7 +43,7 @@ class PrologEngine:
 
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
-        request = json.dumps({"m": method, "a": args or {}}, ensure_ascii=True)
+        request = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
         future: Future = Future()
         self._queue.put((request, future))
         response = future.result(timeout)
@@ -79,7 +79,7 @@ class PrologEngine:
                 continue
             try:
                 result = Variable()
-                q = Query(call(colon(module, api(request, result))))
+                q = Query(call(colon(module, api(_utf8_string(request), result))))
                 try:
                     if not q.nextSolution():
                         raise errors.EngineError(f"the reasoner found no answer to {request[:200]}")
@@ -105,6 +105,22 @@ class PrologEngine:
         finally:
             _lib.PL_cleanup(0)  # this thread initialised Prolog, so it must clean it up
 
+
+def _utf8_string(text: str):
+    """``text`` as a Prolog string term, passed as UTF-8 (pyswip's own conversion of a
+    Python str is Latin-1, which cannot carry every character a user may type)."""
+    from pyswip.core import PL_new_term_ref, PL_put_chars
+    from pyswip.easy import Term
+
+    data = text.encode("utf-8")
+    ref = PL_new_term_ref()
+    if not PL_put_chars(ref, _PL_STRING | _REP_UTF8, len(data), data):
+        raise errors.EngineError("could not pass the request to Prolog")
+    return Term(ref)
+
+
+_PL_STRING = 6          # SWI-Prolog.h: PL_STRING
+_REP_UTF8 = 0x00100000  # SWI-Prolog.h: REP_UTF8
 
 _engine: PrologEngine | None = None
 _engine_lock = threading.Lock()
