@@ -1,0 +1,221 @@
+from google.protobuf import empty_pb2 as _empty_pb2
+from homekb.v1 import types_pb2 as _types_pb2
+from google.protobuf.internal import containers as _containers
+from google.protobuf.internal import enum_type_wrapper as _enum_type_wrapper
+from google.protobuf import descriptor as _descriptor
+from google.protobuf import message as _message
+from collections.abc import Iterable as _Iterable, Mapping as _Mapping
+from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
+
+DESCRIPTOR: _descriptor.FileDescriptor
+
+class Policy(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
+    __slots__ = ()
+    POLICY_UNSPECIFIED: _ClassVar[Policy]
+    POLICY_BEST: _ClassVar[Policy]
+    POLICY_FIXED: _ClassVar[Policy]
+POLICY_UNSPECIFIED: Policy
+POLICY_BEST: Policy
+POLICY_FIXED: Policy
+
+class Say(_message.Message):
+    __slots__ = ("text", "policy")
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    POLICY_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    policy: Policy
+    def __init__(self, text: _Optional[str] = ..., policy: _Optional[_Union[Policy, str]] = ...) -> None: ...
+
+class Answer(_message.Message):
+    __slots__ = ("text",)
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    def __init__(self, text: _Optional[str] = ...) -> None: ...
+
+class ClientTurn(_message.Message):
+    __slots__ = ("say", "answer")
+    SAY_FIELD_NUMBER: _ClassVar[int]
+    ANSWER_FIELD_NUMBER: _ClassVar[int]
+    say: Say
+    answer: Answer
+    def __init__(self, say: _Optional[_Union[Say, _Mapping]] = ..., answer: _Optional[_Union[Answer, _Mapping]] = ...) -> None: ...
+
+class Question(_message.Message):
+    __slots__ = ("label", "text", "expects", "options", "about")
+    LABEL_FIELD_NUMBER: _ClassVar[int]
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    EXPECTS_FIELD_NUMBER: _ClassVar[int]
+    OPTIONS_FIELD_NUMBER: _ClassVar[int]
+    ABOUT_FIELD_NUMBER: _ClassVar[int]
+    label: str
+    text: str
+    expects: str
+    options: _containers.RepeatedScalarFieldContainer[str]
+    about: str
+    def __init__(self, label: _Optional[str] = ..., text: _Optional[str] = ..., expects: _Optional[str] = ..., options: _Optional[_Iterable[str]] = ..., about: _Optional[str] = ...) -> None: ...
+
+class Subtask(_message.Message):
+    __slots__ = ("action", "target", "object", "x", "y", "room", "description")
+    ACTION_FIELD_NUMBER: _ClassVar[int]
+    TARGET_FIELD_NUMBER: _ClassVar[int]
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    X_FIELD_NUMBER: _ClassVar[int]
+    Y_FIELD_NUMBER: _ClassVar[int]
+    ROOM_FIELD_NUMBER: _ClassVar[int]
+    DESCRIPTION_FIELD_NUMBER: _ClassVar[int]
+    action: str
+    target: _types_pb2.Entity
+    object: _types_pb2.Entity
+    x: float
+    y: float
+    room: _types_pb2.Entity
+    description: str
+    def __init__(self, action: _Optional[str] = ..., target: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., object: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., description: _Optional[str] = ...) -> None: ...
+
+class Plan(_message.Message):
+    __slots__ = ("subtasks",)
+    SUBTASKS_FIELD_NUMBER: _ClassVar[int]
+    subtasks: _containers.RepeatedCompositeFieldContainer[Subtask]
+    def __init__(self, subtasks: _Optional[_Iterable[_Union[Subtask, _Mapping]]] = ...) -> None: ...
+
+class ExecutionProgress(_message.Message):
+    __slots__ = ("subtask", "state", "detail")
+    SUBTASK_FIELD_NUMBER: _ClassVar[int]
+    STATE_FIELD_NUMBER: _ClassVar[int]
+    DETAIL_FIELD_NUMBER: _ClassVar[int]
+    subtask: int
+    state: str
+    detail: str
+    def __init__(self, subtask: _Optional[int] = ..., state: _Optional[str] = ..., detail: _Optional[str] = ...) -> None: ...
+
+class Keyword(_message.Message):
+    __slots__ = ("said", "words", "kind", "role", "grounded", "candidates", "definite")
+    SAID_FIELD_NUMBER: _ClassVar[int]
+    WORDS_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    ROLE_FIELD_NUMBER: _ClassVar[int]
+    GROUNDED_FIELD_NUMBER: _ClassVar[int]
+    CANDIDATES_FIELD_NUMBER: _ClassVar[int]
+    DEFINITE_FIELD_NUMBER: _ClassVar[int]
+    said: str
+    words: str
+    kind: str
+    role: str
+    grounded: _types_pb2.Entity
+    candidates: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    definite: bool
+    def __init__(self, said: _Optional[str] = ..., words: _Optional[str] = ..., kind: _Optional[str] = ..., role: _Optional[str] = ..., grounded: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., candidates: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., definite: _Optional[bool] = ...) -> None: ...
+
+class Goal(_message.Message):
+    __slots__ = ("action", "verb", "text", "object", "source", "destination", "pronoun")
+    ACTION_FIELD_NUMBER: _ClassVar[int]
+    VERB_FIELD_NUMBER: _ClassVar[int]
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
+    DESTINATION_FIELD_NUMBER: _ClassVar[int]
+    PRONOUN_FIELD_NUMBER: _ClassVar[int]
+    action: str
+    verb: str
+    text: str
+    object: Keyword
+    source: Keyword
+    destination: Keyword
+    pronoun: bool
+    def __init__(self, action: _Optional[str] = ..., verb: _Optional[str] = ..., text: _Optional[str] = ..., object: _Optional[_Union[Keyword, _Mapping]] = ..., source: _Optional[_Union[Keyword, _Mapping]] = ..., destination: _Optional[_Union[Keyword, _Mapping]] = ..., pronoun: _Optional[bool] = ...) -> None: ...
+
+class Choice(_message.Message):
+    __slots__ = ("action", "object", "place", "room", "destination")
+    ACTION_FIELD_NUMBER: _ClassVar[int]
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    ROOM_FIELD_NUMBER: _ClassVar[int]
+    DESTINATION_FIELD_NUMBER: _ClassVar[int]
+    action: str
+    object: str
+    place: str
+    room: str
+    destination: str
+    def __init__(self, action: _Optional[str] = ..., object: _Optional[str] = ..., place: _Optional[str] = ..., room: _Optional[str] = ..., destination: _Optional[str] = ...) -> None: ...
+
+class Step(_message.Message):
+    __slots__ = ("kind", "description")
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    DESCRIPTION_FIELD_NUMBER: _ClassVar[int]
+    kind: str
+    description: str
+    def __init__(self, kind: _Optional[str] = ..., description: _Optional[str] = ...) -> None: ...
+
+class Exchange(_message.Message):
+    __slots__ = ("label", "question", "answer")
+    LABEL_FIELD_NUMBER: _ClassVar[int]
+    QUESTION_FIELD_NUMBER: _ClassVar[int]
+    ANSWER_FIELD_NUMBER: _ClassVar[int]
+    label: str
+    question: str
+    answer: str
+    def __init__(self, label: _Optional[str] = ..., question: _Optional[str] = ..., answer: _Optional[str] = ...) -> None: ...
+
+class StepCounts(_message.Message):
+    __slots__ = ("ask", "check", "infer", "act")
+    ASK_FIELD_NUMBER: _ClassVar[int]
+    CHECK_FIELD_NUMBER: _ClassVar[int]
+    INFER_FIELD_NUMBER: _ClassVar[int]
+    ACT_FIELD_NUMBER: _ClassVar[int]
+    ask: int
+    check: int
+    infer: int
+    act: int
+    def __init__(self, ask: _Optional[int] = ..., check: _Optional[int] = ..., infer: _Optional[int] = ..., act: _Optional[int] = ...) -> None: ...
+
+class Result(_message.Message):
+    __slots__ = ("command", "ok", "message", "goals", "chosen", "steps", "transcript", "counts")
+    COMMAND_FIELD_NUMBER: _ClassVar[int]
+    OK_FIELD_NUMBER: _ClassVar[int]
+    MESSAGE_FIELD_NUMBER: _ClassVar[int]
+    GOALS_FIELD_NUMBER: _ClassVar[int]
+    CHOSEN_FIELD_NUMBER: _ClassVar[int]
+    STEPS_FIELD_NUMBER: _ClassVar[int]
+    TRANSCRIPT_FIELD_NUMBER: _ClassVar[int]
+    COUNTS_FIELD_NUMBER: _ClassVar[int]
+    command: str
+    ok: bool
+    message: str
+    goals: _containers.RepeatedCompositeFieldContainer[Goal]
+    chosen: _containers.RepeatedCompositeFieldContainer[Choice]
+    steps: _containers.RepeatedCompositeFieldContainer[Step]
+    transcript: _containers.RepeatedCompositeFieldContainer[Exchange]
+    counts: StepCounts
+    def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ...) -> None: ...
+
+class RobotTurn(_message.Message):
+    __slots__ = ("question", "plan", "progress", "result")
+    QUESTION_FIELD_NUMBER: _ClassVar[int]
+    PLAN_FIELD_NUMBER: _ClassVar[int]
+    PROGRESS_FIELD_NUMBER: _ClassVar[int]
+    RESULT_FIELD_NUMBER: _ClassVar[int]
+    question: Question
+    plan: Plan
+    progress: ExecutionProgress
+    result: Result
+    def __init__(self, question: _Optional[_Union[Question, _Mapping]] = ..., plan: _Optional[_Union[Plan, _Mapping]] = ..., progress: _Optional[_Union[ExecutionProgress, _Mapping]] = ..., result: _Optional[_Union[Result, _Mapping]] = ...) -> None: ...
+
+class ParseRequest(_message.Message):
+    __slots__ = ("text",)
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    def __init__(self, text: _Optional[str] = ...) -> None: ...
+
+class ParseResult(_message.Message):
+    __slots__ = ("goals",)
+    GOALS_FIELD_NUMBER: _ClassVar[int]
+    goals: _containers.RepeatedCompositeFieldContainer[Goal]
+    def __init__(self, goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ...) -> None: ...
+
+class CommandStatus(_message.Message):
+    __slots__ = ("active_dialogs", "max_dialogs")
+    ACTIVE_DIALOGS_FIELD_NUMBER: _ClassVar[int]
+    MAX_DIALOGS_FIELD_NUMBER: _ClassVar[int]
+    active_dialogs: int
+    max_dialogs: int
+    def __init__(self, active_dialogs: _Optional[int] = ..., max_dialogs: _Optional[int] = ...) -> None: ...

@@ -1,0 +1,257 @@
+from google.protobuf import empty_pb2 as _empty_pb2
+from homekb.v1 import types_pb2 as _types_pb2
+from google.protobuf.internal import containers as _containers
+from google.protobuf.internal import enum_type_wrapper as _enum_type_wrapper
+from google.protobuf import descriptor as _descriptor
+from google.protobuf import message as _message
+from collections.abc import Iterable as _Iterable, Mapping as _Mapping
+from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
+
+DESCRIPTOR: _descriptor.FileDescriptor
+
+class DLKind(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
+    __slots__ = ()
+    DL_KIND_UNSPECIFIED: _ClassVar[DLKind]
+    DL_KIND_INSTANCES: _ClassVar[DLKind]
+    DL_KIND_SUBCLASSES: _ClassVar[DLKind]
+    DL_KIND_SUPERCLASSES: _ClassVar[DLKind]
+    DL_KIND_EQUIVALENT: _ClassVar[DLKind]
+DL_KIND_UNSPECIFIED: DLKind
+DL_KIND_INSTANCES: DLKind
+DL_KIND_SUBCLASSES: DLKind
+DL_KIND_SUPERCLASSES: DLKind
+DL_KIND_EQUIVALENT: DLKind
+
+class DLQuery(_message.Message):
+    __slots__ = ("query", "kind", "direct")
+    QUERY_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    DIRECT_FIELD_NUMBER: _ClassVar[int]
+    query: str
+    kind: DLKind
+    direct: bool
+    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ...) -> None: ...
+
+class DLAnswer(_message.Message):
+    __slots__ = ("query", "kind", "direct", "results")
+    QUERY_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    DIRECT_FIELD_NUMBER: _ClassVar[int]
+    RESULTS_FIELD_NUMBER: _ClassVar[int]
+    query: str
+    kind: DLKind
+    direct: bool
+    results: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ..., results: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
+
+class NameRequest(_message.Message):
+    __slots__ = ("name",)
+    NAME_FIELD_NUMBER: _ClassVar[int]
+    name: str
+    def __init__(self, name: _Optional[str] = ...) -> None: ...
+
+class IndividualRequest(_message.Message):
+    __slots__ = ("individual", "direct")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    DIRECT_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    direct: bool
+    def __init__(self, individual: _Optional[str] = ..., direct: _Optional[bool] = ...) -> None: ...
+
+class ClassRequest(_message.Message):
+    __slots__ = ("class_name", "direct")
+    CLASS_NAME_FIELD_NUMBER: _ClassVar[int]
+    DIRECT_FIELD_NUMBER: _ClassVar[int]
+    class_name: str
+    direct: bool
+    def __init__(self, class_name: _Optional[str] = ..., direct: _Optional[bool] = ...) -> None: ...
+
+class ClassExpressionRequest(_message.Message):
+    __slots__ = ("expression", "direct")
+    EXPRESSION_FIELD_NUMBER: _ClassVar[int]
+    DIRECT_FIELD_NUMBER: _ClassVar[int]
+    expression: str
+    direct: bool
+    def __init__(self, expression: _Optional[str] = ..., direct: _Optional[bool] = ...) -> None: ...
+
+class PropertyRequest(_message.Message):
+    __slots__ = ("property",)
+    PROPERTY_FIELD_NUMBER: _ClassVar[int]
+    property: str
+    def __init__(self, property: _Optional[str] = ...) -> None: ...
+
+class PropertyOfIndividualRequest(_message.Message):
+    __slots__ = ("individual", "property")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    PROPERTY_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    property: str
+    def __init__(self, individual: _Optional[str] = ..., property: _Optional[str] = ...) -> None: ...
+
+class IndividualClassRequest(_message.Message):
+    __slots__ = ("individual", "class_name")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    CLASS_NAME_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    class_name: str
+    def __init__(self, individual: _Optional[str] = ..., class_name: _Optional[str] = ...) -> None: ...
+
+class LiteralRequest(_message.Message):
+    __slots__ = ("value", "datatype")
+    VALUE_FIELD_NUMBER: _ClassVar[int]
+    DATATYPE_FIELD_NUMBER: _ClassVar[int]
+    value: str
+    datatype: str
+    def __init__(self, value: _Optional[str] = ..., datatype: _Optional[str] = ...) -> None: ...
+
+class Entities(_message.Message):
+    __slots__ = ("entities",)
+    ENTITIES_FIELD_NUMBER: _ClassVar[int]
+    entities: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    def __init__(self, entities: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
+
+class MaybeEntity(_message.Message):
+    __slots__ = ("entity",)
+    ENTITY_FIELD_NUMBER: _ClassVar[int]
+    entity: _types_pb2.Entity
+    def __init__(self, entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ...) -> None: ...
+
+class Literals(_message.Message):
+    __slots__ = ("literals",)
+    LITERALS_FIELD_NUMBER: _ClassVar[int]
+    literals: _containers.RepeatedCompositeFieldContainer[_types_pb2.Literal]
+    def __init__(self, literals: _Optional[_Iterable[_Union[_types_pb2.Literal, _Mapping]]] = ...) -> None: ...
+
+class Values(_message.Message):
+    __slots__ = ("values",)
+    VALUES_FIELD_NUMBER: _ClassVar[int]
+    values: _containers.RepeatedCompositeFieldContainer[_types_pb2.Value]
+    def __init__(self, values: _Optional[_Iterable[_Union[_types_pb2.Value, _Mapping]]] = ...) -> None: ...
+
+class Truth(_message.Message):
+    __slots__ = ("value",)
+    VALUE_FIELD_NUMBER: _ClassVar[int]
+    value: bool
+    def __init__(self, value: _Optional[bool] = ...) -> None: ...
+
+class Names(_message.Message):
+    __slots__ = ("names",)
+    NAMES_FIELD_NUMBER: _ClassVar[int]
+    names: _containers.RepeatedScalarFieldContainer[str]
+    def __init__(self, names: _Optional[_Iterable[str]] = ...) -> None: ...
+
+class ClassName(_message.Message):
+    __slots__ = ("name",)
+    NAME_FIELD_NUMBER: _ClassVar[int]
+    name: str
+    def __init__(self, name: _Optional[str] = ...) -> None: ...
+
+class Place(_message.Message):
+    __slots__ = ("place", "room", "because")
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    ROOM_FIELD_NUMBER: _ClassVar[int]
+    BECAUSE_FIELD_NUMBER: _ClassVar[int]
+    place: _types_pb2.Entity
+    room: _types_pb2.Entity
+    because: _types_pb2.Entity
+    def __init__(self, place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., because: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ...) -> None: ...
+
+class Places(_message.Message):
+    __slots__ = ("places",)
+    PLACES_FIELD_NUMBER: _ClassVar[int]
+    places: _containers.RepeatedCompositeFieldContainer[Place]
+    def __init__(self, places: _Optional[_Iterable[_Union[Place, _Mapping]]] = ...) -> None: ...
+
+class KnownLocation(_message.Message):
+    __slots__ = ("place", "property")
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    PROPERTY_FIELD_NUMBER: _ClassVar[int]
+    place: _types_pb2.Entity
+    property: _types_pb2.Entity
+    def __init__(self, place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., property: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ...) -> None: ...
+
+class KnownLocationList(_message.Message):
+    __slots__ = ("locations",)
+    LOCATIONS_FIELD_NUMBER: _ClassVar[int]
+    locations: _containers.RepeatedCompositeFieldContainer[KnownLocation]
+    def __init__(self, locations: _Optional[_Iterable[_Union[KnownLocation, _Mapping]]] = ...) -> None: ...
+
+class Fact(_message.Message):
+    __slots__ = ("subject", "predicate", "entity", "literal")
+    SUBJECT_FIELD_NUMBER: _ClassVar[int]
+    PREDICATE_FIELD_NUMBER: _ClassVar[int]
+    ENTITY_FIELD_NUMBER: _ClassVar[int]
+    LITERAL_FIELD_NUMBER: _ClassVar[int]
+    subject: str
+    predicate: str
+    entity: str
+    literal: _types_pb2.Literal
+    def __init__(self, subject: _Optional[str] = ..., predicate: _Optional[str] = ..., entity: _Optional[str] = ..., literal: _Optional[_Union[_types_pb2.Literal, _Mapping]] = ...) -> None: ...
+
+class AssertRequest(_message.Message):
+    __slots__ = ("facts", "graph")
+    FACTS_FIELD_NUMBER: _ClassVar[int]
+    GRAPH_FIELD_NUMBER: _ClassVar[int]
+    facts: _containers.RepeatedCompositeFieldContainer[Fact]
+    graph: str
+    def __init__(self, facts: _Optional[_Iterable[_Union[Fact, _Mapping]]] = ..., graph: _Optional[str] = ...) -> None: ...
+
+class RetractRequest(_message.Message):
+    __slots__ = ("facts", "graph")
+    FACTS_FIELD_NUMBER: _ClassVar[int]
+    GRAPH_FIELD_NUMBER: _ClassVar[int]
+    facts: _containers.RepeatedCompositeFieldContainer[Fact]
+    graph: str
+    def __init__(self, facts: _Optional[_Iterable[_Union[Fact, _Mapping]]] = ..., graph: _Optional[str] = ...) -> None: ...
+
+class WriteResult(_message.Message):
+    __slots__ = ("accepted", "count", "refusal", "is_consistent", "violations")
+    ACCEPTED_FIELD_NUMBER: _ClassVar[int]
+    COUNT_FIELD_NUMBER: _ClassVar[int]
+    REFUSAL_FIELD_NUMBER: _ClassVar[int]
+    IS_CONSISTENT_FIELD_NUMBER: _ClassVar[int]
+    VIOLATIONS_FIELD_NUMBER: _ClassVar[int]
+    accepted: bool
+    count: int
+    refusal: str
+    is_consistent: bool
+    violations: _containers.RepeatedCompositeFieldContainer[_types_pb2.Violation]
+    def __init__(self, accepted: _Optional[bool] = ..., count: _Optional[int] = ..., refusal: _Optional[str] = ..., is_consistent: _Optional[bool] = ..., violations: _Optional[_Iterable[_Union[_types_pb2.Violation, _Mapping]]] = ...) -> None: ...
+
+class ConsistencyReport(_message.Message):
+    __slots__ = ("is_consistent", "violations")
+    IS_CONSISTENT_FIELD_NUMBER: _ClassVar[int]
+    VIOLATIONS_FIELD_NUMBER: _ClassVar[int]
+    is_consistent: bool
+    violations: _containers.RepeatedCompositeFieldContainer[_types_pb2.Violation]
+    def __init__(self, is_consistent: _Optional[bool] = ..., violations: _Optional[_Iterable[_Union[_types_pb2.Violation, _Mapping]]] = ...) -> None: ...
+
+class ExportRequest(_message.Message):
+    __slots__ = ()
+    def __init__(self) -> None: ...
+
+class TurtleChunk(_message.Message):
+    __slots__ = ("data", "triples")
+    DATA_FIELD_NUMBER: _ClassVar[int]
+    TRIPLES_FIELD_NUMBER: _ClassVar[int]
+    data: bytes
+    triples: int
+    def __init__(self, data: _Optional[bytes] = ..., triples: _Optional[int] = ...) -> None: ...
+
+class GraphInfo(_message.Message):
+    __slots__ = ("graph", "triples")
+    GRAPH_FIELD_NUMBER: _ClassVar[int]
+    TRIPLES_FIELD_NUMBER: _ClassVar[int]
+    graph: str
+    triples: int
+    def __init__(self, graph: _Optional[str] = ..., triples: _Optional[int] = ...) -> None: ...
+
+class KBInfo(_message.Message):
+    __slots__ = ("triples", "graphs", "data_dir")
+    TRIPLES_FIELD_NUMBER: _ClassVar[int]
+    GRAPHS_FIELD_NUMBER: _ClassVar[int]
+    DATA_DIR_FIELD_NUMBER: _ClassVar[int]
+    triples: int
+    graphs: _containers.RepeatedCompositeFieldContainer[GraphInfo]
+    data_dir: str
+    def __init__(self, triples: _Optional[int] = ..., graphs: _Optional[_Iterable[_Union[GraphInfo, _Mapping]]] = ..., data_dir: _Optional[str] = ...) -> None: ...
