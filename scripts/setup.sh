@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # homekb setup: installs everything homekb needs, from Debian packages and PyPI only.
 #
-#   * Debian: SWI-Prolog (swi-prolog-nox) and WordNet 3.0 (wordnet-base, wordnet-sense-index)
+#   * Debian: SWI-Prolog (swi-prolog-nox) and WordNet 3.0 (wordnet-base, wordnet-sense-index);
+#     for concept learning, openclipart-svg and tuxpaint-stamps-default (captioned images)
+#     and librsvg2-bin (rsvg-convert draws the SVG clip-art)
 #   * .venv/ with homekb installed editable, with its test extras
 #   * .venv/nltk_data/corpora/wordnet/: WordNet 3.0 copied where NLTK reads it
 #
@@ -18,6 +20,9 @@ die() { printf 'homekb setup: ERROR: %s\n' "$*" >&2; exit 1; }
 
 # ---------------------------------------------------------------- apt packages
 APT_PACKAGES=(swi-prolog-nox wordnet-base wordnet-sense-index)
+# Concept learning's offline image corpora (captioned clip-art and stamps) and the SVG
+# rasteriser (rsvg-convert) that draws the clip-art for the image network.
+APT_PACKAGES+=(openclipart-svg tuxpaint-stamps-default librsvg2-bin)
 
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do

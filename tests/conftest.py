@@ -35,6 +35,13 @@ def fresh_kb(tmp_path) -> Iterator[KnowledgeBase]:
         yield kb
 
 
+@pytest.fixture(scope="session")
+def learning_cache(tmp_path_factory) -> Path:
+    """One concept-learning cache (image features, rasters, caption index) for the whole
+    run, so each image goes through the network once however many tests learn from it."""
+    return tmp_path_factory.mktemp("learning-cache")
+
+
 def run_homekb(*args: str, data_dir: Path, stdin: str | None = None,
                timeout: float = 120) -> subprocess.CompletedProcess:
     """Run the installed ``homekb`` command as a user would."""

@@ -12,7 +12,7 @@ from conftest import run_homekb
 def test_help_lists_the_subcommands(tmp_path):
     out = run_homekb("--help", data_dir=tmp_path)
     assert out.returncode == 0
-    for sub in ("ask", "kb", "repl", "demo"):
+    for sub in ("ask", "kb", "repl", "demo", "episode"):
         assert sub in out.stdout
     kb_help = run_homekb("kb", "--help", data_dir=tmp_path)
     for action in ("export", "import", "check", "info"):
@@ -103,12 +103,16 @@ def test_repl_answers_queries(tmp_path):
     assert "ambiguous" in out.stdout + out.stderr
 
 
-def test_demo_runs_on_the_built_in_house(tmp_path):
-    out = run_homekb("demo", data_dir=tmp_path)
-    assert out.returncode == 0, out.stderr
-    books = out.stdout.split("Where are books usually kept?\n")[1].splitlines()[0]
-    assert sorted(books.strip().split("; ")) == ["the shelf in the bedroom", "the shelf in the living room"]
-    assert "Is the knowledge consistent?\n   yes" in out.stdout
+def test_demo_runs_the_thesis_experiment_and_writes_report_and_map(tmp_path):
+    out = run_homekb("demo", "--out", str(tmp_path / "demo"), data_dir=tmp_path / "d", timeout=600)
+    assert out.returncode == 0, out.stderr + out.stdout[-2000:]
+    table = out.stdout.split("Steps per command by kind (as thesis Figure 2.7):\n")[1]
+    rows = [line for line in table.splitlines()[1:] if line.strip()[:1].isdigit() and "  " in line]
+    assert len(rows) == 14 and all(row.endswith("ok") for row in rows)  # 8 of Table 2.4, 6 dialogs
+    assert "13 of 13 episode(s) passed" in out.stdout
+    report = json.loads((tmp_path / "demo" / "report.json").read_text())
+    assert report["passed"] == report["episodes_run"] == 13
+    assert (tmp_path / "demo" / "map.png").read_bytes()[:4] == b"\x89PNG"
 
 
 def test_broken_world_file_is_reported_with_its_path(tmp_path):

@@ -29,6 +29,27 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="the house world file to load (default: the built-in thesis house)")
 
 
+def _remote(p: argparse.ArgumentParser) -> None:
+    """--server: run the command against a homekb server instead of a local KB."""
+    p.add_argument("--server", default=os.environ.get("HOMEKB_SERVER") or None, metavar="HOST:PORT",
+                   help="ask a running homekb server (default: $HOMEKB_SERVER; none: a local KB)")
+    p.add_argument("--tls-ca", type=Path, default=None, metavar="PEM",
+                   help="with --server: use TLS, trusting the certificates in PEM")
+    p.add_argument("--token-file", type=Path, default=None, metavar="FILE",
+                   help="with --server: the bearer token (default: $HOMEKB_TOKEN)")
+
+
+def _client(args: argparse.Namespace):
+    from .client import HomekbClient
+
+    try:
+        token = args.token_file.read_text(encoding="utf-8").strip() if args.token_file else None
+        roots = args.tls_ca.read_bytes() if args.tls_ca else None
+    except OSError as exc:
+        raise errors.InvalidArgument(f"cannot read {exc.filename}: {exc.strerror}") from None
+    return HomekbClient(args.server, token=token, root_certificates=roots)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="homekb",
@@ -49,6 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
                      "most specific instances; stated equivalences)")
     ask.add_argument("--json", action="store_true", help="print the answer as JSON")
     _common(ask)
+    _remote(ask)
 
     kb = sub.add_parser("kb", help="maintain the knowledge base: export, import, check, info")
     kbsub = kb.add_subparsers(dest="kb_command", metavar="ACTION")
@@ -62,6 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
     chk = kbsub.add_parser("check", help="check consistency; exit status 1 when inconsistent")
     chk.add_argument("--json", action="store_true")
     _common(chk)
+    _remote(chk)
     info = kbsub.add_parser("info", help="graphs, sizes and sources of the KB")
     info.add_argument("--json", action="store_true")
     _common(info)
@@ -78,17 +101,37 @@ def build_parser() -> argparse.ArgumentParser:
                      help="question policy: best split (default) or the thesis's fixed order")
     say.add_argument("--json", action="store_true", help="print the whole result as JSON")
     _common(say)
+    _remote(say)
 
     parse = sub.add_parser("parse", help="show the goals of a command, grounded, before refinement")
     parse.add_argument("text", metavar="COMMAND")
     parse.add_argument("--json", action="store_true", help="print the goals as JSON")
     _common(parse)
+    _remote(parse)
 
     repl = sub.add_parser("repl", help="an SWI-Prolog toplevel with the KB loaded (type help. there)")
     _common(repl)
 
-    demo = sub.add_parser("demo", help="a tour of the built-in house: knowledge queries, printed readably")
-    _common(demo)
+    demo = sub.add_parser("demo", help="the main demo: the thesis's chapter 2 experiment, run in the "
+                                       "simulated house, with its report and map")
+    demo.add_argument("--out", type=Path, default=Path("out/demo"), metavar="DIR",
+                      help="where to write report.json and map.png (default: out/demo)")
+
+    from homekb_sim.cli import add_parser as _episode_parser
+
+    _episode_parser(sub)
+
+    from .learning.commands import add_parsers as _learning_parsers
+
+    _learning_parsers(sub, _common)
+
+    serve = sub.add_parser("serve", help="run the gRPC server (Knowledge and Command services)",
+                           description="Serve the KB over gRPC on 127.0.0.1 (health checking and "
+                                       "reflection included); SIGTERM stops it gracefully.")
+    from .serve import add_arguments as _serve_arguments
+
+    _serve_arguments(serve)
+    _common(serve)
     return parser
 
 
@@ -135,16 +178,27 @@ def _dispatch(args: argparse.Namespace) -> int:
         return _say(args)
     if args.command == "parse":
         return _parse(args)
+    if args.command == "serve":
+        from .serve import serve
+
+        return serve(args)
     if args.command == "demo":
         from .demo import run_demo
 
-        with _open_kb(args) as kb:
-            return run_demo(kb, sys.stdout)
+        return run_demo(args.out, sys.stdout)
+    if args.command == "episode":
+        from homekb_sim.cli import run as _run_episodes
+
+        return _run_episodes(args)
+    if args.command in ("learn", "images"):
+        from .learning.commands import run as _run_learning
+
+        return _run_learning(args, _open_kb, build_parser())
     raise AssertionError(args.command)
 
 
 def _ask(args: argparse.Namespace) -> int:
-    with _open_kb(args) as kb:
+    with (_client(args) if args.server else _open_kb(args)) as kb:
         answer = kb.ask(args.query, kind=args.kind or "instances", direct=args.direct)
     if args.json:
         print(json.dumps(answer.to_json(), indent=2, ensure_ascii=False))
@@ -193,8 +247,12 @@ def _say(args: argparse.Namespace) -> int:
     interactive = not args.answer
     user = (TerminalUser(sys.stdin, sys.stderr if args.json else sys.stdout) if interactive
             else ScriptedUser(list(args.answer)))
-    with _open_kb(args) as kb:
-        result = Interpreter(kb, policy=args.policy).run(args.text, user)
+    if args.server:
+        with _client(args) as client:
+            result = client.say(args.text, user=user, policy=args.policy)
+    else:
+        with _open_kb(args) as kb:
+            result = Interpreter(kb, policy=args.policy).run(args.text, user)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
     else:
@@ -229,8 +287,12 @@ def format_interpretation(result, show_dialog: bool = True) -> str:
 def _parse(args: argparse.Namespace) -> int:
     from .interpret import parse_goals
 
-    with _open_kb(args) as kb:
-        goals = parse_goals(kb, args.text)
+    if args.server:
+        with _client(args) as client:
+            goals = client.parse(args.text)
+    else:
+        with _open_kb(args) as kb:
+            goals = parse_goals(kb, args.text)
     if args.json:
         print(json.dumps([g.to_json() for g in goals], indent=2, ensure_ascii=False))
         return EXIT_OK
@@ -265,7 +327,7 @@ def _import(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
-    with _open_kb(args) as kb:
+    with (_client(args) if args.server else _open_kb(args)) as kb:
         problems = kb.check()
     if args.json:
         print(json.dumps({"consistent": not problems, "violations": [

@@ -85,6 +85,7 @@ class Grounder:
     kb: KnowledgeBase
     facts: FactCache = None  # type: ignore[assignment]
     _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
+    _supers: dict[str, set[str]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.facts is None:
@@ -126,6 +127,18 @@ class Grounder:
             if located is not None:
                 members = self._filter_located(members, located)
             return Referent(words, "class", cls, members, role, located, definite)
+        for cls in classes:
+            # A class that overlaps the role's type without being below or above it (a
+            # learned "seal" whose one instance is a graspable washer) denotes its
+            # members of that type; "things" (above every object) still do not.
+            if self._overlaps(cls, allowed):
+                found = self.kb.ask(f"<{cls.iri}>").results
+                self.facts.prefetch(found)
+                members = tuple(m for m in found if self._fits(m, allowed))
+                if members:
+                    if located is not None:
+                        members = self._filter_located(members, located)
+                    return Referent(words, "class", cls, members, role, located, definite)
         thing = (individuals or classes)[0]
         raise WrongType(f"the {words} is not {what}" if individuals
                         else f"{_plural(words)} are not {what}", details=thing)
@@ -163,6 +176,15 @@ class Grounder:
             supers.add(c.iri)
             self._type_cache[key] = bool(supers & set(allowed))
         return self._type_cache[key]
+
+    def _overlaps(self, c: Entity, allowed: tuple[str, ...]) -> bool:
+        """Whether no allowed class is below ``c`` (so ``c`` is not a mere ancestor)."""
+        for a in allowed:
+            if a not in self._supers:
+                self._supers[a] = {s.iri for s in self.kb.get_super_classes_of_class_expression(f"<{a}>")}
+            if c.iri in self._supers[a] or c.iri == a:
+                return False
+        return True
 
     def _filter_located(self, members: tuple[Entity, ...], where: Referent) -> tuple[Entity, ...]:
         """The members stated or observed to be at one of the places ``where`` denotes."""

@@ -376,6 +376,12 @@ class KnowledgeBase:
         """(normalised name, IRI, kind) for every name the KB knows."""
         return [(d["key"], d["iri"], d["kind"]) for d in self._call("lexicon")]
 
+    def annotation_values(self, prop_iri: str) -> list[tuple[Entity, LiteralValue]]:
+        """Every (entity, literal) of one property, by its full IRI: e.g. the classes'
+        ``home:wordnetSense`` annotations, which concept learning matches words against."""
+        return [(Entity.from_json(d["subject"]), LiteralValue.from_json(d["value"]))
+                for d in self._call("annotation_values", property=prop_iri)]
+
     # ------------------------------------------------------------------ store
 
     def check(self) -> list[Violation]:

@@ -1,0 +1,289 @@
+"""Choosing the sense (thesis section 3.5): the scores decide, or the user does.
+
+Section 3.5.1's three cases: (1) the top sense is right and no other is close; (2) it
+is right but a second is close; (3) it is wrong. The robot cannot tell (1) from (3) by
+the scores, but it can see when the top two are close: then it asks, naming each sense
+by its first synonym or hypernym -- "Is it a spanner or a twist?" (section 3.7.2.2). The
+user may pick one, say "neither" (the robot then reads out the glosses), or describe the
+thing in their own words, which is matched against the glosses. With ``ask="always"``
+the robot also confirms a clear winner, which catches case (3). Interaction stays
+short: at most two questions.
+
+"Close" is a relative margin, (s1 - s2) / s1, below a threshold calibrated per backbone
+on real photos (bench/bench_learning_photos.py; figures in bench/README.md).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from homekb.answer_parser import AnswerSyntaxError, parse_answer
+from homekb.dialog import Question, User
+from homekb.learning.scoring import SenseScore
+from homekb.learning.senses import Sense
+
+__all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess", "decide",
+           "sense_question", "gloss_question", "confirm_question", "match_description",
+           "relative_margin"]
+
+#: Relative margin under which the top two senses count as close, per backbone,
+#: calibrated on the 455 ImageNet photos whose label has two or more noun senses
+#: (bench/bench_learning_photos.py, leave-one-out, photos + captioned clip-art): the
+#: margin that maximises accuracy - 0.25 x questions asked, i.e. ask where at least one
+#: question in four fixes a wrong sense. EfficientNet-Lite2: 0.05 (top-1 88.1% -> 94.9%
+#: with 23% of learnings asking; 0.06 on the photos alone, 91.0% -> 95.8%, 13% asking).
+#: Colour histograms are so unreliable that the same rule asks 75% of the time (0.30).
+#: ResNet-152 could not be run here: it gets the network's value, uncalibrated.
+DEFAULT_MARGINS = {"efficientnet-lite2": 0.05, "colour-histogram": 0.30, "resnet152": 0.05}
+FALLBACK_MARGIN = 0.05
+ASK_POLICIES = ("close", "always", "never")
+
+_STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
+these those thing something used use which who what one kind sort type like i think
+very some any be was do does can could""".split())
+
+
+def relative_margin(top: float | None, second: float | None) -> float | None:
+    """(s1 - s2) / s1; 1.0 when the second has no score; None when the top has none."""
+    if top is None or top <= 0:
+        return None
+    if second is None:
+        return 1.0
+    return (top - second) / top
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """The ranked scores and which case of section 3.5.1 they look like."""
+
+    case: str                       # "single" | "clear" | "close" | "no_images"
+    ranked: tuple[SenseScore, ...]  # best first; senses without images last, in WordNet order
+    margin: float | None            # relative margin of the top two
+    threshold: float
+
+    def to_json(self) -> dict:
+        return {"case": self.case, "margin": self.margin, "threshold": self.threshold,
+                "ranking": [s.sense.synset for s in self.ranked]}
+
+
+def assess(scores: Sequence[SenseScore], threshold: float) -> Assessment:
+    """Rank the senses and name the case."""
+    ranked = tuple(sorted(scores, key=lambda s: (s.score is None, -(s.rank_score), s.sense.number)))
+    if len(ranked) == 1:
+        return Assessment("single", ranked, None, threshold)
+    if ranked[0].score is None:
+        return Assessment("no_images", ranked, None, threshold)
+    m = relative_margin(ranked[0].score, ranked[1].score)
+    case = "close" if m is not None and m < threshold else "clear"
+    return Assessment(case, ranked, m, threshold)
+
+
+@dataclass
+class Decision:
+    """The sense chosen (None: none of WordNet's senses, learn it as a plain object), who
+    decided, and the questions asked with their answers."""
+
+    sense: Sense | None
+    decided_by: str                  # "images" | "user" | "wordnet" | "default"
+    asked: list[tuple[Question, str | None]] = field(default_factory=list)
+    note: str = ""
+
+    def to_json(self) -> dict:
+        return {"sense": self.sense.synset if self.sense else None, "decided_by": self.decided_by,
+                "note": self.note,
+                "dialog": [{"robot": q.text, "user": a, "label": q.label} for q, a in self.asked]}
+
+
+def _article(name: str) -> str:
+    return ("an " if name[:1].lower() in "aeiou" else "a ") + name
+
+
+def sense_question(a: Sense, b: Sense) -> Question:
+    """ "Is it a spanner or a twist?" (glosses added when both would sound the same)."""
+    x, y = a.short_name, b.short_name
+    if x.lower() == y.lower():
+        text = f"Is it {_article(x)} ({a.gloss}) or {_article(y)} ({b.gloss})?"
+    else:
+        text = f"Is it {_article(x)} or {_article(y)}?"
+    return Question("sense", text, "choice", (x, y), a.word)
+
+
+def gloss_question(senses: Sequence[Sense]) -> Question:
+    """The glosses read out, numbered: the user picks one, describes it, or says none."""
+    items = "; ".join(f"{i}: {s.gloss}" for i, s in enumerate(senses, 1))
+    word = senses[0].word if senses else "it"
+    return Question("gloss", f"Which of these is the {word}? {items}. Or tell me what it is.",
+                    "choice", tuple(s.gloss for s in senses), word)
+
+
+def confirm_question(s: Sense) -> Question:
+    return Question("confirm", f"Is it {_article(s.short_name)}: {s.gloss}?", "yes_no",
+                    (s.short_name,), s.word)
+
+
+def _tokens(text: str) -> set[str]:
+    from homekb.learning.captions import _lemma
+
+    return {_lemma(t) for t in re.findall(r"[a-z]+", text.lower()) if t not in _STOP and len(t) > 1}
+
+
+def _sense_words(s: Sense) -> set[str]:
+    words = _tokens(s.gloss)
+    for lem in s.lemmas:
+        words |= _tokens(lem)
+    for h in s.chain[:2]:
+        for lem in h.lemmas:
+            words |= _tokens(lem)
+    return words - _tokens(s.word)
+
+
+def match_description(text: str, senses: Sequence[Sense]) -> Sense | None:
+    """The sense whose gloss (with its synonyms and first hypernyms) shares the most words
+    with a free description; None when none shares a word or two tie."""
+    said = _tokens(text)
+    if not said:
+        return None
+    scored = sorted(((len(said & _sense_words(s)), -s.number, s) for s in senses),
+                    key=lambda t: (t[0], t[1]), reverse=True)
+    if not scored or scored[0][0] == 0:
+        return None
+    if len(scored) > 1 and scored[1][0] == scored[0][0]:
+        return None
+    return scored[0][2]
+
+
+def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
+    """The one sense that ``words`` name by a synonym or its first hypernym ("a spanner")."""
+    from homekb.learning.captions import _query_term
+
+    key = _query_term(words)
+    if not key:
+        return None
+    found = []
+    for s in senses:
+        names = {_query_term(lem) for lem in s.synonyms}
+        names.add(_query_term(s.short_name))
+        if s.chain:
+            names |= {_query_term(lem) for lem in s.chain[0].lemmas}
+        if key in names:
+            found.append(s)
+    return found[0] if len(found) == 1 else None
+
+
+@dataclass(frozen=True)
+class _Reading:
+    kind: str                  # "sense" | "neither" | "any" | "unknown" | "yes" | "no"
+    sense: Sense | None = None
+
+
+def _read(text: str | None, offered: Sequence[Sense], every: Sequence[Sense], expects: str) -> _Reading:
+    """What an answer to a sense, gloss or confirm question says."""
+    if text is None or not text.strip():
+        return _Reading("unknown")
+    try:
+        ans = parse_answer(text, expects)
+    except AnswerSyntaxError:
+        ans = None
+    if ans is not None:
+        if ans.kind in ("yes", "no") and expects == "yes_no":
+            return _Reading(ans.kind)
+        if ans.kind == "neither":
+            return _Reading("neither")
+        if ans.kind == "any":
+            return _Reading("any")
+        if ans.kind == "unknown":
+            return _Reading("unknown")
+        if ans.kind == "ordinal":
+            n = int(ans.value or "0")
+            if n == -1:
+                n = len(offered)
+            if 1 <= n <= len(offered):
+                return _Reading("sense", offered[n - 1])
+        if ans.kind in ("thing", "place") and ans.phrase is not None:
+            words = ans.phrase.text
+            s = _named(words, offered) or _named(words, every)
+            if s is not None:
+                return _Reading("sense", s)
+        if ans.kind in ("yes", "no") and ans.polarity == "no" and expects != "yes_no":
+            return _Reading("neither")
+    # A free description: match it against the glosses, offered senses first.
+    s = match_description(text, offered) or match_description(text, every)
+    if s is not None:
+        return _Reading("sense", s)
+    return _Reading("unknown")
+
+
+def decide(a: Assessment, user: User | None, ask: str = "close") -> Decision:
+    """Choose the sense: by the scores, or by asking ``user`` (section 3.5.2)."""
+    if ask not in ASK_POLICIES:
+        raise ValueError(f"ask must be one of {', '.join(ASK_POLICIES)}, not {ask!r}")
+    ranked = [s.sense for s in a.ranked]
+    top = ranked[0]
+    every = sorted(ranked, key=lambda s: s.number)
+    may_ask = user is not None and ask != "never"
+    if a.case == "single":
+        return Decision(top, "wordnet", note="WordNet knows one noun sense")
+    if a.case == "no_images":
+        first = every[0]
+        if not may_ask:
+            return Decision(first, "wordnet", note="no images found for any sense: WordNet's first sense")
+        return _gloss_round(every, every, user, Decision(first, "wordnet"),
+                            fallback=first, why="no images found for any sense")
+    second = ranked[1]
+    if a.case == "close" and may_ask:
+        q = sense_question(top, second)
+        reply = user.answer(q)
+        d = Decision(top, "images", [(q, reply)])
+        r = _read(reply, [top, second], every, "choice")
+        if r.kind == "sense":
+            d.sense, d.decided_by = r.sense, "user"
+            return d
+        if r.kind == "neither":
+            rest = [s for s in every if s not in (top, second)]
+            if not rest:
+                d.sense, d.decided_by = None, "user"
+                d.note = "none of WordNet's senses: learned as a plain object"
+                return d
+            return _gloss_round(rest, every, user, d, fallback=None, why="neither")
+        d.note = "no clear answer: the best-scoring sense"
+        return d
+    if ask == "always" and may_ask:
+        q = confirm_question(top)
+        reply = user.answer(q)
+        d = Decision(top, "images", [(q, reply)])
+        r = _read(reply, [top], every, "yes_no")
+        if r.kind in ("yes", "any"):
+            d.decided_by = "user"
+            return d
+        if r.kind == "sense":
+            d.sense, d.decided_by = r.sense, "user"
+            return d
+        if r.kind in ("no", "neither"):
+            rest = [s for s in every if s is not top]
+            return _gloss_round(rest, every, user, d, fallback=None, why="not the best-scoring sense")
+        d.note = "no clear answer: the best-scoring sense"
+        return d
+    return Decision(top, "images")
+
+
+def _gloss_round(listed: Sequence[Sense], every: Sequence[Sense], user: User, d: Decision,
+                 fallback: Sense | None, why: str) -> Decision:
+    """Read out the glosses; take the one picked or described."""
+    q = gloss_question(listed)
+    reply = user.answer(q)
+    d.asked.append((q, reply))
+    r = _read(reply, listed, every, "choice")
+    if r.kind == "sense":
+        d.sense, d.decided_by = r.sense, "user"
+    elif r.kind == "neither":
+        d.sense, d.decided_by = None, "user"
+        d.note = "none of WordNet's senses: learned as a plain object"
+    elif fallback is not None:
+        d.sense, d.decided_by = fallback, "default"
+        d.note = f"{why}; no clear answer: WordNet's first sense"
+    else:
+        d.sense, d.decided_by = None, "default"
+        d.note = f"{why}; no clear answer: learned as a plain object"
+    return d

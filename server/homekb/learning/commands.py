@@ -1,0 +1,226 @@
+"""The ``homekb learn`` and ``homekb images`` commands (the CLI's concept learning part).
+
+Kept apart from ``homekb.cli`` so the learning options live with the learning code;
+``cli.build_parser`` adds these parsers and ``cli._dispatch`` hands the commands here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import TextIO
+
+from homekb.learning.queries import SETTINGS
+
+__all__ = ["add_parsers", "run", "format_result"]
+
+
+def _images_arg(text: str) -> str | int:
+    if text in SETTINGS:
+        return text
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'small', 'large' or a number, not {text!r}") from None
+
+
+def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
+    """Add ``learn`` and ``images`` to the CLI's subparsers."""
+    from homekb.learning.features import BACKBONES
+
+    learn = sub.add_parser(
+        "learn", help="learn a new object from its name and a picture (WordNet + image analysis)",
+        description="Learn a new object concept (thesis chapter 3): the noun senses of NAME in "
+                    "WordNet are scored by how much the picture looks like images found for each "
+                    "sense; when the two best are close the robot asks (\"Is it a spanner or a "
+                    "twist?\"). Then the new classes and an instance go into the KB as one change.")
+    learn.add_argument("--name", required=True, help="what the object is called, e.g. wrench")
+    learn.add_argument("--image", required=True, type=Path, metavar="FILE",
+                       help="a picture of it (JPEG, PNG, GIF, BMP, WebP, TIFF or SVG)")
+    learn.add_argument("--where", default=None, metavar="TEXT",
+                       help='where it is, e.g. "on the sideboard" (default: unknown)')
+    learn.add_argument("--answer", action="append", default=[], metavar="TEXT",
+                       help="an answer to the robot's next question (repeat for several); "
+                            "with --answer no terminal is used")
+    learn.add_argument("--images", type=_images_arg, default="small", metavar="N",
+                       help="images per query: small (10, default), large (50) or a number")
+    learn.add_argument("--backbone", choices=sorted(BACKBONES), default="efficientnet-lite2",
+                       help="image features (default efficientnet-lite2; resnet152 needs torchvision "
+                            "and its weights already on the machine)")
+    learn.add_argument("--ask", choices=("close", "always", "never"), default="close",
+                       help="when to ask: when the best two senses are close (default), always "
+                            "(also confirm a clear winner), never")
+    learn.add_argument("--margin", type=float, default=None,
+                       help="relative margin under which the two best senses count as close "
+                            "(default: calibrated for the backbone)")
+    learn.add_argument("--corpus", action="append", default=[], type=Path, metavar="DIR",
+                       help="also search a folder whose file names start with WordNet IDs "
+                            "(ImageNet style, n03481172_...jpg)")
+    learn.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    learn.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    common(learn)
+
+    images = sub.add_parser("images", help="the image corpora used for learning: add a folder, search")
+    isub = images.add_subparsers(dest="images_command", metavar="ACTION")
+    add = isub.add_parser("add", help="add a folder of captioned or named pictures",
+                          description="Add a folder of your own pictures to the images the robot "
+                                      "learns from. A picture's caption is the first line of a .txt "
+                                      "file of the same name beside it, else its file name "
+                                      "(red_mug-2.jpg: 'red mug'); folder names count too.")
+    add.add_argument("folder", type=Path, metavar="DIR")
+    common(add)
+    search = isub.add_parser("search", help="show the images a query finds")
+    search.add_argument("query", help='e.g. "washer seal"')
+    search.add_argument("-n", type=int, default=10, help="how many (default 10)")
+    search.add_argument("--json", action="store_true")
+    common(search)
+    info = isub.add_parser("info", help="the corpora and how many images each has")
+    info.add_argument("--json", action="store_true")
+    common(info)
+
+
+def run(args: argparse.Namespace, open_kb: Callable[[argparse.Namespace], object],
+        parser: argparse.ArgumentParser | None = None) -> int:
+    """Run ``learn`` or ``images ACTION``; returns the exit status."""
+    if args.command == "learn":
+        return _learn(args, open_kb)
+    if args.images_command is None:
+        if parser is not None:
+            parser.parse_args(["images", "--help"])
+        return 2
+    return {"add": _add, "search": _search, "info": _info}[args.images_command](args)
+
+
+def _data_dir(args: argparse.Namespace) -> Path:
+    from homekb.paths import default_data_dir
+
+    return Path(args.data_dir) if args.data_dir is not None else default_data_dir()
+
+
+class _Progress:
+    """Progress on stderr: one line per stage, redrawn in place on a terminal."""
+
+    def __init__(self, out: TextIO) -> None:
+        self.out = out
+        self.tty = out.isatty()
+        self.stage = None
+
+    def __call__(self, p) -> None:
+        line = f"[{p.stage}] {p.message}"
+        if self.tty:
+            self.out.write("\r\033[K" + line[:150])
+            if p.done >= p.total:
+                self.out.write("\n")
+        elif p.stage != self.stage or p.done >= p.total:
+            if p.stage != self.stage or p.stage != "search":
+                self.out.write(line + "\n")
+        self.stage = p.stage
+        self.out.flush()
+
+
+def _learn(args: argparse.Namespace, open_kb) -> int:
+    from homekb.dialog import ScriptedUser, TerminalUser
+    from homekb.learning.captions import CaptionIndex
+    from homekb.learning.features import backbone_by_name
+    from homekb.learning.imagenet import WordNetIdSource
+    from homekb.learning.learner import Learner, default_source
+    from homekb.learning.sources import MultiSource
+
+    interactive = not args.answer
+    user = (TerminalUser(sys.stdin, sys.stderr if args.json else sys.stdout) if interactive
+            else ScriptedUser(list(args.answer)))
+    progress = None if args.quiet else _Progress(sys.stderr)
+    with open_kb(args) as kb:
+        source = default_source(kb.data_dir)
+        if args.corpus:
+            assert isinstance(source, CaptionIndex)
+            source = MultiSource([source] + [WordNetIdSource(d) for d in args.corpus])
+        learner = Learner(kb, source=source, backbone=backbone_by_name(args.backbone),
+                          images=args.images, margin=args.margin, ask=args.ask)
+        result = learner.learn(args.name, args.image, where=args.where, user=user, progress=progress)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
+    else:
+        print(format_result(result, show_dialog=not interactive))
+    return 0
+
+
+def format_result(result, show_dialog: bool = True) -> str:
+    """Scores per sense, the dialog, the sense chosen and what was added, for a terminal."""
+    from homekb.cli import short_iri
+
+    a = result.analysis
+    lines = [f"Senses of '{result.word}' ({a.backbone}, {a.images_per_query} images per query):"]
+    chosen = result.sense.synset if result.sense else None
+    for sc in sorted(a.scores, key=lambda s: s.sense.number):
+        mark = "*" if sc.sense.synset == chosen else " "
+        score = "  -  " if sc.score is None else f"{sc.score:.3f}"
+        lines.append(f" {mark} {sc.sense.number}. {score}  {sc.sense.synset:<22} {sc.sense.gloss[:60]}"
+                     f"  ({sc.images} images)")
+    m = result.assessment
+    lines.append(f"Case: {m.case}" + (f" (relative margin {m.margin:.3f}; asks below {m.threshold:.3f})"
+                                      if m.margin is not None else ""))
+    if show_dialog and result.decision.asked:
+        lines.append("Dialog:")
+        for q, ans in result.decision.asked:
+            lines.append(f"  robot: {q.text}")
+            lines.append(f"  you:   {ans if ans is not None else '(no answer)'}")
+    if result.decision.note:
+        lines.append(f"Note: {result.decision.note}")
+    u = result.update
+    if u.classes:
+        lines.append("New classes:")
+        for c in u.classes:
+            lines.append(f"  {short_iri(c.iri)} '{c.label}' ⊑ {short_iri(c.parent)}"
+                         + (f"  [{c.synset}]" if c.synset else ""))
+    else:
+        lines.append(f"Known class: {short_iri(u.word_class)}")
+    lines.append(f"Instance: {short_iri(u.instance)} '{u.instance_label}'"
+                 + (f" {short_iri(u.placement.property)} {short_iri(u.placement.place.iri)}"
+                    if u.placement else " (location unknown)"))
+    lines.append(f"robot: {result.message}")
+    return "\n".join(lines)
+
+
+def _add(args: argparse.Namespace) -> int:
+    from homekb.learning.captions import FolderRegistry
+    from homekb.learning.learner import default_source, learning_dir
+
+    data = _data_dir(args)
+    folder, count = FolderRegistry(learning_dir(data)).add(args.folder)
+    total = len(default_source(data))  # rebuilds the index with the new folder
+    print(f"added {folder}: {count} image(s); {total} images in all")
+    return 0
+
+
+def _search(args: argparse.Namespace) -> int:
+    from homekb.learning.learner import default_source
+
+    r = default_source(_data_dir(args)).search(args.query, max(1, args.n))
+    if args.json:
+        print(json.dumps([h.to_json() for h in r.hits], indent=2, ensure_ascii=False))
+        return 0
+    print(f"{len(r.hits)} image(s) for '{args.query}'")
+    for h in r.hits:
+        print(f"  {h.path}  ({h.source}: {h.caption[:60]})")
+    return 0
+
+
+def _info(args: argparse.Namespace) -> int:
+    from homekb.learning.captions import FolderRegistry
+    from homekb.learning.learner import default_source, learning_dir
+
+    data = _data_dir(args)
+    counts = default_source(data).counts()
+    folders = [str(p) for p in FolderRegistry(learning_dir(data)).folders()]
+    if args.json:
+        print(json.dumps({"corpora": counts, "folders": folders}, indent=2))
+        return 0
+    for name, n in counts.items():
+        print(f"  {name}: {n} images")
+    if not counts:
+        print("  (no corpora installed: run scripts/setup.sh)")
+    return 0
