@@ -99,6 +99,20 @@ down_edge(D, M) :-                       % M ⊑ (D and ...) or M ≡ (D and ...
     intersection_owner(L, N),
     (   rdf(M, rdfs:subClassOf, N) ; rdf(M, owl:equivalentClass, N) ; rdf(N, owl:equivalentClass, M) ),
     \+ rdf_is_bnode(M).
+down_edge(D, M) :-                       % M ⊑ P some X, domain(P) = D
+    told_superexpr(M, E),
+    \+ rdf_is_bnode(M),
+    at_least(E, N, P, _), N >= 1,
+    property_domain_or_range(P, R),
+    expr_named_part(R, D),
+    M \== D.
+down_edge(D, C) :-                       % C ≡ A or B, both below D
+    told_equivalent_expr(C, or([E1|Es])),
+    \+ rdf_is_bnode(C),
+    C \== D,
+    expr_named_part(E1, A),
+    subclass_of(A, D),
+    all_subsumed(Es, class(D)).
 down_edge(D, A) :-                       % D ≡ A or B
     told_equivalent_expr(D, or(Es)),
     member(class(A), Es),
@@ -129,6 +143,20 @@ subclass_edge(C, D) :-
     \+ rdf_is_bnode(C),
     expr_named_part(E, D),
     D \== C.
+subclass_edge(C, D) :-                   % C ⊑ P some X  gives  C ⊑ domain(P)
+    told_superexpr(C, E),
+    \+ rdf_is_bnode(C),
+    at_least(E, N, P, _), N >= 1,
+    property_domain_or_range(P, R),
+    expr_named_part(R, D),
+    D \== C.
+subclass_edge(C, D) :-                   % C == A or B, A ⊑ D, B ⊑ D  gives  C ⊑ D
+    told_equivalent_expr(C, or([E1|Es])),
+    \+ rdf_is_bnode(C),
+    expr_named_part(E1, A),
+    subclass_of(A, D),
+    D \== C,
+    all_subsumed(Es, class(D)).
 subclass_edge(A, C) :-                   % C == A or B  gives  A ⊑ C
     told_equivalent_expr(C, or(Es)),
     member(class(A), Es),
@@ -555,11 +583,15 @@ at_most(only(P, not(X)), 0, P, X).
 property_domain_or_range(P, D) :-
     atom(P),
     subproperty_of(P, Q),
-    rdf(Q, rdfs:domain, D0),
+    (   rdf(Q, rdfs:domain, D0)
+    ;   inverse_prop(Q, Inv), rdf(Inv, rdfs:range, D0)   % domain(P) = range(P's inverse)
+    ),
     rdf_expr(D0, D).
 property_domain_or_range(inverse(P), R) :-
     subproperty_of(P, Q),
-    rdf(Q, rdfs:range, R0),
+    (   rdf(Q, rdfs:range, R0)
+    ;   inverse_prop(Q, Inv), rdf(Inv, rdfs:domain, R0)
+    ),
     rdf_expr(R0, R).
 
 %!  ce_disjoint(+E, +F) is semidet.

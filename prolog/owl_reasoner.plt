@@ -292,6 +292,11 @@ test(unsatisfiable_classes, Cs == Exp) :-
     kb_sync,
     findall(C, class_unsatisfiable(C), Cs0), sort(Cs0, Cs),
     g([t:'Broken'], Exp).
+test(subclass_search_up_and_down_agree, Down == Up) :-
+    kb_sync,
+    findall(C-D, ( owl_rdf:named_class(C), owl_reasoner:subclass_up(C, D) ), Up0), sort(Up0, Up),
+    abolish_all_tables,
+    findall(C-D, ( owl_rdf:named_class(D), owl_reasoner:subclass_down(D, C) ), Down0), sort(Down0, Down).
 test(unsatisfiable_class_not_a_subclass_answer, Cs == Exp) :-
     subs(class(t:'Object'), true, Cs),           % the OWL API puts Broken with owl:Nothing
     g([t:'Book', t:'Cup', t:'Drink', t:'Graspable'], Exp).
