@@ -83,14 +83,11 @@ class WorldError(ValueError):
 # --------------------------------------------------------------------------- data
 
 
-@dataclass(frozen=True)
-class Room:
-    """A room: a rectangle on the floor plane (metres), typed with ontology classes."""
+class _Named:
+    """The main class and the main label of a world entity: the first of each."""
 
-    id: str
-    classes: tuple[str, ...]  # class IRIs, the first is the main one
-    labels: tuple[str, ...]  # the first is the main label
-    extent: tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
+    classes: tuple[str, ...]
+    labels: tuple[str, ...]
 
     @property
     def class_iri(self) -> str:
@@ -99,6 +96,17 @@ class Room:
     @property
     def label(self) -> str:
         return self.labels[0]
+
+
+@dataclass(frozen=True)
+class Room(_Named):
+    """A room: a rectangle on the floor plane (metres), typed with ontology classes."""
+
+    id: str
+    classes: tuple[str, ...]  # class IRIs, the first is the main one
+    labels: tuple[str, ...]  # the first is the main label
+    extent: tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
+
 
     @property
     def centre(self) -> tuple[float, float]:
@@ -127,7 +135,7 @@ class Doorway:
 
 
 @dataclass(frozen=True)
-class Furniture:
+class Furniture(_Named):
     """Static furniture. ``pose`` is the footprint centre and yaw (radians, CCW)."""
 
     id: str
@@ -138,13 +146,6 @@ class Furniture:
     size: tuple[float, float, float]  # width (local x), depth (local y), height
     colour: str | None = None
 
-    @property
-    def class_iri(self) -> str:
-        return self.classes[0]
-
-    @property
-    def label(self) -> str:
-        return self.labels[0]
 
     def footprint(self) -> list[tuple[float, float]]:
         """The four floor corners, counter-clockwise."""
@@ -172,7 +173,7 @@ class Placement:
 
 
 @dataclass(frozen=True)
-class WorldObject:
+class WorldObject(_Named):
     """A graspable object. ``placement`` is the ground truth (``None``: the file does not
     say, the simulator chooses). ``location_known`` says whether the KB is told it."""
 
@@ -184,13 +185,6 @@ class WorldObject:
     location_known: bool = True
     colour: str | None = None
 
-    @property
-    def class_iri(self) -> str:
-        return self.classes[0]
-
-    @property
-    def label(self) -> str:
-        return self.labels[0]
 
     @property
     def kb_placement(self) -> Placement | None:
