@@ -22,7 +22,8 @@ from importlib.metadata import version
 from homekb.client import HomekbClient
 from homekb.service_command import CommandService
 from homekb.service_knowledge import KnowledgeService
-from homekb.v1 import command_pb2, knowledge_pb2
+from homekb.service_learn import LearnService
+from homekb.v1 import command_pb2, knowledge_pb2, learn_pb2
 
 REPO = Path(__file__).resolve().parents[1]
 GENERATED = REPO / "server" / "homekb" / "v1"
@@ -38,7 +39,7 @@ def regenerated(tmp_path_factory) -> Path:
 
 
 def test_there_is_generated_code_for_every_proto():
-    assert {p.stem for p in PROTOS} == {"types", "knowledge", "command"}
+    assert {p.stem for p in PROTOS} == {"types", "knowledge", "command", "learn"}
     for p in PROTOS:
         for suffix in ("_pb2.py", "_pb2.pyi", "_pb2_grpc.py"):
             assert (GENERATED / f"{p.stem}{suffix}").is_file(), f"{p.stem}{suffix}: run scripts/gen_protos.py"
@@ -85,7 +86,8 @@ def test_committed_files_are_what_the_generator_writes(regenerated):
 
 @pytest.mark.parametrize("service,servicer", [
     (knowledge_pb2.DESCRIPTOR.services_by_name["Knowledge"], KnowledgeService),
-    (command_pb2.DESCRIPTOR.services_by_name["Command"], CommandService)])
+    (command_pb2.DESCRIPTOR.services_by_name["Command"], CommandService),
+    (learn_pb2.DESCRIPTOR.services_by_name["Learn"], LearnService)])
 def test_every_rpc_has_a_servicer_method(service, servicer):
     missing = [m.name for m in service.methods if not callable(getattr(servicer, m.name, None))]
     assert missing == []
@@ -94,7 +96,8 @@ def test_every_rpc_has_a_servicer_method(service, servicer):
 def test_every_rpc_is_reached_by_the_client_library():
     source = Path(sys.modules[HomekbClient.__module__].__file__).read_text()
     for service in (knowledge_pb2.DESCRIPTOR.services_by_name["Knowledge"],
-                    command_pb2.DESCRIPTOR.services_by_name["Command"]):
+                    command_pb2.DESCRIPTOR.services_by_name["Command"],
+                    learn_pb2.DESCRIPTOR.services_by_name["Learn"]):
         for m in service.methods:
             assert f'"{m.name}"' in source or f"._command.{m.name}(" in source \
-                or f"._knowledge.{m.name}(" in source, m.name
+                or f"._knowledge.{m.name}(" in source or f"._learn.{m.name}(" in source, m.name

@@ -124,6 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
     from .learning.commands import add_parsers as _learning_parsers
 
     _learning_parsers(sub, _common)
+    _remote(sub.choices["learn"])
 
     serve = sub.add_parser("serve", help="run the gRPC server (Knowledge and Command services)",
                            description="Serve the KB over gRPC on 127.0.0.1 (health checking and "

@@ -6,6 +6,7 @@
         kb.default_locations("mug")
         result = kb.say("Find a drink", answers=["the milk"])   # an Interpretation
         kb.assert_facts([("hw:soda", "home:isOn", "hw:dining_table")])
+        kb.learn("wrench", "wrench.png", where="on the sideboard")  # a LearnOutcome
 
 Answers come back as the same dataclasses a local KnowledgeBase returns (Entity,
 DLAnswer, Violation, PlaceCandidate, Interpretation with its plan and steps), and
@@ -36,6 +37,8 @@ from .v1 import command_pb2 as cmd
 from .v1 import command_pb2_grpc
 from .v1 import knowledge_pb2 as kn
 from .v1 import knowledge_pb2_grpc
+from .v1 import learn_pb2 as lp
+from .v1 import learn_pb2_grpc
 
 SERVER_ENV = "HOMEKB_SERVER"
 TOKEN_ENV = "HOMEKB_TOKEN"
@@ -152,6 +155,33 @@ class Conversation:
             self.cancel()
 
 
+@dataclass(frozen=True)
+class LearnOutcome:
+    """What a learn over the server did: the senses scored (``senses``, a
+    ``homekb.v1.Senses``; None when no scores came, e.g. an error before) and the result
+    (``learned``, a ``homekb.v1.Learned``: the sense chosen, the dialog, the update)."""
+
+    senses: lp.Senses | None
+    learned: lp.Learned
+
+    @property
+    def sense(self) -> str | None:
+        return self.learned.sense if self.learned.HasField("sense") else None
+
+    @property
+    def message(self) -> str:
+        return self.learned.message
+
+    def to_json(self) -> dict:
+        from google.protobuf.json_format import MessageToDict
+
+        return {"senses": MessageToDict(self.senses) if self.senses is not None else None,
+                **MessageToDict(self.learned)}
+
+
+_ASK = {"close": lp.ASK_CLOSE, "always": lp.ASK_ALWAYS, "never": lp.ASK_NEVER}
+
+
 class HomekbClient:
     """A connection to a homekb server. ``target`` defaults to ``$HOMEKB_SERVER`` or
     127.0.0.1:50051; ``token`` to ``$HOMEKB_TOKEN``; ``root_certificates`` (PEM bytes)
@@ -174,6 +204,7 @@ class HomekbClient:
             self._channel = grpc.insecure_channel(self.target, options=options)
         self._knowledge = knowledge_pb2_grpc.KnowledgeStub(self._channel)
         self._command = command_pb2_grpc.CommandStub(self._channel)
+        self._learn = learn_pb2_grpc.LearnStub(self._channel)
 
     # ------------------------------------------------------------------ plumbing
 
@@ -463,6 +494,60 @@ class HomekbClient:
             raise self._error(exc) from None
         return DialogStatus(active_dialogs=s.active_dialogs, max_dialogs=s.max_dialogs)
 
+    # ------------------------------------------------------------------ learning
+
+    def learn(self, name: str, image: str | Path | bytes, *, where: str | None = None,
+              answers: Sequence[str] | None = None, user: Answerer | None = None,
+              images_per_query: int = 0, ask: str = "close",
+              on_progress: Callable[[lp.LearnProgress], None] | None = None,
+              on_senses: Callable[[lp.Senses], None] | None = None,
+              timeout: float | None = None) -> LearnOutcome:
+        """Learn a new object from its name and a picture (a file or its bytes), as
+        ``homekb learn``: the robot's question, if any, is answered by ``user`` or from
+        ``answers``; ``on_progress`` and ``on_senses`` see the turns as they come."""
+        if ask not in _ASK:
+            raise errors.InvalidArgument(f"ask must be one of {', '.join(_ASK)}, not {ask!r}")
+        answerer = _as_user(user, answers)
+        if isinstance(image, bytes):
+            data, image_name = image, ""
+        else:
+            try:
+                data, image_name = Path(image).read_bytes(), Path(image).name
+            except OSError as exc:
+                raise errors.InvalidArgument(f"cannot read the image {image}: {exc.strerror}") from None
+        teach = lp.Teach(name=name, image=data, image_name=image_name,
+                         images_per_query=images_per_query, ask=_ASK[ask])
+        if where is not None:
+            teach.where = where
+        outgoing: queue.Queue = queue.Queue()
+        outgoing.put(lp.LearnTurn(teach=teach))
+        responses = self._learn.Learn(iter(outgoing.get, None), timeout=timeout, metadata=self._metadata)
+        senses = None
+        try:
+            for event in responses:
+                which = event.WhichOneof("event")
+                if which == "progress" and on_progress is not None:
+                    on_progress(event.progress)
+                elif which == "senses":
+                    senses = event.senses
+                    if on_senses is not None:
+                        on_senses(senses)
+                elif which == "question":
+                    said = answerer.answer(pc.question(event.question))
+                    outgoing.put(lp.LearnTurn(answer=cmd.Answer(text=said) if said is not None
+                                              else cmd.Answer()))
+                elif which == "learned":
+                    outgoing.put(None)
+                    return LearnOutcome(senses, event.learned)
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        except BaseException:
+            responses.cancel()  # a user who gave up, Ctrl-C: abandon the learn, nothing is kept
+            raise
+        finally:
+            outgoing.put(None)
+        raise ServiceError(grpc.StatusCode.UNKNOWN, "the server ended the learn without a result")
+
     def health(self, service: str = "") -> str:
         """The standard health check: SERVING, NOT_SERVING, ... (no token needed)."""
         from grpc_health.v1 import health_pb2, health_pb2_grpc
@@ -475,4 +560,4 @@ class HomekbClient:
         return health_pb2.HealthCheckResponse.ServingStatus.Name(reply.status)
 
 
-__all__ = ["Conversation", "DialogStatus", "HomekbClient", "ServiceError", "WriteOutcome"]
+__all__ = ["Conversation", "DialogStatus", "HomekbClient", "LearnOutcome", "ServiceError", "WriteOutcome"]

@@ -41,6 +41,8 @@ class Limits:
     max_answer_chars: int = 1_000
     max_dialogs: int = 32
     answer_timeout_s: float = 300.0
+    max_image_bytes: int = 4 * 1024 * 1024 - 64 * 1024  # a Learn image: the message limit less room
+    max_learns: int = 4                                   # learns at once (each is CPU-heavy)
 
 
 def checked_text(value: str, what: str, limit: int, *, required: bool = True) -> str:

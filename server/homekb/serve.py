@@ -1,11 +1,11 @@
-"""``homekb serve``: the gRPC server — Knowledge and Command services, health, reflection.
+"""``homekb serve``: the gRPC server — Knowledge, Command and Learn services, health, reflection.
 
 The server opens one KnowledgeBase for its lifetime (one SWI-Prolog per process)
 and serves it to many clients at once: queries and writes are serialized by the
 engine's one thread, dialogs run each in a thread of their own. It listens on
 loopback unless told otherwise: another address needs ``--allow-remote`` and a
 token, and should have TLS. SIGTERM (or Ctrl-C) stops it gracefully: health goes
-NOT_SERVING, open dialogs end UNAVAILABLE, calls in flight get ``--grace``
+NOT_SERVING, open dialogs and learns end UNAVAILABLE, calls in flight get ``--grace``
 seconds, then the KB is closed (every acknowledged write is already journaled).
 
 grpc is imported only when serving, so that the other commands start fast.
@@ -179,26 +179,31 @@ class HomekbServer:
         from .rpc_handlers import Limits, generic_handler
         from .service_command import CommandService
         from .service_knowledge import KnowledgeService
-        from .v1 import command_pb2, knowledge_pb2
+        from .service_learn import LearnService
+        from .v1 import command_pb2, knowledge_pb2, learn_pb2
 
         self.options = options
         self.limits = Limits(max_dialogs=options.max_dialogs, answer_timeout_s=options.answer_timeout)
         self.knowledge = KnowledgeService(kb, self.limits)
         self.command = CommandService(kb, self.limits)
+        self.learn = LearnService(kb, self.limits)
         interceptors = [BearerTokenInterceptor(options.token)] if options.token else []
         self._server = grpc.server(
-            futures.ThreadPoolExecutor(max_workers=options.max_dialogs + options.workers,
+            futures.ThreadPoolExecutor(max_workers=options.max_dialogs + self.limits.max_learns
+                                       + options.workers,
                                        thread_name_prefix="homekb-rpc"),
             interceptors=interceptors,
             options=[("grpc.max_receive_message_length", self.limits.max_message_bytes),
                      ("grpc.max_send_message_length", 64 * 1024 * 1024),
                      ("grpc.so_reuseport", 0)])
         services = [knowledge_pb2.DESCRIPTOR.services_by_name["Knowledge"],
-                    command_pb2.DESCRIPTOR.services_by_name["Command"]]
+                    command_pb2.DESCRIPTOR.services_by_name["Command"],
+                    learn_pb2.DESCRIPTOR.services_by_name["Learn"]]
         memo = ResponseMemo(answer_cache) if answer_cache is not None else None
         self._server.add_generic_rpc_handlers((
             generic_handler(services[0], self.knowledge, memo=memo, read_only=self.knowledge.READ_ONLY),
-            generic_handler(services[1], self.command, memo=memo, read_only=self.command.READ_ONLY)))
+            generic_handler(services[1], self.command, memo=memo, read_only=self.command.READ_ONLY),
+            generic_handler(services[2], self.learn)))
         self._health = health.HealthServicer(experimental_non_blocking=True,
                                              experimental_thread_pool=futures.ThreadPoolExecutor(1))
         health_pb2_grpc.add_HealthServicer_to_server(self._health, self._server)
@@ -229,6 +234,7 @@ class HomekbServer:
         """NOT_SERVING, end the dialogs UNAVAILABLE, let calls finish within the grace, stop."""
         self._health.enter_graceful_shutdown()
         self.command.shutdown()
+        self.learn.shutdown()
         self._server.stop(self.options.grace).wait()
 
 

@@ -133,6 +133,8 @@ def _learn(args: argparse.Namespace, open_kb) -> int:
     user = (TerminalUser(sys.stdin, sys.stderr if args.json else sys.stdout) if interactive
             else ScriptedUser(list(args.answer)))
     progress = None if args.quiet else _Progress(sys.stderr)
+    if getattr(args, "server", None):
+        return _learn_remote(args, user, progress, interactive)
     with open_kb(args) as kb:
         source = default_source(kb.data_dir)
         if args.corpus:
@@ -146,6 +148,59 @@ def _learn(args: argparse.Namespace, open_kb) -> int:
     else:
         print(format_result(result, show_dialog=not interactive))
     return 0
+
+
+def _learn_remote(args: argparse.Namespace, user, progress, interactive: bool) -> int:
+    """``homekb learn --server HOST:PORT``: the same learn, by the server's Learn service."""
+    from homekb import errors
+    from homekb.cli import _client
+
+    if args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2":
+        raise errors.InvalidArgument("--corpus, --margin and --backbone are the server's own "
+                                     "settings: leave them out with --server")
+    n = {"small": 0, "large": 50}.get(args.images, args.images)
+    with _client(args) as client:
+        out = client.learn(args.name, args.image, where=args.where, user=user, images_per_query=n,
+                           ask=args.ask, on_progress=progress, timeout=None)
+    if args.json:
+        print(json.dumps(out.to_json(), indent=2, ensure_ascii=False))
+    else:
+        print(format_remote(out, show_dialog=not interactive))
+    return 0
+
+
+def format_remote(out, show_dialog: bool = True) -> str:
+    """``format_result`` for a LearnOutcome from the server (protobuf messages)."""
+    lines = []
+    s, r = out.senses, out.learned
+    if s is not None:
+        lines.append(f"Senses of '{s.word}' ({s.backbone}, {s.images_per_query} images per query):")
+        for sc in sorted(s.ranked, key=lambda x: x.number):
+            mark = "*" if sc.synset == out.sense else " "
+            score = f"{sc.score:.3f}" if sc.HasField("score") else "  -  "
+            lines.append(f" {mark} {sc.number}. {score}  {sc.synset:<22} {sc.gloss[:60]}  ({sc.images} images)")
+        lines.append(f"Case: {s.case}" + (f" (relative margin {s.margin:.3f}; asks below {s.threshold:.3f})"
+                                          if s.HasField("margin") else ""))
+    if show_dialog and r.dialog:
+        lines.append("Dialog:")
+        for e in r.dialog:
+            lines.append(f"  robot: {e.question}")
+            lines.append(f"  you:   {e.answer if e.HasField('answer') else '(no answer)'}")
+    if r.note:
+        lines.append(f"Note: {r.note}")
+    u = r.update
+    if u.classes_created:
+        lines.append("New classes:")
+        for c in u.classes_created:
+            lines.append(f"  {c.entity.name} '{c.entity.label}' ⊑ {c.parent.rsplit('#', 1)[-1]}"
+                         + (f"  [{c.synset}]" if c.HasField("synset") else ""))
+    else:
+        lines.append(f"Known class: {u.word_class.name}")
+    lines.append(f"Instance: {u.instance.name} '{u.instance.label}'"
+                 + (f" {u.location_property.rsplit('#', 1)[-1]} {u.place.name}" if u.HasField("place")
+                    else " (location unknown)"))
+    lines.append(f"robot: {r.message}")
+    return "\n".join(lines)
 
 
 def format_result(result, show_dialog: bool = True) -> str:

@@ -227,12 +227,14 @@ class Learner:
     # ------------------------------------------------------------------ learning
 
     def learn(self, name: str, image: str | Path, where: str | None = None, user: User | None = None,
-              progress: ProgressFn | None = None) -> LearnResult:
+              progress: ProgressFn | None = None,
+              on_scores: Callable[[Analysis, Assessment], None] | None = None) -> LearnResult:
         """Learn ``name`` from ``image``: choose its sense (asking ``user`` when the top two
         are close), then add its classes and an instance (at ``where``, e.g. "on the
         sideboard") as one journaled change. Bad input (an unknown word, a missing,
         oversized or non-image file, a place the KB does not know) raises before anything
-        is written; so does a change that would make the KB inconsistent."""
+        is written; so does a change that would make the KB inconsistent. ``on_scores``
+        is told the scored senses before any question (the gRPC Learn service streams them)."""
         if self.kb is None:
             raise errors.InvalidArgument("learning needs a knowledge base")
         say = progress or (lambda p: None)
@@ -243,6 +245,8 @@ class Learner:
         a = assess(analysis.scores, self.margin)
         say(Progress("choose", 0, 1, f"case: {a.case}"
                      + (f" (margin {a.margin:.3f}, asking below {a.threshold:.3f})" if a.margin is not None else "")))
+        if on_scores is not None:
+            on_scores(analysis, a)
         d = decide(a, user, self.ask)
         say(Progress("choose", 1, 1, f"sense: {d.sense.synset if d.sense else 'none'} (by {d.decided_by})"))
         plan = plan_update(self.kb, analysis.word, d.sense, placement)
