@@ -36,6 +36,10 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int, default=None, help="override every episode's seed")
     run.add_argument("--gui", action="store_true", help="show pybullet's window (needs a display)")
     run.add_argument("--quiet", action="store_true", help="print only the table of steps")
+    run.add_argument("--server", metavar="HOST:PORT", default=None,
+                     help="use a running 'homekb serve' as the reasoner (gRPC) instead of a fresh "
+                          "in-process KB per episode; its KB must hold the episodes' world, and "
+                          "what one episode writes there stays for the next")
     return episode
 
 
@@ -59,14 +63,23 @@ def load_all(paths: Sequence[Path]) -> list[Episode]:
 
 
 def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | None = None,
-                 map_path: Path | None = None, gui: bool = False, quiet: bool = False) -> int:
-    """Run, print, write the report and the map; the exit status."""
+                 map_path: Path | None = None, gui: bool = False, quiet: bool = False,
+                 server: str | None = None) -> int:
+    """Run, print, write the report and the map; the exit status. ``server``: a homekb
+    server's address to reason with over gRPC (default: a fresh in-process KB per episode)."""
     from .report import format_episode, steps_table, write_report
     from .runner import run_episode
 
+    reasoner = None
+    if server is not None:
+        from .reasoner_grpc import GrpcReasoner
+
+        reasoner = GrpcReasoner.connect(server)
     runs = []
     for ep in episodes:
-        result = run_episode(ep, gui=gui)
+        if reasoner is not None:
+            reasoner.policy = ep.policy
+        result = run_episode(ep, reasoner, gui=gui)
         runs.append(result)
         if not quiet:
             out.write(format_episode(result) + "\n\n")
@@ -102,5 +115,13 @@ def run(args: argparse.Namespace) -> int:
         if target is not None and not target.parent.exists():
             print(f"homekb: no such directory: {target.parent}", file=sys.stderr)
             return 2
-    return run_episodes(episodes, sys.stdout, report=args.report, map_path=args.map,
-                        gui=args.gui, quiet=args.quiet)
+    from homekb import errors
+
+    from .runner import LearnError
+
+    try:
+        return run_episodes(episodes, sys.stdout, report=args.report, map_path=args.map,
+                            gui=args.gui, quiet=args.quiet, server=args.server)
+    except (LearnError, errors.KBError) as exc:
+        print(f"homekb: {exc}", file=sys.stderr)
+        return 1

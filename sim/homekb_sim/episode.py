@@ -11,8 +11,9 @@ the file, the entry and the problem, as the world loader's do.
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -20,11 +21,17 @@ import yaml
 
 from homekb.dialog import LABELS
 from homekb.paths import DEFAULT_WORLD
-from homekb.world import ID_PATTERN, Placement, World, WorldError, _StrictLoader, load_world
+from homekb.world import ID_PATTERN, Placement, World, WorldError, WorldObject, _StrictLoader, load_world
 
 USER_KINDS = ("answers", "keyed", "truthful")
 EXPECT_KINDS = ("person_has", "object", "robot_in", "found", "believed", "fails")
-_TOP = ("episode", "label", "world", "seed", "randomize", "place", "policy", "limits", "commands", "expect")
+_TOP = ("episode", "label", "world", "seed", "randomize", "place", "policy", "limits", "learn", "commands",
+        "expect")
+_LEARN = ("name", "image", "where", "answers", "ask", "truth", "size", "images")
+#: The box a learned object gets in the simulation when the step gives no size (m).
+LEARNED_SIZE = (0.2, 0.08, 0.04)
+#: Image paths may start with one of these to name a corpus the setup installs.
+IMAGE_ROOTS = {"tuxpaint:": "TUXPAINT_DIR", "openclipart:": "OPENCLIPART_DIR"}
 _COMMAND = ("say", "user", "expect")
 _LIMITS = ("sim_seconds", "max_steps")
 
@@ -73,6 +80,25 @@ class Command:
 
 
 @dataclass(frozen=True)
+class LearnStep:
+    """Learn ``name`` from ``image`` before the commands (``homekb learn``), at ``where``
+    (what the user says, e.g. "on the sideboard"; None: the location stays unknown),
+    answering the sense question with ``answers``. The object ``object`` also exists in the
+    simulation: a box of ``size`` placed ``truth`` (a pin), or where ``where`` says."""
+
+    name: str
+    object: str
+    image: Path
+    where: str | None
+    answers: tuple[str, ...]
+    truth: Placement | None
+    size: tuple[float, float, float]
+    images: int
+    path: str
+    ask: str = "close"
+
+
+@dataclass(frozen=True)
 class Limits:
     sim_seconds: float = 600.0      # simulated seconds for the whole episode
     max_steps: int = 60             # steps (ask / check / infer / act) per command
@@ -92,6 +118,7 @@ class Episode:
     limits: Limits
     commands: tuple[Command, ...]
     expect: tuple[Expectation, ...]
+    learn: tuple[LearnStep, ...] = ()
 
 
 def load_episode(path: str | Path) -> Episode:
@@ -158,14 +185,18 @@ class _Checker:
         policy = data.get("policy", "best")
         if policy not in ("best", "fixed"):
             self.err("policy", f"expected best or fixed, got {policy!r}")
+        learn = self.learn_steps(data.get("learn"))
         pins = self.pins(data.get("place"))
+        for step in learn:
+            if step.truth is not None and step.object not in pins:
+                pins[step.object] = step.truth
         limits = self.limits(data.get("limits"))
         commands = self.commands(data.get("commands"))
         expect = self.expectations("expect", data.get("expect"), per_command=False)
         if self.errors:
             raise self.first()
         return Episode(name, str(label), self.file, self.world, world_path, seed, randomize, pins,
-                       policy, limits, commands, expect)
+                       policy, limits, commands, expect, learn)
 
     def first(self) -> EpisodeError:
         first = self.errors[0]
@@ -240,6 +271,102 @@ class _Checker:
                 out[oid] = Placement(relation, target, is_room, room,
                                      (float(at[0]), float(at[1])) if at else None)
         return out
+
+    def learn_steps(self, value: Any) -> tuple[LearnStep, ...]:
+        """The ``learn:`` steps; each adds its object to the simulated world."""
+        if value is None:
+            return ()
+        if not isinstance(value, list) or not value:
+            self.err("learn", "expected a non-empty list of {name, image, where, answers, truth}")
+            return ()
+        from homekb.learning import captions
+
+        out, added = [], []
+        for i, item in enumerate(value):
+            path = f"learn[{i}]"
+            if not isinstance(item, dict):
+                self.err(path, f"expected a mapping with name and image, got {item!r}")
+                continue
+            self.keys(path, item, _LEARN, ("name", "image"))
+            name, image = item.get("name"), item.get("image")
+            if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z ]*[a-z]|[a-z]", name.strip()):
+                self.err(f"{path}.name", f"expected a noun (lower-case letters and spaces), got {name!r}")
+                continue
+            oid = re.sub(r"[^a-z0-9]+", "_", name.strip()).strip("_")
+            if oid in [o.id for o in self.world.objects] + [f.id for f in self.world.furniture]:
+                self.err(f"{path}.name", f"world '{self.world.name}' already has '{oid}'")
+                continue
+            file = None
+            if not isinstance(image, str) or not image.strip():
+                self.err(f"{path}.image", f"expected an image path, got {image!r}")
+            else:
+                for prefix, const in IMAGE_ROOTS.items():
+                    if image.startswith(prefix):
+                        file = getattr(captions, const) / image[len(prefix):]
+                        break
+                else:
+                    file = (self.dir / image).resolve()
+                if not file.is_file():
+                    self.err(f"{path}.image", f"no such image file: {file}")
+                    file = None
+            where = item.get("where")
+            if where is not None and (not isinstance(where, str) or not where.strip()):
+                self.err(f"{path}.where", f"expected a place as the user says it, got {where!r}")
+                where = None
+            answers = item.get("answers", [])
+            if isinstance(answers, str):
+                answers = [answers]
+            if not isinstance(answers, list) or not all(isinstance(a, str) for a in answers):
+                self.err(f"{path}.answers", f"expected a list of answers (text), got {answers!r}")
+                answers = []
+            size = item.get("size", list(LEARNED_SIZE))
+            if not (isinstance(size, list) and len(size) == 3
+                    and all(isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0 for v in size)):
+                self.err(f"{path}.size", f"expected [width, depth, height] in metres, got {size!r}")
+                size = list(LEARNED_SIZE)
+            images = item.get("images", 3)
+            if not isinstance(images, int) or isinstance(images, bool) or images <= 0:
+                self.err(f"{path}.images", f"expected a positive number of images per query, got {images!r}")
+                images = 3
+            ask = item.get("ask", "close")
+            if ask not in ("close", "always", "never"):
+                self.err(f"{path}.ask", f"expected close, always or never, got {ask!r}")
+                ask = "close"
+            truth = None
+            if "truth" in item:
+                truth = self.placement(f"{path}.truth", item["truth"])
+            elif where is None:
+                self.err(path, "an object learned with no 'where' needs 'truth' (where it really is)")
+            if file is None:
+                continue
+            obj = WorldObject(oid, (), (name.strip(),), tuple(float(v) for v in size), truth,
+                              location_known=where is not None)
+            added.append(obj)
+            out.append(LearnStep(name.strip(), oid, file, where.strip() if where else None,
+                                 tuple(answers), truth, obj.size, images, path, ask))
+        if added:
+            self.world = replace(self.world, objects=self.world.objects + tuple(added))
+        return tuple(out)
+
+    def placement(self, path: str, spec: Any) -> Placement | None:
+        """``{on: furniture}`` or ``{in: furniture or room}``, optionally ``at: [x, y]``."""
+        rooms = {r.id for r in self.world.rooms}
+        if not isinstance(spec, dict) or len({"on", "in"} & set(spec)) != 1:
+            self.err(path, "expected {on: furniture} or {in: furniture or room}, optionally with at: [x, y]")
+            return None
+        self.keys(path, spec, ("on", "in", "at"))
+        relation = "on" if "on" in spec else "in"
+        target = self.place_id(f"{path}.{relation}", spec[relation], rooms=relation == "in")
+        at = spec.get("at")
+        if at is not None and not (isinstance(at, list) and len(at) == 2
+                                   and all(isinstance(v, (int, float)) for v in at)):
+            self.err(f"{path}.at", f"expected [x, y], got {at!r}")
+            at = None
+        if not target:
+            return None
+        is_room = target in rooms
+        room = target if is_room else self.world.room_of(target)
+        return Placement(relation, target, is_room, room, (float(at[0]), float(at[1])) if at else None)
 
     def limits(self, value: Any) -> Limits:
         if value is None:

@@ -66,6 +66,19 @@ class BeliefChange:
     stated: str | None
 
 
+@dataclass(frozen=True)
+class Learned:
+    """What a learn step did: the robot's sentence, the new instance, and where the KB
+    now believes it is (``place`` None: unknown) with ``relation`` "on", "in" or "room"."""
+
+    message: str
+    instance: str
+    place: str | None = None
+    relation: str = "on"
+    sense: str | None = None
+    questions: int = 0
+
+
 class Reasoner(Protocol):
     """What the simulation asks of the knowledge base."""
 
@@ -87,13 +100,33 @@ class Reasoner(Protocol):
     def observe(self, observations: Sequence[Observation]) -> list[BeliefChange]:
         """Write what the robot saw; old beliefs that differ are retracted first."""
 
+    def learn(self, name: str, image: str, where: str | None, user: User, images: int,
+              ask: str = "close") -> Learned:
+        """Learn a new object concept from a picture (thesis chapter 3), as ``homekb learn``;
+        ``ask``: when to ask the sense question (close, always, never)."""
+
+
+_RELATION = {"isOn": "on", "isInside": "in", "inRoom": "room"}
+
 
 class InProcessReasoner:
     """:class:`Reasoner` over a KnowledgeBase in this process."""
 
-    def __init__(self, kb: KnowledgeBase, policy: str = "best") -> None:
+    def __init__(self, kb: KnowledgeBase, policy: str = "best", learning_data: str | None = None) -> None:
         self.kb = kb
         self.policy = policy
+        self.learning_data = learning_data   # where learning keeps its caches (default: the KB's)
+
+    def learn(self, name: str, image: str, where: str | None, user: User, images: int = 3,
+              ask: str = "close") -> Learned:
+        from homekb.learning import Learner
+
+        r = Learner(self.kb, data_dir=self.learning_data, images=images, ask=ask).learn(
+            name, image, where=where, user=user)
+        pl = r.update.placement
+        rel = _RELATION.get(pl.property.rsplit("#", 1)[-1].rsplit(":", 1)[-1], "on") if pl else "on"
+        return Learned(r.message, r.update.instance, pl.place.iri if pl else None, rel,
+                       r.sense.synset if r.sense else None, r.questions)
 
     def interpret(self, text: str, user: User) -> Interpretation:
         return Interpreter(self.kb, policy=self.policy, plan_acts=False).run(text, user)

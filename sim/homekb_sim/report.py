@@ -20,6 +20,16 @@ from .runner import EpisodeRun
 def format_episode(run: EpisodeRun) -> str:
     ep = run.episode
     lines = [f"== {ep.label}  [{ep.name}: world {ep.world.name}, seed {ep.seed}]"]
+    for lr in run.learned:
+        where = f', "{lr.step.where}"' if lr.step.where else ""
+        lines.append(f'Learn: "{lr.step.name}" from {lr.step.image.name}{where}')
+        for i, q in enumerate(lr.asked):   # a scripted user: the step's answers, in order
+            lines.append(f"    robot: {q}")
+            lines.append(f"    user:  {lr.step.answers[i] if i < len(lr.step.answers) else '(no answer)'}")
+        lines.append(f"    robot: {lr.learned.message}")
+        if lr.placed:
+            lines.append(f"  really {lr.placed.relation} the {ep.world.get(lr.placed.target).label} "
+                         f"[{lr.learned.sense or 'no sense'}; {lr.wall_seconds:.2f} s]")
     for i, cmd in enumerate(run.commands, 1):
         rec = cmd.interpretation.record
         lines.append(f'Command {i}: "{cmd.say}"')

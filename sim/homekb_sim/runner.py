@@ -12,6 +12,7 @@ import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from homekb.dialog import KeyedUser, ScriptedUser, TruthfulUser, User
@@ -19,9 +20,11 @@ from homekb.interpret import Interpretation
 from homekb.world import HW as _HW
 from homekb.world import World
 
-from .episode import Command, Episode, Expectation, UserSpec
+from homekb.world import Placement
+
+from .episode import Command, Episode, Expectation, LearnStep, UserSpec
 from .executor import Event, Execution, Executor
-from .reasoner import InProcessReasoner, Reasoner
+from .reasoner import InProcessReasoner, Learned, Reasoner
 from .simulation import Simulation
 
 HW = str(_HW)
@@ -71,11 +74,35 @@ class CommandRun:
 
 
 @dataclass
+class LearnRun:
+    """One ``learn:`` step: what the robot said and asked, and where the object really is."""
+
+    step: LearnStep
+    learned: Learned
+    asked: list[str]
+    placed: Placement | None
+    wall_seconds: float
+
+    def to_json(self) -> dict[str, Any]:
+        lr = self.learned
+        return {"name": self.step.name, "image": str(self.step.image), "where": self.step.where,
+                "message": lr.message, "sense": lr.sense, "instance": lr.instance,
+                "believed": lr.place, "asked": self.asked,
+                "placed": {self.placed.relation: self.placed.target} if self.placed else None,
+                "wall_seconds": round(self.wall_seconds, 3)}
+
+
+class LearnError(ValueError):
+    """A learn step that cannot make its object exist in the simulation."""
+
+
+@dataclass
 class EpisodeRun:
     """A whole episode's outcome, with what the map needs."""
 
     episode: Episode
     commands: list[CommandRun] = field(default_factory=list)
+    learned: list[LearnRun] = field(default_factory=list)
     checks: list[Check] = field(default_factory=list)
     ok: bool = False
     wall_seconds: float = 0.0
@@ -89,6 +116,7 @@ class EpisodeRun:
         ep = self.episode
         return {"episode": ep.name, "label": ep.label, "file": ep.file, "world": ep.world.name,
                 "seed": ep.seed, "ok": self.ok,
+                "learned": [r.to_json() for r in self.learned],
                 "commands": [c.to_json() for c in self.commands],
                 "checks": [c.to_json() for c in self.checks],
                 "wall_seconds": round(self.wall_seconds, 3), "sim_seconds": round(self.sim_seconds, 2),
@@ -108,22 +136,56 @@ def make_user(spec: UserSpec, sim: Simulation) -> User:
 
 
 def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool = False,
-                on_event: Callable[[Event], None] | None = None) -> EpisodeRun:
-    """Run every command of the episode and check its expectations."""
+                on_event: Callable[[Event], None] | None = None,
+                learning_data: str | Path | None = None) -> EpisodeRun:
+    """Run the episode's learn steps, then every command, and check its expectations.
+    ``learning_data``: the data directory whose learning caches (image features, the
+    caption index) learn steps use; default ``$HOMEKB_DATA`` or ``~/.local/share/homekb``."""
     start = time.perf_counter()
     if reasoner is not None:
         return _run(episode, reasoner, gui, on_event, start)
     from homekb.knowledge import KnowledgeBase
+    from homekb.paths import default_data_dir
 
+    cache = str(learning_data) if learning_data is not None else str(default_data_dir())
     with tempfile.TemporaryDirectory(prefix="homekb-episode-") as data:
         with KnowledgeBase(data, world=episode.world_path) as kb:
-            return _run(episode, InProcessReasoner(kb, episode.policy), gui, on_event, start)
+            return _run(episode, InProcessReasoner(kb, episode.policy, learning_data=cache),
+                        gui, on_event, start)
+
+
+def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], dict[str, Placement]]:
+    """Learn each object, and where each one really is: its ``truth``, or where the user said."""
+    runs, pins = [], dict(episode.pins)
+    furniture = {f.id for f in episode.world.furniture}
+    rooms = {r.id for r in episode.world.rooms}
+    for step in episode.learn:
+        t0 = time.perf_counter()
+        user = ScriptedUser(list(step.answers))
+        learned = reasoner.learn(step.name, str(step.image), step.where, user, step.images, step.ask)
+        if learned.instance != HW + step.object:
+            raise LearnError(f"{episode.file}: {step.path}: the KB named the new {step.name} "
+                             f"'{learned.instance}', not '{HW + step.object}'")
+        placed = step.truth
+        if placed is None and learned.place is not None:
+            local = learned.place[len(HW):] if learned.place.startswith(HW) else learned.place
+            if local in furniture:
+                placed = Placement(learned.relation if learned.relation in ("on", "in") else "on", local,
+                                   False, episode.world.room_of(local))
+            elif local in rooms:
+                placed = Placement("in", local, True, local)
+        if placed is None:
+            raise LearnError(f"{episode.file}: {step.path}: no place for the {step.name} in the simulation")
+        pins.setdefault(step.object, placed)
+        runs.append(LearnRun(step, learned, [q.text for q in user.asked], placed, time.perf_counter() - t0))
+    return runs, pins
 
 
 def _run(episode: Episode, reasoner: Reasoner, gui: bool,
          on_event: Callable[[Event], None] | None, start: float) -> EpisodeRun:
     run = EpisodeRun(episode)
-    with Simulation(episode.world, episode.seed, episode.randomize, episode.pins,
+    run.learned, pins = learn_steps(episode, reasoner)
+    with Simulation(episode.world, episode.seed, episode.randomize, pins,
                     time_limit=episode.limits.sim_seconds, gui=gui) as sim:
         initial = {oid: sim.support(oid).holder for oid in sim.house.objects}
         for command in episode.commands:
