@@ -227,10 +227,16 @@ told_disjoint(E1, E2) :-
 %
 %   The part after the last '#' or '/', or the whole IRI if there is none.
 iri_local_name(IRI, Local) :-
-    atom_codes(IRI, Cs),
-    (   append(_, [Sep|Rest], Cs), memberchk(Sep, `#/`),
-        \+ ( member(C, Rest), memberchk(C, `#/`) ),
-        Rest \== []
-    ->  atom_codes(Local, Rest)
+    (   last_part(IRI, '#', L0)
+    ->  ( last_part(L0, '/', L1) -> Local = L1 ; Local = L0 )
+    ;   last_part(IRI, '/', L2)
+    ->  Local = L2
     ;   Local = IRI
     ).
+
+% last_part(+Atom, +Sep, -Last): the non-empty part after the last Sep.
+last_part(Atom, Sep, Last) :-
+    atomic_list_concat(Parts, Sep, Atom),
+    Parts = [_, _|_],
+    last(Parts, Last),
+    Last \== ''.

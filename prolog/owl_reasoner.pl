@@ -41,7 +41,8 @@ which sync first.
 :- use_module(library(aggregate)).
 :- use_module(owl_rdf).
 
-:- table subclass_of/2,
+:- table entailing_class/2,
+         subclass_of/2,
          subproperty_of/2,
          holds/3,
          data_value/3,
@@ -347,13 +348,22 @@ ce_instance(I, oneof(Is)) :- !,
 ce_instance(I, E) :-
     stated_instance(I, E).
 ce_instance(I, E) :-                     % entailed by a class axiom
-    told_superexpr(A, G),
-    G \= class(_),
-    ce_subsumed(G, E),
+    entailing_class(E, A),
     instance_of(I, A).
 
+% entailing_class(+E, -A): a told axiom of class A says every A is an E (once per E,
+% not once per individual asked about).
+entailing_class(E, A) :-
+    told_superexpr(A, G),
+    G \= class(_),
+    ce_subsumed(G, E).
+
+% The most selective conjunct generates: a stated value ("locatedIn value
+% kitchen": the things in the kitchen), else a named class, else the first.
 select_generator(Es, G, Rest) :-
-    (   select(class(C), Es, Rest0)
+    (   member(V, Es), V = value(_, O), atom(O)
+    ->  G = V, selectchk(V, Es, Rest)
+    ;   select(class(C), Es, Rest0)
     ->  G = class(C), Rest = Rest0
     ;   Es = [G|Rest]
     ).
