@@ -47,6 +47,9 @@ kb_register_prefixes :-
 
 :- initialization(kb_register_prefixes).
 
+% Tabled answers for a house of 10^6 triples outgrow the default 1 GiB table space.
+:- set_prolog_flag(table_space, 8_000_000_000).
+
 %!  kb_open(+DataDir) is det.
 %
 %   Attach the journaled store in DataDir (created if needed). Whatever was
