@@ -243,6 +243,15 @@ def percentile(values: list[float], q: float) -> float:
 
 
 def time_query(fn: Callable[[], set[str]], runs: int, budget_s: float) -> dict[str, Any]:
+    """Cold first call, then up to ``runs`` timed calls; an error is reported, not raised,
+    so one failing question does not lose the others' figures."""
+    try:
+        return _time_query(fn, runs, budget_s)
+    except Exception as exc:
+        return {"error": " ".join(f"{type(exc).__name__}: {exc}".split())[:300]}
+
+
+def _time_query(fn: Callable[[], set[str]], runs: int, budget_s: float) -> dict[str, Any]:
     t0 = time.perf_counter()
     answers = fn()
     cold = time.perf_counter() - t0
@@ -339,7 +348,17 @@ def run_rdflib(spec: dict[str, Any], engine: str, runs: int, budget_s: float) ->
     return out
 
 
+def limit_memory(gib: float) -> None:
+    """Cap this process's address space, so a peer that outgrows the machine fails alone
+    instead of pushing the machine into swap or the OOM killer."""
+    if gib > 0:
+        import resource
+        cap = int(gib * 2 ** 30)
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+
+
 def child(args: argparse.Namespace) -> int:
+    limit_memory(args.mem_limit)
     if args.dataset.endswith(".json"):
         spec = json.loads(Path(args.dataset).read_text())
         workdir = None
@@ -357,8 +376,10 @@ def child(args: argparse.Namespace) -> int:
             result.update(run_rdflib(spec, args.engine, args.runs, args.query_budget))
         result["rss_after_mib"] = rss_mib()
         result["rss_peak_mib"] = rss_mib("VmHWM")
+    except MemoryError:
+        result.update(ok=False, error=f"out of memory (--mem-limit {args.mem_limit:g} GiB)")
     except Exception as exc:  # report, don't hide: the parent prints it
-        result.update(ok=False, error=f"{type(exc).__name__}: {exc}")
+        result.update(ok=False, error=" ".join(f"{type(exc).__name__}: {exc}".split())[:300])
     finally:
         if workdir is not None:
             shutil.rmtree(workdir, ignore_errors=True)
@@ -379,7 +400,8 @@ def child(args: argparse.Namespace) -> int:
 
 def run_child(engine: str, spec_path: Path, args: argparse.Namespace, timeout: float) -> dict[str, Any]:
     cmd = [sys.executable, str(Path(__file__).resolve()), "--engine", engine, "--dataset", str(spec_path),
-           "--json", "--runs", str(args.runs), "--query-budget", str(args.query_budget)]
+           "--json", "--runs", str(args.runs), "--query-budget", str(args.query_budget),
+           "--mem-limit", str(args.mem_limit)]
     t0 = time.perf_counter()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
@@ -391,8 +413,14 @@ def run_child(engine: str, spec_path: Path, args: argparse.Namespace, timeout: f
             r = json.loads(line[len(MARK):])
             r["wall_s"] = wall
             return r
-    tail = (p.stderr or p.stdout).strip().splitlines()[-5:]
-    return {"engine": engine, "ok": False, "error": f"exit {p.returncode}: " + " | ".join(tail)}
+    lines = (p.stderr or p.stdout).strip().splitlines()
+    panic = [line for line in lines if "panicked" in line or "memory allocation" in line or "MemoryError" in line]
+    tail = panic[:2] if panic else lines[-3:]
+    if p.returncode < 0 or any("memory" in line.lower() for line in tail):
+        return {"engine": engine, "ok": False,
+                "error": f"died (exit {p.returncode}), likely out of memory (--mem-limit {args.mem_limit:g} GiB): "
+                         + " | ".join(tail)[-300:]}
+    return {"engine": engine, "ok": False, "error": f"exit {p.returncode}: " + " | ".join(tail)[-300:]}
 
 
 def fmt_ms(v: float | None) -> str:
@@ -428,8 +456,16 @@ def compare(ours_ans: list[str], peer_ans: list[str]) -> tuple[str, str]:
     return f"differs (+{len(only_ours)}/-{len(only_peer)})", "; ".join(detail)
 
 
+def qres(r: dict[str, Any] | None, qid: str) -> dict[str, Any] | None:
+    """One question's figures from an engine's result, or None (engine or question failed)."""
+    if not r or not r.get("ok"):
+        return None
+    m = r.get("queries", {}).get(qid)
+    return m if m and "error" not in m else None
+
+
 def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> list[str]:
-    """Print one dataset's tables; return the aims/notes lines for the summary."""
+    """Print one dataset's tables; return the answer-difference notes."""
     print(f"\n=== {spec['title']} ({spec['name']}) ===")
     print(f"{'engine':11} {'load s':>9} {'reason s':>9} {'load+reason s':>14} {'triples':>11} "
           f"{'RSS delta MiB':>14} {'peak delta MiB':>15}")
@@ -449,10 +485,14 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
         for engine, r in results.items():
             if not r.get("ok"):
                 continue
-            m = r["queries"][q["id"]]
+            m = qres(r, q["id"])
+            if m is None:
+                print(f"{q['label'][:58]:58} {engine:11} {r['queries'][q['id']]['error']}")
+                continue
             verdict, detail = ("", "")
-            if engine != "ours" and ours:
-                verdict, detail = compare(ours["queries"][q["id"]]["answers"], m["answers"])
+            mo = qres(ours, q["id"])
+            if engine != "ours" and mo:
+                verdict, detail = compare(mo["answers"], m["answers"])
                 if detail:
                     notes.append(f"  {engine} / {q['label']}: {detail}")
             print(f"{q['label'][:58]:58} {engine:11} {fmt_ms(m['cold_ms']):>9} {fmt_ms(m['p50_ms']):>9} "
@@ -470,12 +510,15 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
             parts = [f"load+reason {ratio(r['load_s'] + r['reason_s'], ours['load_s'] + ours['reason_s'])}"]
             parts.append("memory " + ratio(r['rss_after_mib'] - r['rss_base_mib'],
                                            ours['rss_after_mib'] - ours['rss_base_mib']))
+            same = both = 0
             for q in spec["queries"]:
-                parts.append(f"{q['id']} p50 {ratio(r['queries'][q['id']]['p50_ms'], ours['queries'][q['id']]['p50_ms'])}")
-            same = sum(compare(ours["queries"][q["id"]]["answers"], r["queries"][q["id"]]["answers"])[0] == "same"
-                       for q in spec["queries"])
+                mp, mo = qres(r, q["id"]), qres(ours, q["id"])
+                parts.append(f"{q['id']} p50 {ratio(mp and mp['p50_ms'], mo and mo['p50_ms'])}")
+                if mp and mo:
+                    both += 1
+                    same += compare(mo["answers"], mp["answers"])[0] == "same"
             print(f"\nratios {engine}/ours (>1: ours faster or smaller): " + ", ".join(parts))
-            print(f"  identical answers: {same} of {len(spec['queries'])} questions")
+            print(f"  identical answers: {same} of {both} questions both answered")
     return notes
 
 
@@ -483,38 +526,48 @@ def summary(specs: list[dict[str, Any]], all_results: dict[str, dict[str, dict[s
     print("\n=== summary ===")
     print(f"{'dataset':9} {'engine':11} {'load+reason s':>14} {'RSS delta MiB':>14} "
           f"{'DL p50 ms (drink/room)':>23} {'DL p99 ms':>19} {'answers (drink/room)':>21}")
+
+    def pair(m1: dict | None, m2: dict | None, key: str) -> str:
+        return " / ".join("err" if m is None else (str(m[key]) if key == "n" else fmt_ms(m[key])) for m in (m1, m2))
+
     for spec in specs:
         for engine, r in all_results[spec["name"]].items():
             if not r.get("ok"):
-                print(f"{spec['name']:9} {engine:11} {r.get('error', 'failed')}")
+                print(f"{spec['name']:9} {engine:11} {r.get('error', 'failed')[:120]}")
                 continue
-            q1, q2 = r["queries"]["dl_drink_table"], r["queries"]["dl_in_room"]
+            q1, q2 = qres(r, "dl_drink_table"), qres(r, "dl_in_room")
             print(f"{spec['name']:9} {engine:11} {fmt_s(r['load_s'] + r['reason_s']):>14} "
-                  f"{r['rss_after_mib'] - r['rss_base_mib']:>14.1f} "
-                  f"{fmt_ms(q1['p50_ms']) + ' / ' + fmt_ms(q2['p50_ms']):>23} "
-                  f"{fmt_ms(q1['p99_ms']) + ' / ' + fmt_ms(q2['p99_ms']):>19} "
-                  f"{str(q1['n']) + ' / ' + str(q2['n']):>21}")
+                  f"{r['rss_after_mib'] - r['rss_base_mib']:>14.1f} {pair(q1, q2, 'p50_ms'):>23} "
+                  f"{pair(q1, q2, 'p99_ms'):>19} {pair(q1, q2, 'n'):>21}")
     print("\naims:")
     for spec in specs:
         res = all_results[spec["name"]]
         ours = res.get("ours")
         if not ours or not ours.get("ok"):
+            print(f"  {spec['name']}: ours failed: {(ours or {}).get('error', 'not run')[:120]}")
             continue
-        dl = max(ours["queries"][q]["p50_ms"] for q in ("dl_drink_table", "dl_in_room"))
+        dls = [qres(ours, q) for q in ("dl_drink_table", "dl_in_room")]
+        dl = max(m["p50_ms"] for m in dls) if all(dls) else None
+        dl_text = "a DL query failed" if dl is None else f"{dl:.3f} ms"
         if spec["name"] == "thesis":
-            print(f"  thesis house: DL query p50 {dl:.3f} ms (aim < 2 ms): {'met' if dl < 2 else 'MISSED'}")
+            print(f"  thesis house: DL query p50 {dl_text} (aim < 2 ms): "
+                  f"{'met' if dl is not None and dl < 2 else 'MISSED'}")
         if spec["name"] == "1e6":
-            print(f"  10^6 triples: DL query p50 {dl:.3f} ms (aim < 50 ms): {'met' if dl < 50 else 'MISSED'}")
+            print(f"  10^6 triples: DL query p50 {dl_text} (aim < 50 ms): "
+                  f"{'met' if dl is not None and dl < 50 else 'MISSED'}")
         peer = res.get("owlrl")
         if peer is None:
             continue
         if not peer.get("ok"):
-            print(f"  {spec['name']}: ahead of rdflib+owlrl: owlrl {peer.get('error', 'failed')} (ours "
-                  f"{ours['load_s']:.2f} s load, DL p50 {dl:.3f} ms)")
+            print(f"  {spec['name']}: ahead of rdflib+owlrl: owlrl {peer.get('error', 'failed')[:80]} (ours: "
+                  f"{ours['load_s']:.2f} s load, DL p50 {dl_text})")
             continue
         lr_ok = ours["load_s"] + ours["reason_s"] < peer["load_s"] + peer["reason_s"]
-        slower = [q["id"] for q in spec["queries"]
-                  if ours["queries"][q["id"]]["p50_ms"] >= peer["queries"][q["id"]]["p50_ms"]]
+        slower = []
+        for q in spec["queries"]:
+            mo, mp = qres(ours, q["id"]), qres(peer, q["id"])
+            if mo is None or (mp is not None and mo["p50_ms"] >= mp["p50_ms"]):
+                slower.append(q["id"])
         verdict = "met" if lr_ok and not slower else "MISSED"
         print(f"  {spec['name']}: ahead of rdflib+owlrl: load+reason {'yes' if lr_ok else 'NO'}, "
               f"query p50 {'all' if not slower else 'not ' + ', '.join(slower)}: {verdict}")
@@ -578,6 +631,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="stop timing a question after this many seconds (at least 3 runs)")
     ap.add_argument("--peer-timeout", type=float, default=900.0, help="seconds per peer run (default 900)")
     ap.add_argument("--ours-timeout", type=float, default=1800.0, help="seconds per run of ours (default 1800)")
+    ap.add_argument("--mem-limit", type=float, default=12.0,
+                    help="address-space cap per engine subprocess, GiB (0: none; default %(default)s)")
     ap.add_argument("--save", help="also write the raw results as JSON to this file")
     ap.add_argument("--keep", action="store_true", help="keep the generated data")
     ap.add_argument("--engine", choices=ENGINES, help="(subprocess) run one engine on --dataset")
