@@ -12,7 +12,8 @@
             functional_property/1,      % ?Property
             told_disjoint/2,            % ?Class1, ?Class2
             iri_local_name/2,           % +IRI, -Local
-            schema_type/1               % ?Class
+            schema_type/1,              % ?Class
+            vocabulary_iri/1            % +IRI
           ]).
 /** <module> Reading OWL's RDF encoding as class-expression terms
 
@@ -159,10 +160,13 @@ named_individual(I) :-
         member(I, Xs)
     ).
 
-is_individual(I) :- rdf(I, rdf:type, owl:'NamedIndividual').
+is_individual(I) :-
+    rdf(I, rdf:type, owl:'NamedIndividual'),
+    \+ vocabulary_iri(I).                % knowrob.owl: owl:Thing a owl:NamedIndividual
 is_individual(I) :-
     rdf(I, rdf:type, C),
     \+ rdf_is_bnode(I),
+    \+ vocabulary_iri(I),
     \+ schema_type(C),
     \+ rdf_equal(C, owl:'NamedIndividual').
 
@@ -178,6 +182,13 @@ schema_type(C) :- rdf_equal(C, rdf:'Property').
 schema_type(C) :- rdf_equal(C, rdf:'List').
 schema_type(C) :- rdf_equal(C, owl:'AllDisjointClasses').
 schema_type(C) :- property_type(C, _).
+
+% vocabulary_iri(+I): an IRI of OWL, RDF or RDFS itself, never an individual.
+vocabulary_iri(I) :-
+    atom(I),
+    member(P, [owl, rdf, rdfs, xsd]),
+    rdf_current_prefix(P, NS),
+    sub_atom(I, 0, _, _, NS), !.
 
 property_type(owl:'ObjectProperty', object).
 property_type(owl:'DatatypeProperty', data).

@@ -286,7 +286,8 @@ instance_of(I, C) :-
         \+ schema_type(T),
         subclass_of(T, C)
     ),
-    \+ rdf_is_bnode(I).
+    \+ rdf_is_bnode(I),
+    \+ vocabulary_iri(I).
 instance_of(I, C) :-
     rdf(I, rdf:type, B),
     rdf_is_bnode(B),
@@ -675,7 +676,7 @@ class_unsatisfiable(C) :-
 %   those for which no named class strictly below E holds (the OWL API's
 %   direct instances).
 expr_instances(E, Direct, Is) :-
-    (   setof(I, (ce_instance(I, E), atom(I), \+ rdf_is_bnode(I)), All)
+    (   setof(I, (ce_instance(I, E), atom(I), \+ rdf_is_bnode(I), \+ vocabulary_iri(I)), All)
     ->  true
     ;   All = []
     ),

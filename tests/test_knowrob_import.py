@@ -110,19 +110,23 @@ def test_house_objects_get_knowrob_classes(answers: dict) -> None:
 
 def test_classes_do_not_become_individuals(answers: dict) -> None:
     # knowrob.owl declares owl:Class and rdf:Property as classes (`owl:Class a owl:Class`):
-    # that must not make every class an instance of owl:Class, so an individual.
-    individuals, classes = answers["individuals"], answers["classes"]
-    assert {HW + "mug", HW + "kitchen"} <= individuals
-    assert KR + "Cup" in classes and HOME + "Mug" in classes
-    both = individuals & classes
-    # OWL 2 punning: knowrob.owl also declares a few classes owl:NamedIndividual (e.g.
-    # Reaching, used in its action-ordering assertions). Those, and only those, are both.
+    # that must not make every class an instance of owl:Class, so an individual. Classes
+    # the file itself also declares owl:NamedIndividual (OWL 2 punning) are individuals too,
+    # except reserved vocabulary: the file's `owl:Thing a owl:NamedIndividual` (line 13051)
+    # is not OWL 2 DL, and the OWL API (Protégé, HermiT) drops it.
     import rdflib
     from rdflib.namespace import OWL, RDF
 
-    punned = {str(s) for s in rdflib.Graph().parse(KNOWROB_OWL).subjects(RDF.type, OWL.NamedIndividual)}
-    assert len(both) < 20, f"{len(both)} classes listed as individuals, e.g. {sorted(both)[:8]}"
-    assert both <= punned, f"not declared individuals: {sorted(both - punned)[:8]}"
+    g = rdflib.Graph()
+    g.parse(KNOWROB_OWL, format="xml")
+    punned = {str(s) for s in g.subjects(RDF.type, OWL.NamedIndividual)}
+    individuals, classes = answers["individuals"], answers["classes"]
+    assert {HW + "mug", HW + "kitchen"} <= individuals
+    assert KR + "Cup" in classes and HOME + "Mug" in classes
+    both = sorted((individuals & classes) - punned)
+    assert not both, f"{len(both)} classes listed as individuals, e.g. {both[:8]}"
+    reserved = sorted(i for i in individuals if i.startswith(str(OWL)) or i.startswith(str(RDF)))
+    assert not reserved, f"OWL/RDF vocabulary listed as individuals: {reserved}"
 
 
 def test_dropping_the_import_removes_its_knowledge(answers: dict) -> None:
