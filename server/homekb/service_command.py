@@ -45,9 +45,10 @@ class _End:
 
 
 class _StreamUser:
-    """The user of one dialog: the client at the other end of the stream."""
+    """The user of one dialog: the client at the other end of the stream (a Converse or a
+    Learn session: anything whose ``ask`` sends the question and waits for the answer)."""
 
-    def __init__(self, session: DialogSession) -> None:
+    def __init__(self, session) -> None:
         self._session = session
 
     def answer(self, question: Question) -> str | None:

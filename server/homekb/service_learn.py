@@ -32,7 +32,7 @@ from .knowledge import KnowledgeBase
 from .protoconv import entity_pb, question_pb
 from .rpc_errors import Abort, invalid
 from .rpc_handlers import Limits, Malformed, checked_text
-from .service_command import _CANCELLED, _EOF, _SHUTDOWN, DialogCancelled, _End
+from .service_command import _CANCELLED, _EOF, _SHUTDOWN, DialogCancelled, _End, _StreamUser
 from .v1 import command_pb2 as cmd
 from .v1 import learn_pb2 as lp
 
@@ -103,14 +103,6 @@ def learned_pb(result) -> lp.Learned:
 
 
 # ---------------------------------------------------------------- one stream
-
-
-class _StreamUser:
-    def __init__(self, session: LearnSession) -> None:
-        self._session = session
-
-    def answer(self, question: Question) -> str | None:
-        return self._session.ask(question)
 
 
 class LearnSession:

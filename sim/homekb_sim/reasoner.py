@@ -79,6 +79,27 @@ class Learned:
     questions: int = 0
 
 
+def members_of(kb, iri: str) -> frozenset[str]:
+    """The individuals ``iri`` stands for: a class's instances, or the individual itself.
+    ``kb`` is anything with ``ask`` (the knowledge facade or the gRPC client)."""
+    try:
+        found = kb.ask(f"<{iri}>").results
+    except errors.NotFound:  # not a class: an individual
+        return frozenset({iri})
+    return frozenset(e.iri for e in found)
+
+
+def place_answer(text: str):
+    """The user's answer parsed as a place; PlaceNotUnderstood when it is none."""
+    try:
+        answer = parse_answer(text, expects="place")
+    except AnswerSyntaxError as exc:
+        raise PlaceNotUnderstood(f"I did not understand '{text}' as a place ({exc})") from None
+    if answer.phrase is None:
+        raise PlaceNotUnderstood(f"'{text}' names no room or piece of furniture")
+    return answer
+
+
 class Reasoner(Protocol):
     """What the simulation asks of the knowledge base."""
 
@@ -132,19 +153,10 @@ class InProcessReasoner:
         return Interpreter(self.kb, policy=self.policy, plan_acts=False).run(text, user)
 
     def members(self, iri: str) -> frozenset[str]:
-        try:
-            found = self.kb.ask(f"<{iri}>").results
-        except errors.NotFound:  # not a class: an individual
-            return frozenset({iri})
-        return frozenset(e.iri for e in found)
+        return members_of(self.kb, iri)
 
     def resolve_place(self, text: str) -> list[Place]:
-        try:
-            answer = parse_answer(text, expects="place")
-        except AnswerSyntaxError as exc:
-            raise PlaceNotUnderstood(f"I did not understand '{text}' as a place ({exc})") from None
-        if answer.phrase is None:
-            raise PlaceNotUnderstood(f"'{text}' names no room or piece of furniture")
+        answer = place_answer(text)
         grounder = Grounder(self.kb)
         try:
             ref = grounder.ground(answer.phrase, "location")

@@ -14,14 +14,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from homekb import errors
-from homekb.answer_parser import AnswerSyntaxError, parse_answer
 from homekb.client import HomekbClient
 from homekb.dialog import User
 from homekb.interpret import Interpretation
 from homekb.kbtypes import Entity
 from homekb.knowledge import OBSERVATIONS_GRAPH
 
-from .reasoner import PROPERTIES, BeliefChange, Learned, Observation, Place, PlaceNotUnderstood
+from .reasoner import (PROPERTIES, BeliefChange, Learned, Observation, Place, PlaceNotUnderstood,
+                       members_of, place_answer)
 
 HOME = "https://w3id.org/homekb/ontology#"
 _RELATION = {"isOn": "on", "isInside": "in", "inRoom": "room"}
@@ -53,21 +53,12 @@ class GrpcReasoner:
         return result
 
     def members(self, iri: str) -> frozenset[str]:
-        try:
-            found = self.client.ask(f"<{iri}>").results
-        except errors.NotFound:  # not a class: an individual
-            return frozenset({iri})
-        return frozenset(e.iri for e in found)
+        return members_of(self.client, iri)
 
     # -- places --------------------------------------------------------------------------
 
     def resolve_place(self, text: str) -> list[Place]:
-        try:
-            answer = parse_answer(text, expects="place")
-        except AnswerSyntaxError as exc:
-            raise PlaceNotUnderstood(f"I did not understand '{text}' as a place ({exc})") from None
-        if answer.phrase is None:
-            raise PlaceNotUnderstood(f"'{text}' names no room or piece of furniture")
+        answer = place_answer(text)
         start, end = answer.phrase.span
         said = answer.text[start:end] or answer.phrase.text
         try:
