@@ -34,7 +34,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
 from homekb.dialog import Question  # noqa: E402
-from homekb.learning.choose import DEFAULT_MARGINS, assess, decide  # noqa: E402
+from homekb.learning.choose import assess, decide, default_margin  # noqa: E402
 from homekb.learning.features import ColourHistogram, EfficientNetLite2, embed_files  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
@@ -54,6 +54,7 @@ class Trial:
     margin: float | None
     case: str
     scores: dict[str, float | None]
+    absolute: bool = False      # centred scores: the margin is s1 - s2
 
 
 def photos_of(folder: Path) -> list[tuple[str, str, str]]:
@@ -84,9 +85,9 @@ def run_trials(learner: Learner, photos, protocol: str, by_wnid, memo, log) -> l
         senses = cache_senses.setdefault(word, senses_of(word))
         exclude = {path} if protocol == "leave-one-out" else set(by_wnid[truth])
         a = learner.analyse(word, path, exclude=exclude, senses=senses, memo=memo)
-        asm = assess(a.scores, learner.margin)
+        asm = learner.assess(a)
         trials.append(Trial(path, word, truth, [s.sense.synset for s in asm.ranked], asm.margin, asm.case,
-                            {s.sense.synset: s.score for s in a.scores}))
+                            {s.sense.synset: s.score for s in a.scores}, learner.centre))
         if k % 50 == 0 or k == len(photos):
             log(f"    {k}/{len(photos)} photos")
     return trials
@@ -101,7 +102,7 @@ def oracle_run(trials: list[Trial], senses_for, margin: float) -> tuple[float, i
         senses = senses_for(t.word)
         by = {s.synset: s for s in senses}
         scores = [SenseScore(by[syn], t.scores[syn], 1 if t.scores[syn] is not None else 0, ()) for syn in by]
-        asm = assess(scores, margin)
+        asm = assess(scores, margin, absolute=t.absolute)
         user = _OracleUser(t.truth, senses)
         d = decide(asm, user, "close")
         asked += len(d.asked)
@@ -139,8 +140,9 @@ def calibrate(trials: list[Trial], senses_for, cost: float = QUESTION_COST
     """The margin maximising accuracy - cost x question rate (ask where a question fixes
     a wrong sense at least once in 1/cost tries); and the curve."""
     curve = []
+    step = 0.0025 if trials and trials[0].absolute else 0.01   # centred scores lie near 0
     for i in range(0, 41):
-        m = i / 100
+        m = round(i * step, 4)
         acc, asked = oracle_run(trials, senses_for, m)
         curve.append((m, acc, asked / max(1, len(trials))))
     best = max(curve, key=lambda c: (c[1] - cost * c[2], -c[0]))
@@ -153,18 +155,24 @@ def print_run(title: str, run: dict, n: int, n_words: int, images: int, first_se
     print(f"  {'WordNet first sense':<40} {first_sense:6.1%} {first_sense:8.1%} {0:>10} {'-':>7} {'-':>9}")
     for r in run.values():
         for which in ("default", "calibrated"):
-            label = f"{r['backbone']} ({which} margin)"
+            label = f"{_method(r)} ({which} margin)"
             print(f"  {label:<40} {r['top1']:6.1%} {r['acc_' + which]:8.1%} "
                   f"{r['questions_' + which]:>5} ({r['questions_' + which] / n:4.0%}) "
-                  f"{r['margin_' + which]:7.2f} {r['per_learning_ms']:9.0f}")
+                  f"{r['margin_' + which]:7.4f} {r['per_learning_ms']:9.0f}")
     net, hist = run["network"], run["histogram"]
+    ctr = run.get("centred", net)
     print(f"  ratios: network/first-sense top-1 {net['top1'] / max(first_sense, 1e-9):.2f}x, "
-          f"network/histogram top-1 {net['top1'] / max(hist['top1'], 1e-9):.2f}x; "
+          f"network/histogram top-1 {net['top1'] / max(hist['top1'], 1e-9):.2f}x, "
+          f"centred/plain network top-1 {ctr['top1'] / max(net['top1'], 1e-9):.2f}x; "
           f"photos where no sense found images: {net['no_images']}; only one sense found images: "
           f"{net['one_sense_with_images']}")
     for r in run.values():
-        pts = ", ".join(f"{m:.2f}: {a:.1%}/{q:.0%}" for m, a, q in r["curve"][::5])
-        print(f"  calibration {r['backbone']} (margin: accuracy/asked): {pts}")
+        pts = ", ".join(f"{m:.4g}: {a:.1%}/{q:.0%}" for m, a, q in r["curve"][::5])
+        print(f"  calibration {_method(r)} (margin: accuracy/asked): {pts}")
+
+
+def _method(r: dict) -> str:
+    return r["backbone"] + (", centred" if r.get("centred") else "")
 
 
 def resummarise(path: Path, cost: float) -> int:
@@ -179,7 +187,7 @@ def resummarise(path: Path, cost: float) -> int:
             trials = [Trial(**t) for t in r["trials"]]
             r["margin_calibrated"], r["curve"] = calibrate(trials, senses_for, cost)
             r["acc_calibrated"], r["questions_calibrated"] = oracle_run(trials, senses_for, r["margin_calibrated"])
-            r["margin_default"] = DEFAULT_MARGINS.get(r["backbone"], 0.10)
+            r["margin_default"] = default_margin(r["backbone"], r.get("centred", False))
             r["acc_default"], r["questions_default"] = oracle_run(trials, senses_for, r["margin_default"])
         print_run(title.replace("/", ", "), run, data["photos"], data["words"], data.get("images", 10),
                   data["first_sense"])
@@ -228,7 +236,10 @@ def main() -> int:
 
     photo_src = WordNetIdSource(args.photos, name="photos")
     captions = default_source(args.data_dir)
-    backbones = {"network": EfficientNetLite2(), "histogram": ColourHistogram()}
+    net = EfficientNetLite2()
+    backbones = {"network": net, "histogram": ColourHistogram()}
+    #: method -> (backbone, centred): the network with plain and with centred cosines
+    methods = {"centred": (net, True), "network": (net, False), "histogram": (backbones["histogram"], False)}
     # Every photo's features first (cached on disk for later runs).
     for name, bb in backbones.items():
         t = time.perf_counter()
@@ -244,20 +255,21 @@ def main() -> int:
         for protocol in args.protocols.split(","):
             memo: dict = {}
             run = {}
-            for name, bb in backbones.items():
-                learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=args.images)
+            for name, (bb, centred) in methods.items():
+                learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=args.images,
+                                  centre=centred)
                 t = time.perf_counter()
-                log(f"{corpus} / {protocol} / {bb.name}: learning {len(photos)} words ...")
+                log(f"{corpus} / {protocol} / {name}: learning {len(photos)} words ...")
                 trials = run_trials(learner, photos, protocol, by_wnid, memo, log)
                 secs = time.perf_counter() - t
                 top1 = sum(tr.ranked[0] == tr.truth for tr in trials) / max(1, len(trials))
                 no_img = sum(tr.case == "no_images" for tr in trials)
                 single = sum(sum(v is not None for v in tr.scores.values()) == 1 for tr in trials)
-                m_default = DEFAULT_MARGINS.get(bb.name, 0.10)
+                m_default = learner.margin
                 acc_d, asked_d = oracle_run(trials, senses_for, m_default)
                 m_best, curve = calibrate(trials, senses_for, args.question_cost)
                 acc_b, asked_b = oracle_run(trials, senses_for, m_best)
-                run[name] = {"backbone": bb.name, "top1": top1, "margin_default": m_default,
+                run[name] = {"backbone": bb.name, "centred": centred, "top1": top1, "margin_default": m_default,
                              "acc_default": acc_d, "questions_default": asked_d,
                              "margin_calibrated": m_best, "acc_calibrated": acc_b,
                              "questions_calibrated": asked_b, "no_images": no_img,

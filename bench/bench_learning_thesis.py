@@ -27,7 +27,6 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
 from homekb.learning.captions import OPENCLIPART_DIR, TUXPAINT_DIR  # noqa: E402
-from homekb.learning.choose import DEFAULT_MARGINS, assess  # noqa: E402
 from homekb.learning.features import ColourHistogram, EfficientNetLite2  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource, synset_wnid  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
@@ -37,12 +36,19 @@ from homekb.learning.sources import MultiSource  # noqa: E402
 TRUTH = {"pen": "pen.n.01", "drill": "drill.n.01", "durian": "durian.n.02", "nail": "nail.n.02",
          "pitcher": "pitcher.n.02", "sponge": "sponge.n.01", "trunk": "trunk.n.02",
          "washer": "washer.n.02", "wrench": "wrench.n.03"}
-#: Offline pictures: Debian clip-art / stamps first, then an ImageNet photo of the same sense.
+DRAWN = REPO / "episodes" / "table_3_5" / "images"
+#: Offline pictures: Debian clip-art / stamps first, else the project's own drawings (the
+#: pictures the Table 3.5 episodes show), then an ImageNet photo of the same sense.
 PICTURES = {
     "pen": [OPENCLIPART_DIR / "education" / "pen_01.svg"],
     "drill": [OPENCLIPART_DIR / "tools" / "drill_peterm_.svg"],
     "pitcher": [TUXPAINT_DIR / "household" / "dishes" / "pitcher_small.png"],
     "wrench": [TUXPAINT_DIR / "household" / "tools" / "wrench.png"],
+    "durian": [DRAWN / "durian.svg"],
+    "nail": [DRAWN / "nail.svg"],
+    "sponge": [DRAWN / "sponge.svg"],
+    "trunk": [DRAWN / "trunk.svg"],
+    "washer": [DRAWN / "washer.png"],
 }
 PHOTO_SENSE = {"nail": "nail.n.02", "pitcher": "pitcher.n.02", "drill": "power_drill.n.01"}
 
@@ -75,7 +81,8 @@ def main() -> int:
     source = default_source(args.data_dir)
     if args.photos:
         source = MultiSource([source, WordNetIdSource(args.photos, name="photos")])
-    nets = {"baseline": ColourHistogram(), "network": EfficientNetLite2()}
+    net = EfficientNetLite2()
+    nets = {"baseline": (ColourHistogram(), False), "network": (net, False), "centred": (net, True)}
     out = {"objects": {}}
     words = ["pen", "drill", "durian", "nail", "pitcher", "sponge", "trunk", "washer", "wrench"]
     times = {k: 0.0 for k in nets}
@@ -89,12 +96,13 @@ def main() -> int:
         out["objects"][word] = {"picture": str(pic), "settings": {}}
         for setting in args.settings.split(","):
             row = {}
-            for key, bb in nets.items():
-                learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=setting)
+            for key, (bb, centre) in nets.items():
+                learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=setting,
+                                  centre=centre)
                 t = time.perf_counter()
                 a = learner.analyse(word, pic)
                 times[key] += time.perf_counter() - t
-                asm = assess(a.scores, DEFAULT_MARGINS.get(bb.name, 0.1))
+                asm = learner.assess(a)
                 row[key] = {"scores": {s.sense.synset: s.score for s in a.scores},
                             "images": {s.sense.synset: s.images for s in a.scores},
                             "chosen": asm.ranked[0].sense.synset, "case": asm.case, "margin": asm.margin,
@@ -118,7 +126,8 @@ def main() -> int:
     # Table 3.3
     print("\nTable 3.3: similarity per sense, small and large settings (* right sense, > chosen)")
     settings = args.settings.split(",")
-    head = "".join(f" {s + ' base':>11} {s + ' net':>10}" for s in settings)
+    short = {"baseline": "base", "network": "net", "centred": "ctr"}
+    head = "".join(f" {s + ' ' + short[k]:>10}" for s in settings for k in nets)
     print(f"  {'object':<8} {'sense':<20}{head}")
     right = {(s, k): 0 for s in settings for k in nets}
     n_obj = 0
@@ -133,8 +142,7 @@ def main() -> int:
                 for key in nets:
                     r = rows[s][key]
                     mark = ">" if r["chosen"] == syn else " "
-                    cells += f" {mark}{_f(r['scores'][syn]):>{9 if key == 'baseline' else 8}}"
-                    cells += " " if key == "baseline" else ""
+                    cells += f" {mark}{_f(r['scores'][syn]):>9}"
             star = "*" if syn == TRUTH[word] else " "
             print(f"  {word:<8} {star}{syn:<19}{cells}")
         for s in settings:

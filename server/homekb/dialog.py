@@ -58,13 +58,20 @@ def ask_general_pos(about: str) -> Question:
 
 def ask_options_pos(places: Sequence[tuple[str, str]], about: str) -> Question:
     """places: (furniture label, room label). One furniture kind: "Is it on the shelf in the
-    living room or in the bedroom?"; several: "Is it on the desk in the bedroom or on ..."."""
+    living room or in the bedroom?"; several in one room: "Is it on the fridge or the kitchen
+    table in the kitchen?"; else "Is it on the desk in the bedroom or the sofa in ..."."""
     furnitures = {f for f, _ in places}
     if len(furnitures) == 1:
         (f,) = furnitures
         rooms = [r for _, r in places]
         text = f"Is it on the {f} " + join_or([f"in the {r}" for r in rooms]) + "?"
         return Question("options_pos", text, "room", tuple(rooms), about)
+    rooms = {r for _, r in places}
+    if len(rooms) == 1:  # one room (the user may have just said it): name the furniture only
+        (r,) = rooms
+        opts = [f"the {f}" for f, _ in places]
+        return Question("options_pos", "Is it on " + join_or(opts) + f" in the {r}?", "furniture",
+                        tuple(opts), about)
     opts = [f"the {f} in the {r}" for f, r in places]
     return Question("options_pos", "Is it on " + join_or(opts) + "?", "place", tuple(opts), about)
 
@@ -151,6 +158,9 @@ class TruthfulUser:
             return f"the {obj.label}"
         if question.label == "aspect":
             return obj.colour or "I don't know"
+        if question.label == "options_pos" and not place.target_is_room \
+                and any(o in (f"the {where}", f"the {where} in the {room}") for o in question.options):
+            return f"{place.relation} the {where}"     # the true place is offered: name it
         if question.label in ("general_pos", "where_else", "options_pos") and question.expects != "furniture":
             if question.label == "options_pos" and not any(room in o for o in question.options) \
                     and not place.target_is_room:

@@ -313,6 +313,8 @@ class Refiner:
         if rooms:
             ids = {r.iri for r in rooms}
             kept = [h for h in hyps if h.room is not None and h.room.iri in ids]
+            if kept and len(kept) == len(hyps) > 1 and q.label == "options_pos":
+                raise _NoFit(f"they are all in the {where.words}")   # asking again would loop
             if kept:
                 return kept
             if (len(objs) == 1 or indefinite) and len(rooms) == 1:

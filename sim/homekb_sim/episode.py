@@ -19,6 +19,7 @@ from typing import Any
 
 import yaml
 
+from homekb import errors
 from homekb.dialog import LABELS
 from homekb.paths import DEFAULT_WORLD
 from homekb.world import ID_PATTERN, Placement, World, WorldError, WorldObject, _StrictLoader, load_world
@@ -27,7 +28,7 @@ USER_KINDS = ("answers", "keyed", "truthful")
 EXPECT_KINDS = ("person_has", "object", "robot_in", "found", "believed", "fails")
 _TOP = ("episode", "label", "world", "seed", "randomize", "place", "policy", "limits", "learn", "commands",
         "expect")
-_LEARN = ("name", "image", "where", "answers", "ask", "truth", "size", "images")
+_LEARN = ("name", "image", "where", "answers", "sense", "ask", "truth", "size", "images")
 #: The box a learned object gets in the simulation when the step gives no size (m).
 LEARNED_SIZE = (0.2, 0.08, 0.04)
 #: Image paths may start with one of these to name a corpus the setup installs.
@@ -83,7 +84,8 @@ class Command:
 class LearnStep:
     """Learn ``name`` from ``image`` before the commands (``homekb learn``), at ``where``
     (what the user says, e.g. "on the sideboard"; None: the location stays unknown),
-    answering the sense question with ``answers``. The object ``object`` also exists in the
+    answering the sense question with ``answers``, or, given ``sense`` (the true WordNet
+    sense, "durian.n.02"), as a user who knows it would. The object ``object`` also exists in the
     simulation: a box of ``size`` placed ``truth`` (a pin), or where ``where`` says."""
 
     name: str
@@ -96,6 +98,7 @@ class LearnStep:
     images: int
     path: str
     ask: str = "close"
+    sense: str | None = None
 
 
 @dataclass(frozen=True)
@@ -319,6 +322,11 @@ class _Checker:
             if not isinstance(answers, list) or not all(isinstance(a, str) for a in answers):
                 self.err(f"{path}.answers", f"expected a list of answers (text), got {answers!r}")
                 answers = []
+            sense = item.get("sense")
+            if sense is not None:
+                sense = self.sense(f"{path}.sense", name, sense)
+                if answers:
+                    self.err(path, "give 'answers' or 'sense' (a user who knows the true sense), not both")
             size = item.get("size", list(LEARNED_SIZE))
             if not (isinstance(size, list) and len(size) == 3
                     and all(isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0 for v in size)):
@@ -343,10 +351,27 @@ class _Checker:
                               location_known=where is not None)
             added.append(obj)
             out.append(LearnStep(name.strip(), oid, file, where.strip() if where else None,
-                                 tuple(answers), truth, obj.size, images, path, ask))
+                                 tuple(answers), truth, obj.size, images, path, ask, sense))
         if added:
             self.world = replace(self.world, objects=self.world.objects + tuple(added))
         return tuple(out)
+
+    def sense(self, path: str, name: Any, value: Any) -> str | None:
+        """A noun sense of the learned word, as WordNet names it ("durian.n.02")."""
+        from homekb.learning.senses import senses_of
+
+        if not isinstance(value, str) or not re.fullmatch(r"[a-z_.'-]+\.n\.\d\d", value):
+            self.err(path, f"expected a WordNet noun sense such as durian.n.02, got {value!r}")
+            return None
+        try:
+            known = [s.synset for s in senses_of(str(name))]
+        except errors.KBError as exc:
+            self.err(path, str(exc))
+            return None
+        if value not in known:
+            self.err(path, f"'{value}' is not a noun sense of '{name}' (its senses: {', '.join(known)})")
+            return None
+        return value
 
     def placement(self, path: str, spec: Any) -> Placement | None:
         """``{on: furniture}`` or ``{in: furniture or room}``, optionally ``at: [x, y]``."""

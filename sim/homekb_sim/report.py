@@ -23,9 +23,9 @@ def format_episode(run: EpisodeRun) -> str:
     for lr in run.learned:
         where = f', "{lr.step.where}"' if lr.step.where else ""
         lines.append(f'Learn: "{lr.step.name}" from {lr.step.image.name}{where}')
-        for i, q in enumerate(lr.asked):   # a scripted user: the step's answers, in order
+        for q, a in zip(lr.asked, lr.answers):
             lines.append(f"    robot: {q}")
-            lines.append(f"    user:  {lr.step.answers[i] if i < len(lr.step.answers) else '(no answer)'}")
+            lines.append(f"    user:  {a if a is not None else '(no answer)'}")
         lines.append(f"    robot: {lr.learned.message}")
         if lr.placed:
             lines.append(f"  really {lr.placed.relation} the {ep.world.get(lr.placed.target).label} "

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from homekb.dialog import KeyedUser, ScriptedUser, TruthfulUser, User
+from homekb.dialog import KeyedUser, Question, ScriptedUser, TruthfulUser, User
 from homekb.interpret import Interpretation
 from homekb.world import HW as _HW
 from homekb.world import World
@@ -82,12 +82,13 @@ class LearnRun:
     asked: list[str]
     placed: Placement | None
     wall_seconds: float
+    answers: list[str | None] = field(default_factory=list)   # the user's, one per question
 
     def to_json(self) -> dict[str, Any]:
         lr = self.learned
         return {"name": self.step.name, "image": str(self.step.image), "where": self.step.where,
                 "message": lr.message, "sense": lr.sense, "instance": lr.instance,
-                "believed": lr.place, "asked": self.asked,
+                "believed": lr.place, "asked": self.asked, "answers": self.answers,
                 "placed": {self.placed.relation: self.placed.target} if self.placed else None,
                 "wall_seconds": round(self.wall_seconds, 3)}
 
@@ -159,9 +160,13 @@ def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], d
     runs, pins = [], dict(episode.pins)
     furniture = {f.id for f in episode.world.furniture}
     rooms = {r.id for r in episode.world.rooms}
+    if episode.learn:
+        from homekb.learning.senses import senses_of
+        from homekb.learning.truthful import TruthfulSenseUser
     for step in episode.learn:
         t0 = time.perf_counter()
-        user = ScriptedUser(list(step.answers))
+        user = _Recording(TruthfulSenseUser(step.sense, senses_of(step.name)) if step.sense
+                          else ScriptedUser(list(step.answers)))
         learned = reasoner.learn(step.name, str(step.image), step.where, user, step.images, step.ask)
         if learned.instance != HW + step.object:
             raise LearnError(f"{episode.file}: {step.path}: the KB named the new {step.name} "
@@ -177,8 +182,22 @@ def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], d
         if placed is None:
             raise LearnError(f"{episode.file}: {step.path}: no place for the {step.name} in the simulation")
         pins.setdefault(step.object, placed)
-        runs.append(LearnRun(step, learned, [q.text for q in user.asked], placed, time.perf_counter() - t0))
+        runs.append(LearnRun(step, learned, [q for q, _a in user.dialog], placed, time.perf_counter() - t0,
+                             [a for _q, a in user.dialog]))
     return runs, pins
+
+
+class _Recording:
+    """A user whose every question and answer is kept, for the report."""
+
+    def __init__(self, user: User) -> None:
+        self.user = user
+        self.dialog: list[tuple[str, str | None]] = []
+
+    def answer(self, question: Question) -> str | None:
+        said = self.user.answer(question)
+        self.dialog.append((question.text, said))
+        return said
 
 
 def _run(episode: Episode, reasoner: Reasoner, gui: bool,

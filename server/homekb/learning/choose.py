@@ -9,8 +9,9 @@ thing in their own words, which is matched against the glosses. With ``ask="alwa
 the robot also confirms a clear winner, which catches case (3). Interaction stays
 short: at most two questions.
 
-"Close" is a relative margin, (s1 - s2) / s1, below a threshold calibrated per backbone
-on real photos (bench/bench_learning_photos.py; figures in bench/README.md).
+"Close" is a margin below a threshold calibrated per backbone on real photos
+(bench/bench_learning_photos.py; figures in bench/README.md): relative, (s1 - s2) / s1,
+for plain cosines; absolute, s1 - s2, for centred ones (scoring.py), which lie around 0.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from homekb.learning.senses import Sense
 
 __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess", "decide",
            "sense_question", "gloss_question", "confirm_question", "match_description",
-           "relative_margin"]
+           "relative_margin", "score_margin", "with_article", "default_margin", "CENTRED_MARGINS"]
 
 #: Relative margin under which the top two senses count as close, per backbone,
 #: calibrated on the 455 ImageNet photos whose label has two or more noun senses
@@ -38,6 +39,10 @@ __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess"
 #: ResNet-152 could not be run here: it gets the network's value, uncalibrated.
 DEFAULT_MARGINS = {"efficientnet-lite2": 0.05, "colour-histogram": 0.30, "resnet152": 0.05}
 FALLBACK_MARGIN = 0.05
+#: Absolute margins for centred scores (Learner(centre=True), the default), calibrated the
+#: same way; see bench/README.md.
+CENTRED_MARGINS = {"efficientnet-lite2": 0.01, "colour-histogram": 0.02, "resnet152": 0.01}
+CENTRED_FALLBACK_MARGIN = 0.01
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
@@ -54,30 +59,50 @@ def relative_margin(top: float | None, second: float | None) -> float | None:
     return (top - second) / top
 
 
+def score_margin(top: float | None, second: float | None, absolute: bool = False) -> float | None:
+    """How far the best score is ahead of the second: relative, or with ``absolute``
+    s1 - s2 (1.0 when the second has no score; None when the top has none)."""
+    if not absolute:
+        return relative_margin(top, second)
+    if top is None:
+        return None
+    return 1.0 if second is None else top - second
+
+
+def default_margin(backbone: str, centred: bool) -> float:
+    """The calibrated threshold for a backbone's scores, plain or centred."""
+    if centred:
+        return CENTRED_MARGINS.get(backbone, CENTRED_FALLBACK_MARGIN)
+    return DEFAULT_MARGINS.get(backbone, FALLBACK_MARGIN)
+
+
 @dataclass(frozen=True)
 class Assessment:
     """The ranked scores and which case of section 3.5.1 they look like."""
 
     case: str                       # "single" | "clear" | "close" | "no_images"
     ranked: tuple[SenseScore, ...]  # best first; senses without images last, in WordNet order
-    margin: float | None            # relative margin of the top two
+    margin: float | None            # margin of the top two (relative, or absolute)
     threshold: float
+    absolute: bool = False
 
     def to_json(self) -> dict:
         return {"case": self.case, "margin": self.margin, "threshold": self.threshold,
+                "margin_kind": "absolute" if self.absolute else "relative",
                 "ranking": [s.sense.synset for s in self.ranked]}
 
 
-def assess(scores: Sequence[SenseScore], threshold: float) -> Assessment:
-    """Rank the senses and name the case."""
+def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = False) -> Assessment:
+    """Rank the senses and name the case; ``absolute``: the margin is s1 - s2 (centred
+    scores), else (s1 - s2) / s1. A top score of 0 or less counts as close (relative)."""
     ranked = tuple(sorted(scores, key=lambda s: (s.score is None, -(s.rank_score), s.sense.number)))
     if len(ranked) == 1:
-        return Assessment("single", ranked, None, threshold)
+        return Assessment("single", ranked, None, threshold, absolute)
     if ranked[0].score is None:
-        return Assessment("no_images", ranked, None, threshold)
-    m = relative_margin(ranked[0].score, ranked[1].score)
-    case = "close" if m is not None and m < threshold else "clear"
-    return Assessment(case, ranked, m, threshold)
+        return Assessment("no_images", ranked, None, threshold, absolute)
+    m = score_margin(ranked[0].score, ranked[1].score, absolute)
+    case = "close" if m is None or m < threshold else "clear"
+    return Assessment(case, ranked, m, threshold, absolute)
 
 
 @dataclass
@@ -96,7 +121,8 @@ class Decision:
                 "dialog": [{"robot": q.text, "user": a, "label": q.label} for q, a in self.asked]}
 
 
-def _article(name: str) -> str:
+def with_article(name: str) -> str:
+    """The name with "a" or "an": "a spanner", "an ewer"."""
     return ("an " if name[:1].lower() in "aeiou" else "a ") + name
 
 
@@ -104,9 +130,9 @@ def sense_question(a: Sense, b: Sense) -> Question:
     """ "Is it a spanner or a twist?" (glosses added when both would sound the same)."""
     x, y = a.short_name, b.short_name
     if x.lower() == y.lower():
-        text = f"Is it {_article(x)} ({a.gloss}) or {_article(y)} ({b.gloss})?"
+        text = f"Is it {with_article(x)} ({a.gloss}) or {with_article(y)} ({b.gloss})?"
     else:
-        text = f"Is it {_article(x)} or {_article(y)}?"
+        text = f"Is it {with_article(x)} or {with_article(y)}?"
     return Question("sense", text, "choice", (x, y), a.word)
 
 
@@ -119,7 +145,7 @@ def gloss_question(senses: Sequence[Sense]) -> Question:
 
 
 def confirm_question(s: Sense) -> Question:
-    return Question("confirm", f"Is it {_article(s.short_name)}: {s.gloss}?", "yes_no",
+    return Question("confirm", f"Is it {with_article(s.short_name)}: {s.gloss}?", "yes_no",
                     (s.short_name,), s.word)
 
 

@@ -54,8 +54,12 @@ def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
                        help="when to ask: when the best two senses are close (default), always "
                             "(also confirm a clear winner), never")
     learn.add_argument("--margin", type=float, default=None,
-                       help="relative margin under which the two best senses count as close "
-                            "(default: calibrated for the backbone)")
+                       help="margin under which the two best senses count as close: s1 - s2 for "
+                            "centred scores, (s1 - s2) / s1 with --plain-scores (default: calibrated "
+                            "for the backbone)")
+    learn.add_argument("--plain-scores", action="store_true",
+                       help="score by plain cosines, as the thesis did, instead of cosines centred "
+                            "on what all the images found share (better on drawings)")
     learn.add_argument("--corpus", action="append", default=[], type=Path, metavar="DIR",
                        help="also search a folder whose file names start with WordNet IDs "
                             "(ImageNet style, n03481172_...jpg)")
@@ -141,7 +145,8 @@ def _learn(args: argparse.Namespace, open_kb) -> int:
             assert isinstance(source, CaptionIndex)
             source = MultiSource([source] + [WordNetIdSource(d) for d in args.corpus])
         learner = Learner(kb, source=source, backbone=backbone_by_name(args.backbone),
-                          images=args.images, margin=args.margin, ask=args.ask)
+                          images=args.images, margin=args.margin, ask=args.ask,
+                          centre=not args.plain_scores)
         result = learner.learn(args.name, args.image, where=args.where, user=user, progress=progress)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
@@ -155,9 +160,9 @@ def _learn_remote(args: argparse.Namespace, user, progress, interactive: bool) -
     from homekb import errors
     from homekb.cli import _client
 
-    if args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2":
-        raise errors.InvalidArgument("--corpus, --margin and --backbone are the server's own "
-                                     "settings: leave them out with --server")
+    if args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2" or args.plain_scores:
+        raise errors.InvalidArgument("--corpus, --margin, --plain-scores and --backbone are the "
+                                     "server's own settings: leave them out with --server")
     n = {"small": 0, "large": 50}.get(args.images, args.images)
     with _client(args) as client:
         out = client.learn(args.name, args.image, where=args.where, user=user, images_per_query=n,
@@ -179,7 +184,7 @@ def format_remote(out, show_dialog: bool = True) -> str:
             mark = "*" if sc.synset == out.sense else " "
             score = f"{sc.score:.3f}" if sc.HasField("score") else "  -  "
             lines.append(f" {mark} {sc.number}. {score}  {sc.synset:<22} {sc.gloss[:60]}  ({sc.images} images)")
-        lines.append(f"Case: {s.case}" + (f" (relative margin {s.margin:.3f}; asks below {s.threshold:.3f})"
+        lines.append(f"Case: {s.case}" + (f" (margin {s.margin:.3f}; asks below {s.threshold:.3f})"
                                           if s.HasField("margin") else ""))
     if show_dialog and r.dialog:
         lines.append("Dialog:")
@@ -216,7 +221,8 @@ def format_result(result, show_dialog: bool = True) -> str:
         lines.append(f" {mark} {sc.sense.number}. {score}  {sc.sense.synset:<22} {sc.sense.gloss[:60]}"
                      f"  ({sc.images} images)")
     m = result.assessment
-    lines.append(f"Case: {m.case}" + (f" (relative margin {m.margin:.3f}; asks below {m.threshold:.3f})"
+    lines.append(f"Case: {m.case}" + (f" ({'absolute' if m.absolute else 'relative'} margin {m.margin:.3f}; "
+                                      f"asks below {m.threshold:.3f})"
                                       if m.margin is not None else ""))
     if show_dialog and result.decision.asked:
         lines.append("Dialog:")

@@ -22,11 +22,11 @@ from homekb import errors
 from homekb.dialog import User
 from homekb.knowledge import KnowledgeBase
 from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpora, user_corpus
-from homekb.learning.choose import DEFAULT_MARGINS, FALLBACK_MARGIN, Assessment, Decision, assess, decide
+from homekb.learning.choose import Assessment, Decision, assess, decide, default_margin
 from homekb.learning.features import Backbone, EfficientNetLite2, FeatureCache, embed_files
 from homekb.learning.images import LoadedImage, load_image
 from homekb.learning.queries import HYPERNYM_SETS, images_per_query, queries_for
-from homekb.learning.scoring import SenseScore, score_sense
+from homekb.learning.scoring import SenseScore, background_of, score_sense
 from homekb.learning.senses import Sense, senses_of
 from homekb.learning.sources import TIERS, ImageSource
 from homekb.learning.update import Placement, UpdatePlan, apply_update, parse_where, plan_update
@@ -119,15 +119,17 @@ class Learner:
 
     ``source``: where example images come from (default: ``default_source``);
     ``backbone``: the feature extractor (default EfficientNet-Lite2); ``images``: images
-    per query, "small" (10), "large" (50) or a number; ``margin``: the relative margin
-    under which the robot asks (default: calibrated for the backbone); ``ask``: "close"
-    (ask when close), "always" (also confirm a clear winner) or "never".
+    per query, "small" (10), "large" (50) or a number; ``margin``: the margin under
+    which the robot asks (default: calibrated for the backbone and the scores); ``ask``:
+    "close" (ask when close), "always" (also confirm a clear winner) or "never";
+    ``centre``: score by cosines centred on the images found (default; scoring.py says
+    why), or by plain cosines as the thesis did (False).
     """
 
     def __init__(self, kb: KnowledgeBase | None, *, source: ImageSource | None = None,
                  backbone: Backbone | None = None, data_dir: str | Path | None = None,
                  images: str | int = "small", margin: float | None = None, ask: str = "close",
-                 hypernym_sets: int = HYPERNYM_SETS) -> None:
+                 hypernym_sets: int = HYPERNYM_SETS, centre: bool = True) -> None:
         if data_dir is None:
             if kb is None:
                 raise errors.InvalidArgument("a Learner needs a KB or a data directory")
@@ -137,7 +139,8 @@ class Learner:
         self.source = source if source is not None else default_source(data_dir)
         self.backbone = backbone or EfficientNetLite2()
         self.n = images_per_query(images)
-        self.margin = margin if margin is not None else DEFAULT_MARGINS.get(self.backbone.name, FALLBACK_MARGIN)
+        self.centre = centre
+        self.margin = margin if margin is not None else default_margin(self.backbone.name, centre)
         self.ask = ask
         self.hypernym_sets = hypernym_sets
         self.cache = FeatureCache(self.dir / "features")
@@ -198,6 +201,7 @@ class Learner:
         same = {p for p, sha in emb.sha256.items() if sha == shown.sha256}
         scores = []
         n_images = 0
+        rows_of = []
         for s, per_set in found:
             rows = []
             for sq, hits, fallbacks in per_set:
@@ -213,7 +217,13 @@ class Learner:
                 for h in kept:
                     tiers[h.tier] = tiers.get(h.tier, 0) + 1
                 rows.append((sq.hypernym, tuple(by_query), _dedupe(kept), fb, tiers))
-            sc = score_sense(s, shown_vec, rows, emb.vectors)
+            rows_of.append((s, rows))
+        background = None
+        if self.centre:
+            used = {h.path for _s, rows in rows_of for row in rows for h in row[2]}
+            background = background_of([emb.vectors[p] for p in sorted(used)])
+        for s, rows in rows_of:
+            sc = score_sense(s, shown_vec, rows, emb.vectors, background)
             n_images += sc.images
             scores.append(sc)
         say(Progress("scores", len(scores), len(scores), "; ".join(
@@ -223,6 +233,10 @@ class Learner:
                         features_computed=emb.computed, features_cached=emb.cached,
                         failed_images={p: m for p, m in emb.failed.items() if p != shown.path},
                         seconds=time.perf_counter() - t0)
+
+    def assess(self, analysis: Analysis) -> Assessment:
+        """The case of section 3.5.1 for these scores, with this learner's margin."""
+        return assess(analysis.scores, self.margin, absolute=self.centre)
 
     # ------------------------------------------------------------------ learning
 
@@ -242,7 +256,7 @@ class Learner:
         shown = self.load(image)                 # ImageError
         placement: Placement | None = parse_where(self.kb, where) if where else None
         analysis = self.analyse(name, shown, progress=progress, senses=senses)
-        a = assess(analysis.scores, self.margin)
+        a = self.assess(analysis)
         say(Progress("choose", 0, 1, f"case: {a.case}"
                      + (f" (margin {a.margin:.3f}, asking below {a.threshold:.3f})" if a.margin is not None else "")))
         if on_scores is not None:

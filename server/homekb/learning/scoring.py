@@ -3,6 +3,12 @@
 The cosine similarity between the shown image's features and those of every image found
 for a sense, averaged: one score per sense. Per hypernym set too, as Figure 3.12 shows
 which hypernym found the look-alikes.
+
+Centring (``background``): an ImageNet network maps every line drawing near every other
+one, so raw cosines to clip-art are 0.3-0.5 whatever the sense, and the sense whose
+queries found the most drawings wins. Subtracting the mean (unit) feature of all the
+images found for the word -- what the senses' images share -- before the cosine leaves
+what tells the senses apart. Scores are then centred cosines (around 0, may be negative).
 """
 
 from __future__ import annotations
@@ -15,7 +21,7 @@ import numpy as np
 from homekb.learning.senses import HypernymSet, Sense
 from homekb.learning.sources import ImageHit
 
-__all__ = ["SetScore", "SenseScore", "cosine", "score_sense"]
+__all__ = ["SetScore", "SenseScore", "cosine", "unit", "background_of", "score_sense"]
 
 
 @dataclass(frozen=True)
@@ -65,12 +71,30 @@ def cosine(v: np.ndarray, rows: np.ndarray) -> np.ndarray:
     return (rows @ v) / denom
 
 
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` scaled to length 1 (a zero vector stays zero)."""
+    v = np.asarray(v, np.float64)
+    n = np.linalg.norm(v)
+    return v / n if n > 0 else v
+
+
+def background_of(vectors: Sequence[np.ndarray]) -> np.ndarray | None:
+    """The mean unit feature of the images found for a word: what all its senses share."""
+    if not vectors:
+        return None
+    return np.mean(np.stack([unit(v) for v in vectors]), axis=0)
+
+
 def score_sense(sense: Sense, shown: np.ndarray,
                 per_set: Sequence[tuple[HypernymSet, tuple[str, ...], list[ImageHit], str | None,
                                         dict[str, int]]],
-                vectors: Mapping[str, np.ndarray]) -> SenseScore:
+                vectors: Mapping[str, np.ndarray],
+                background: np.ndarray | None = None) -> SenseScore:
     """The sense's score: mean cosine over its distinct images (each image once even when
-    several queries found it)."""
+    several queries found it); with ``background``, of the unit features minus it."""
+    if background is not None:
+        shown = unit(shown) - background
+        vectors = _Centred(vectors, background)
     sets = []
     all_paths: dict[str, ImageHit] = {}
     for hyp, queries, hits, fallback, tiers in per_set:
@@ -86,3 +110,22 @@ def score_sense(sense: Sense, shown: np.ndarray,
     else:
         score = None
     return SenseScore(sense, score, len(all_paths), tuple(sets), tuple(all_paths.values()))
+
+
+class _Centred(Mapping):
+    """``vectors`` seen as unit features minus the background, computed on demand."""
+
+    def __init__(self, vectors: Mapping[str, np.ndarray], background: np.ndarray) -> None:
+        self._v, self._b = vectors, background
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return unit(self._v[key]) - self._b
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._v
+
+    def __iter__(self):
+        return iter(self._v)
+
+    def __len__(self) -> int:
+        return len(self._v)
