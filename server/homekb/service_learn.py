@@ -206,8 +206,8 @@ class LearnSession:
             os.unlink(tmp)
 
     def _stop_if_ended(self) -> None:
-        if self._ended is _CANCELLED:
-            raise DialogCancelled()
+        if self._ended is _CANCELLED or (self._ended is None and not self._context.is_active()):
+            raise DialogCancelled()   # is_active: the cancel may not have called back yet
         if self._ended is _SHUTDOWN:
             raise Abort(grpc.StatusCode.UNAVAILABLE, "the homekb server is shutting down: the "
                         "learn is stopped, nothing of it was kept")
@@ -226,6 +226,7 @@ class LearnSession:
         self._outbox.put(lp.LearnEvent(question=question_pb(question)))
         message = self._next("answer")
         if message is _EOF:
+            self._stop_if_ended()     # a cancelled call ends its request stream too
             return None
         if message.WhichOneof("turn") != "answer":
             raise invalid(f'expected an Answer to "{question.text}", not another Teach')

@@ -264,7 +264,8 @@ class Learner:
         d = decide(a, user, self.ask)
         say(Progress("choose", 1, 1, f"sense: {d.sense.synset if d.sense else 'none'} (by {d.decided_by})"))
         plan = plan_update(self.kb, analysis.word, d.sense, placement)
-        n = apply_update(self.kb, plan)
+        say(Progress("update", 0, 1, f"writing {len(plan.classes)} class(es) and the instance"))
+        n = apply_update(self.kb, plan)   # the progress call above is the last chance to stop
         say(Progress("update", 1, 1, f"{len(plan.classes)} new class(es), instance {plan.instance}"))
         return LearnResult(word=analysis.word, image=str(image), analysis=analysis, assessment=a,
                            decision=d, update=plan, asserted=n, message=_report(plan, d))
