@@ -239,7 +239,9 @@ def main() -> int:
     net = EfficientNetLite2()
     backbones = {"network": net, "histogram": ColourHistogram()}
     #: method -> (backbone, centred): the network with plain and with centred cosines
-    methods = {"centred": (net, True), "network": (net, False), "histogram": (backbones["histogram"], False)}
+    hist = backbones["histogram"]
+    methods = {"centred": (net, True), "network": (net, False), "histogram-centred": (hist, True),
+               "histogram": (hist, False)}
     # Every photo's features first (cached on disk for later runs).
     for name, bb in backbones.items():
         t = time.perf_counter()

@@ -13,6 +13,7 @@ import pytest
 
 from homekb.dialog import ScriptedUser
 from homekb.interpret import Interpreter, parse_goals
+from homekb.kbtypes import LiteralValue
 from homekb.knowledge import KnowledgeBase
 from homekb.paths import DEFAULT_WORLD
 
@@ -265,3 +266,48 @@ def test_placing_on_an_ambiguous_table_asks_which(house_kb):
     assert asked == ["class"]
     assert "Which table do you mean" in user.asked[0].text
     assert result.plan[-1].action == "place" and result.plan[-1].target.name == "dining_table"
+
+
+# ---------------------------------------------------------------- places in one room
+
+
+def _a_plum(kb):
+    """A fruit whose place the KB does not know: it inherits the eating tables (kitchen
+    table, dining table) and, being perishable, the fridge."""
+    kb.assert_triples([("hw:plum", "rdf:type", "knowrob:Apple"),
+                       ("hw:plum", "rdfs:label", LiteralValue("plum", lang="en"))])
+
+
+def test_options_in_one_room_name_the_furniture_only(fresh_kb):
+    _a_plum(fresh_kb)
+    result, labels, user = run(fresh_kb, "Find the plum.", "in the kitchen", "on the kitchen table")
+    assert result.ok, result.message
+    assert labels == ["options_pos", "options_pos"]
+    second = user.asked[1]
+    assert second.text in ("Is it on the fridge or the kitchen table in the kitchen?",
+                           "Is it on the kitchen table or the fridge in the kitchen?")
+    assert second.expects == "furniture"
+    assert last_find(result).target.name == "kitchen_table"
+
+
+def test_a_room_answer_that_narrows_nothing_is_not_asked_again_and_again(fresh_kb):
+    _a_plum(fresh_kb)
+    result, labels, _user = run(fresh_kb, "Find the plum.", *["in the kitchen"] * 8)
+    assert not result.ok
+    # the room narrowed three places to two; saying it again narrows nothing: the robot
+    # restructures its question at most twice, then says what it could not learn
+    assert len(labels) == 4, labels
+    assert "could not understand" in result.message
+
+
+def test_the_truthful_user_names_the_true_place_when_it_is_offered():
+    from homekb.dialog import TruthfulUser, ask_general_pos, ask_options_pos
+    from homekb.world import load_world
+
+    world = load_world(DEFAULT_WORLD)            # the orange is on the dining table
+    user = TruthfulUser(world, "orange")
+    offered = ask_options_pos([("dining table", "living room"), ("fridge", "kitchen")], "the orange")
+    assert user.answer(offered) == "on the dining table"
+    elsewhere = ask_options_pos([("fridge", "kitchen"), ("kitchen table", "kitchen")], "the orange")
+    assert user.answer(elsewhere) == "on the dining table"   # furniture asked for: where it is
+    assert user.answer(ask_general_pos("the orange")) == "in the living room"

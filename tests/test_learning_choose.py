@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from homekb.dialog import ScriptedUser
-from homekb.learning.choose import (assess, decide, gloss_question, match_description,
-                                    relative_margin, sense_question)
+from homekb.learning.choose import (CENTRED_MARGINS, DEFAULT_MARGINS, assess, decide, default_margin,
+                                    gloss_question, match_description, relative_margin, sense_question)
 from homekb.learning.scoring import SenseScore
 from homekb.learning.senses import senses_of
 
@@ -26,6 +26,20 @@ def test_the_cases_of_section_3_5_1():
     assert assess(scores(0.3, None, None), 0.1).case == "clear"
     assert assess(scores(0.3, None, None), 0.1).margin == 1.0
     assert relative_margin(None, 0.2) is None
+
+
+def test_centred_scores_are_compared_by_an_absolute_margin():
+    """Centred cosines lie around 0 (and may be negative): the margin is s1 - s2."""
+    close = assess(scores(-0.05, 0.004, 0.02), 0.025, absolute=True)
+    assert close.case == "close" and close.margin == pytest.approx(0.016) and close.absolute
+    assert close.ranked[0].sense.synset == "wrench.n.03"
+    clear = assess(scores(-0.07, -0.06, 0.11), 0.025, absolute=True)
+    assert clear.case == "clear" and clear.margin == pytest.approx(0.17)
+    assert clear.to_json()["margin_kind"] == "absolute"
+    # the same negative scores read as relative margins would say nothing: they count as close
+    assert assess(scores(-0.07, -0.06, -0.01), 0.05).case == "close"
+    assert default_margin("efficientnet-lite2", True) == CENTRED_MARGINS["efficientnet-lite2"]
+    assert default_margin("efficientnet-lite2", False) == DEFAULT_MARGINS["efficientnet-lite2"]
 
 
 def test_the_question_is_the_thesis_s():

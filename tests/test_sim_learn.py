@@ -45,3 +45,51 @@ def test_learn_step_is_checked(tmp_path: Path):
     assert any("learn[0].image: no such image file" in m for m in messages)
     assert any("learn[0]: an object learned with no 'where' needs 'truth'" in m for m in messages)
     assert any("learn[1].name: world 'thesis_house' already has 'hammer'" in m for m in messages)
+
+
+#: The true sense of each of the eight objects (Table 3.3's senses marked in blue).
+TRUE_SENSES = {"wrench": "wrench.n.03", "durian": "durian.n.02", "sponge": "sponge.n.01",
+               "nail": "nail.n.02", "washer": "washer.n.02", "pitcher": "pitcher.n.02",
+               "trunk": "trunk.n.02", "drill": "drill.n.01"}
+
+
+def test_table_3_5_learn_the_eight_then_find_each(learning_cache):
+    """Section 3.7.3 whole: eight objects learned from their pictures (real WordNet, the real
+    network, the offline corpora), then the eight commands in pybullet."""
+    episode = load_episode(EPISODES / "00_all_eight.yaml")
+    run = run_episode(episode, learning_data=learning_cache)
+    learned = {lr.step.name: lr for lr in run.learned}
+    assert {n: lr.learned.sense for n, lr in learned.items()} == TRUE_SENSES
+    # every sense question was answered by the user who knows the object, none unanswered
+    assert all(a is not None for lr in run.learned for a in lr.answers)
+    assert learned["washer"].asked[0].startswith("Is it an automatic washer")   # confirmed (case 3)
+    assert run.ok, [c.message for c in run.commands if not c.ok]
+    dialogs = [[ex.question for ex in c.interpretation.record.transcript] for c in run.commands]
+    found = [set(c.execution.found.values()) for c in run.commands]
+    assert found == [{o} for o in ("wrench", "durian", "sponge", "nail", "washer", "pitcher", "trunk", "drill")]
+    # Figure 3.15: 1 asks where the wrench is; 4 asks only the furniture in the bedroom; 5
+    # reaches the washer through "seal"; 8 asks which tool, then the furniture in the lobby
+    assert dialogs[0][0] == "Where can I find the wrench?"
+    assert dialogs[3] == ["In which piece of furniture in the bedroom can I find the nail?"]
+    assert dialogs[4][0] == "Where can I find the washer?"
+    assert dialogs[7][0].startswith("Which tool do you want")
+    assert dialogs[7][1] == "In which piece of furniture in the lobby can I find the drill?"
+    # inherited or given places need no question about the place: the durian is fruit
+    # (kept on an eating table or in the fridge: one question of options), the pitcher
+    # was placed when taught, the sponge and the trunk are placed by the command
+    assert [len(d) for d in dialogs[1:3]] == [1, 0] and dialogs[5] == [] and dialogs[6] == []
+    assert dialogs[1][0].startswith("Is it on the ")
+
+
+def test_a_learn_step_sense_is_checked_against_wordnet(tmp_path: Path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("learn:\n  - name: wrench\n    image: tuxpaint:household/tools/wrench.png\n"
+                   "    sense: drill.n.01\n    truth: {on: sideboard}\n"
+                   "  - name: nail\n    image: tuxpaint:household/tools/wrench.png\n"
+                   "    sense: nail.n.02\n    answers: [a fastener]\n    truth: {on: desk}\n"
+                   "commands: [Find the wrench]\n")
+    with pytest.raises(EpisodeError) as exc:
+        load_episode(bad)
+    messages = [str(e) for e in exc.value.errors]
+    assert any("learn[0].sense: 'drill.n.01' is not a noun sense of 'wrench'" in m for m in messages)
+    assert any("learn[1]: give 'answers' or 'sense'" in m for m in messages)

@@ -39,10 +39,12 @@ __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess"
 #: ResNet-152 could not be run here: it gets the network's value, uncalibrated.
 DEFAULT_MARGINS = {"efficientnet-lite2": 0.05, "colour-histogram": 0.30, "resnet152": 0.05}
 FALLBACK_MARGIN = 0.05
-#: Absolute margins for centred scores (Learner(centre=True), the default), calibrated the
-#: same way; see bench/README.md.
-CENTRED_MARGINS = {"efficientnet-lite2": 0.01, "colour-histogram": 0.02, "resnet152": 0.01}
-CENTRED_FALLBACK_MARGIN = 0.01
+#: Absolute margins (s1 - s2) for centred scores (Learner(centre=True), the default),
+#: calibrated the same way on photos + captioned clip-art, leave-one-out: EfficientNet-Lite2
+#: 0.025 (top-1 90.1% -> 96.3% with 19% asking; the plain network's 0.05 gives 88.1% ->
+#: 94.9% with 23%). bench/README.md has the curves.
+CENTRED_MARGINS = {"efficientnet-lite2": 0.025, "colour-histogram": 0.02, "resnet152": 0.025}
+CENTRED_FALLBACK_MARGIN = 0.025
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
