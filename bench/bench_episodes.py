@@ -28,7 +28,7 @@ sys.path.insert(0, str(ROOT / "sim"))
 from homekb.dialog import KeyedUser, ScriptedUser, TruthfulUser  # noqa: E402
 from homekb.interpret import Interpreter  # noqa: E402
 from homekb.knowledge import KnowledgeBase  # noqa: E402
-from homekb_sim.cli import EXPERIMENT, load_all  # noqa: E402
+from homekb_sim.cli import CHAPTER_2, load_all  # noqa: E402
 from homekb_sim.episode import Episode  # noqa: E402
 from homekb_sim.layout import build_layout  # noqa: E402
 from homekb_sim.placement import place_objects, truth_world  # noqa: E402
@@ -60,7 +60,7 @@ def main() -> int:
     ap.add_argument("paths", nargs="*", type=Path, help="episode files or folders (default: the experiment)")
     ap.add_argument("--repeat", type=int, default=1, help="runs per episode; the median is shown")
     args = ap.parse_args()
-    episodes = load_all(args.paths or list(EXPERIMENT))
+    episodes = load_all(args.paths or list(CHAPTER_2))
     print(f"{len(episodes)} episodes, {args.repeat} run(s) each; times are medians (s)\n")
     head = (f"{'episode':<34} {'ok':>3} {'wall':>6} {'sim':>6} {'x real':>6} {'steps':>6} "
             f"{'kb open':>7} {'interp':>7} {'peer':>6} {'ratio':>6}")

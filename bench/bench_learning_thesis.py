@@ -27,10 +27,12 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
 from homekb.learning.captions import OPENCLIPART_DIR, TUXPAINT_DIR  # noqa: E402
+from homekb.learning.choose import decide  # noqa: E402
 from homekb.learning.features import ColourHistogram, EfficientNetLite2  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource, synset_wnid  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
 from homekb.learning.sources import MultiSource  # noqa: E402
+from homekb.learning.truthful import TruthfulSenseUser  # noqa: E402
 
 #: The right sense of each object in the thesis (the senses marked blue in Table 3.3).
 TRUTH = {"pen": "pen.n.01", "drill": "drill.n.01", "durian": "durian.n.02", "nail": "nail.n.02",
@@ -103,9 +105,12 @@ def main() -> int:
                 a = learner.analyse(word, pic)
                 times[key] += time.perf_counter() - t
                 asm = learner.assess(a)
+                # what a user who knows the object makes of the robot's questions, if any
+                d = decide(asm, TruthfulSenseUser(TRUTH[word], a.senses), "close")
                 row[key] = {"scores": {s.sense.synset: s.score for s in a.scores},
                             "images": {s.sense.synset: s.images for s in a.scores},
                             "chosen": asm.ranked[0].sense.synset, "case": asm.case, "margin": asm.margin,
+                            "after_dialog": d.sense.synset if d.sense else None, "questions": len(d.asked),
                             "glosses": {s.sense.synset: s.sense.gloss for s in a.scores}}
             runs += 1
             out["objects"][word]["settings"][setting] = row
@@ -152,13 +157,17 @@ def main() -> int:
     for s in settings:
         for key in nets:
             cases = [out["objects"][w]["settings"][s][key]["case"] for w in words[1:] if w in out["objects"]]
+            rows = [out["objects"][w]["settings"][s][key] for w in words[1:] if w in out["objects"]]
+            after = sum(r["after_dialog"] == TRUTH[w] for w, r in zip([w for w in words[1:] if w in out["objects"]], rows))
             print(f"  {s:<5} {key:<8}: right sense for {right[(s, key)]}/{n_obj} objects; "
-                  f"close (would ask): {cases.count('close')}")
+                  f"close (would ask): {cases.count('close')}; with a user who knows the object "
+                  f"answering: {after}/{n_obj} right, {sum(r['questions'] for r in rows)} questions")
     if missing:
         print(f"  no offline picture for: {', '.join(missing)} (give one with --object NAME=FILE)")
     print(f"  time per learning: baseline {1000 * times['baseline'] / max(1, runs):.0f} ms, network "
-          f"{1000 * times['network'] / max(1, runs):.0f} ms (network/baseline "
-          f"{times['network'] / max(times['baseline'], 1e-9):.1f}x; features cached after the first run)")
+          f"{1000 * times['network'] / max(1, runs):.0f} ms, centred {1000 * times['centred'] / max(1, runs):.0f} ms "
+          f"(network/baseline {times['network'] / max(times['baseline'], 1e-9):.1f}x, centred/network "
+          f"{times['centred'] / max(times['network'], 1e-9):.2f}x; features cached after the first run)")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=1))

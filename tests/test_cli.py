@@ -108,10 +108,12 @@ def test_demo_runs_the_thesis_experiment_and_writes_report_and_map(tmp_path):
     assert out.returncode == 0, out.stderr + out.stdout[-2000:]
     table = out.stdout.split("Steps per command by kind (as thesis Figure 2.7):\n")[1]
     rows = [line for line in table.splitlines()[1:] if line.strip()[:1].isdigit() and "  " in line]
-    assert len(rows) == 14 and all(row.endswith("ok") for row in rows)  # 8 of Table 2.4, 6 dialogs
-    assert "13 of 13 episode(s) passed" in out.stdout
+    # 8 of Table 2.4, 6 dialogs, then the 8 commands of Table 3.5 after learning 8 objects
+    assert len(rows) == 22 and all(row.endswith("ok") for row in rows)
+    assert "14 of 14 episode(s) passed" in out.stdout
+    assert out.stdout.count('Learn: "') == 8
     report = json.loads((tmp_path / "demo" / "report.json").read_text())
-    assert report["passed"] == report["episodes_run"] == 13
+    assert report["passed"] == report["episodes_run"] == 14
     assert (tmp_path / "demo" / "map.png").read_bytes()[:4] == b"\x89PNG"
 
 

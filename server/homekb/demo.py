@@ -1,7 +1,8 @@
-"""The main demo: the thesis's chapter 2 experiment, run end to end in the simulated house.
+"""The main demo: the thesis's experiments, run end to end in the simulated house.
 
 The 8 commands of thesis Table 2.4 (with a truthful user) and the dialog examples of
-sections 2.1.2.2 and 2.3.3.2, each an episode under ``episodes/``: the KB interprets the
+sections 2.1.2.2 and 2.3.3.2, then section 3.7.3 (Table 3.5): eight objects learned from
+their pictures, then found. Each is an episode under ``episodes/``: the KB interprets the
 command and asks its questions, the pybullet robot executes the plan and reports what
 it saw back to the KB. Prints each episode and the steps per command by kind (as
 thesis Figure 2.7), and writes the JSON report and the map.
@@ -19,6 +20,6 @@ def run_demo(out_dir: Path, out: TextIO) -> int:
 
     out_dir.mkdir(parents=True, exist_ok=True)
     episodes = load_all(EXPERIMENT)
-    out.write(f"homekb demo: the thesis's chapter 2 experiment, {len(episodes)} episodes in the "
-              "simulated house (pybullet, headless)\n\n")
+    out.write(f"homekb demo: the thesis's experiments (chapter 2, and chapter 3's learn-then-find), "
+              f"{len(episodes)} episodes in the simulated house (pybullet, headless)\n\n")
     return run_episodes(episodes, out, report=out_dir / "report.json", map_path=out_dir / "map.png")

@@ -19,7 +19,10 @@ from .episode import Episode, EpisodeError, load_episode
 
 EPISODES_DIR = ROOT / "episodes"
 #: The thesis's chapter 2 experiment: Table 2.4, then the dialog examples.
-EXPERIMENT = (EPISODES_DIR / "table_2_4", EPISODES_DIR / "dialogs")
+CHAPTER_2 = (EPISODES_DIR / "table_2_4", EPISODES_DIR / "dialogs")
+#: The main demo: chapter 2's experiment, then chapter 3's integrated one (section 3.7.3:
+#: learn eight objects from pictures, then find them).
+EXPERIMENT = CHAPTER_2 + (EPISODES_DIR / "table_3_5" / "00_all_eight.yaml",)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:

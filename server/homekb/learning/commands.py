@@ -182,7 +182,7 @@ def format_remote(out, show_dialog: bool = True) -> str:
         lines.append(f"Senses of '{s.word}' ({s.backbone}, {s.images_per_query} images per query):")
         for sc in sorted(s.ranked, key=lambda x: x.number):
             mark = "*" if sc.synset == out.sense else " "
-            score = f"{sc.score:.3f}" if sc.HasField("score") else "  -  "
+            score = f"{sc.score:6.3f}" if sc.HasField("score") else "   -  "
             lines.append(f" {mark} {sc.number}. {score}  {sc.synset:<22} {sc.gloss[:60]}  ({sc.images} images)")
         lines.append(f"Case: {s.case}" + (f" (margin {s.margin:.3f}; asks below {s.threshold:.3f})"
                                           if s.HasField("margin") else ""))
@@ -217,7 +217,7 @@ def format_result(result, show_dialog: bool = True) -> str:
     chosen = result.sense.synset if result.sense else None
     for sc in sorted(a.scores, key=lambda s: s.sense.number):
         mark = "*" if sc.sense.synset == chosen else " "
-        score = "  -  " if sc.score is None else f"{sc.score:.3f}"
+        score = "   -  " if sc.score is None else f"{sc.score:6.3f}"
         lines.append(f" {mark} {sc.sense.number}. {score}  {sc.sense.synset:<22} {sc.sense.gloss[:60]}"
                      f"  ({sc.images} images)")
     m = result.assessment
