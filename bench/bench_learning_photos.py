@@ -33,13 +33,13 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
-from homekb.dialog import Question  # noqa: E402
 from homekb.learning.choose import assess, decide, default_margin  # noqa: E402
 from homekb.learning.features import ColourHistogram, EfficientNetLite2, embed_files  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
 from homekb.learning.senses import senses_of  # noqa: E402
 from homekb.learning.sources import MultiSource  # noqa: E402
+from homekb.learning.truthful import TruthfulSenseUser  # noqa: E402
 
 DEFAULT_PHOTOS = REPO.parent / "shared" / "images" / "imagenet-5x200"
 QUESTION_COST = 0.25    # a question is worth a quarter of a wrong sense (--question-cost)
@@ -103,36 +103,11 @@ def oracle_run(trials: list[Trial], senses_for, margin: float) -> tuple[float, i
         by = {s.synset: s for s in senses}
         scores = [SenseScore(by[syn], t.scores[syn], 1 if t.scores[syn] is not None else 0, ()) for syn in by]
         asm = assess(scores, margin, absolute=t.absolute)
-        user = _OracleUser(t.truth, senses)
+        user = TruthfulSenseUser(t.truth, senses)
         d = decide(asm, user, "close")
         asked += len(d.asked)
         right += int(d.sense is not None and d.sense.synset == t.truth)
     return right / max(1, len(trials)), asked
-
-
-class _OracleUser:
-    """Answers by position: the true sense when offered, "neither" when not."""
-
-    def __init__(self, truth: str, senses) -> None:
-        self.truth = truth
-        self.senses = senses
-
-    def answer(self, q: Question) -> str:
-        if q.label == "sense":
-            names = list(q.options)
-            for i, name in enumerate(names):
-                s = next((s for s in self.senses if s.short_name == name and s.synset == self.truth), None)
-                if s is not None:
-                    return ["the first one", "the second one"][i]
-            return "neither"
-        if q.label == "gloss":
-            for i, g in enumerate(q.options, 1):
-                if any(s.gloss == g and s.synset == self.truth for s in self.senses):
-                    return f"the {i}th one" if i > 3 else ["the first one", "the second one", "the third one"][i - 1]
-            return "none of them"
-        if q.label == "confirm":
-            return "yes" if any(s.short_name == q.options[0] and s.synset == self.truth for s in self.senses) else "no"
-        return "I don't know"
 
 
 def calibrate(trials: list[Trial], senses_for, cost: float = QUESTION_COST

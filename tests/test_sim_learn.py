@@ -34,14 +34,19 @@ def test_learn_the_wrench_then_find_it_on_the_sideboard(learning_cache):
     assert run.to_json()["learned"][0]["placed"] == {"on": "sideboard"}
 
 
-def test_learn_step_is_checked(tmp_path: Path):
+def load_errors(tmp_path: Path, text: str) -> list[str]:
+    """The error messages of loading an episode file with this text."""
     bad = tmp_path / "bad.yaml"
-    bad.write_text("learn:\n  - name: wrench\n    image: nowhere.png\n  - name: hammer\n"
-                   "    image: tuxpaint:household/tools/wrench.png\n    truth: {on: sideboard}\n"
-                   "commands: [Find the wrench]\n")
+    bad.write_text(text)
     with pytest.raises(EpisodeError) as exc:
         load_episode(bad)
-    messages = [str(e) for e in exc.value.errors]
+    return [str(e) for e in exc.value.errors]
+
+
+def test_learn_step_is_checked(tmp_path: Path):
+    messages = load_errors(tmp_path, "learn:\n  - name: wrench\n    image: nowhere.png\n  - name: hammer\n"
+                           "    image: tuxpaint:household/tools/wrench.png\n    truth: {on: sideboard}\n"
+                           "commands: [Find the wrench]\n")
     assert any("learn[0].image: no such image file" in m for m in messages)
     assert any("learn[0]: an object learned with no 'where' needs 'truth'" in m for m in messages)
     assert any("learn[1].name: world 'thesis_house' already has 'hammer'" in m for m in messages)
@@ -82,14 +87,10 @@ def test_table_3_5_learn_the_eight_then_find_each(learning_cache):
 
 
 def test_a_learn_step_sense_is_checked_against_wordnet(tmp_path: Path):
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("learn:\n  - name: wrench\n    image: tuxpaint:household/tools/wrench.png\n"
-                   "    sense: drill.n.01\n    truth: {on: sideboard}\n"
-                   "  - name: nail\n    image: tuxpaint:household/tools/wrench.png\n"
-                   "    sense: nail.n.02\n    answers: [a fastener]\n    truth: {on: desk}\n"
-                   "commands: [Find the wrench]\n")
-    with pytest.raises(EpisodeError) as exc:
-        load_episode(bad)
-    messages = [str(e) for e in exc.value.errors]
+    messages = load_errors(tmp_path, "learn:\n  - name: wrench\n    image: tuxpaint:household/tools/wrench.png\n"
+                           "    sense: drill.n.01\n    truth: {on: sideboard}\n"
+                           "  - name: nail\n    image: tuxpaint:household/tools/wrench.png\n"
+                           "    sense: nail.n.02\n    answers: [a fastener]\n    truth: {on: desk}\n"
+                           "commands: [Find the wrench]\n")
     assert any("learn[0].sense: 'drill.n.01' is not a noun sense of 'wrench'" in m for m in messages)
     assert any("learn[1]: give 'answers' or 'sense'" in m for m in messages)

@@ -3,7 +3,7 @@
 # under hand tool, a kind of tool), so the robot asks which tool, then the furniture in
 # the lobby, and the camera must see it there.
 episode: t35_8_find_the_tool_in_the_lobby
-label: "Table 3.5 no. 8: Find the tool in the lobby."
+label: "Table 3.5 no. 8, with the wrench as the tool (00_all_eight has the drill): Find the tool in the lobby."
 world: thesis_house
 seed: 2
 learn:
