@@ -271,16 +271,18 @@ def test_placing_on_an_ambiguous_table_asks_which(house_kb):
 # ---------------------------------------------------------------- places in one room
 
 
-def _a_plum(kb):
-    """A fruit whose place the KB does not know: it inherits the eating tables (kitchen
-    table, dining table) and, being perishable, the fridge."""
-    kb.assert_triples([("hw:plum", "rdf:type", "knowrob:Apple"),
-                       ("hw:plum", "rdfs:label", LiteralValue("plum", lang="en"))])
+@pytest.fixture
+def plum_kb(house_kb):
+    """The house with a fruit whose place the KB does not know: it inherits the eating
+    tables (kitchen table, dining table) and, being perishable, the fridge."""
+    plum = [("hw:plum", "rdf:type", "knowrob:Apple"), ("hw:plum", "rdfs:label", LiteralValue("plum", lang="en"))]
+    house_kb.assert_triples(plum)
+    yield house_kb
+    house_kb.retract_triples(plum)
 
 
-def test_options_in_one_room_name_the_furniture_only(fresh_kb):
-    _a_plum(fresh_kb)
-    result, labels, user = run(fresh_kb, "Find the plum.", "in the kitchen", "on the kitchen table")
+def test_options_in_one_room_name_the_furniture_only(plum_kb):
+    result, labels, user = run(plum_kb, "Find the plum.", "in the kitchen", "on the kitchen table")
     assert result.ok, result.message
     assert labels == ["options_pos", "options_pos"]
     second = user.asked[1]
@@ -290,9 +292,8 @@ def test_options_in_one_room_name_the_furniture_only(fresh_kb):
     assert last_find(result).target.name == "kitchen_table"
 
 
-def test_a_room_answer_that_narrows_nothing_is_not_asked_again_and_again(fresh_kb):
-    _a_plum(fresh_kb)
-    result, labels, _user = run(fresh_kb, "Find the plum.", *["in the kitchen"] * 8)
+def test_a_room_answer_that_narrows_nothing_is_not_asked_again_and_again(plum_kb):
+    result, labels, _user = run(plum_kb, "Find the plum.", *["in the kitchen"] * 8)
     assert not result.ok
     # the room narrowed three places to two; saying it again narrows nothing: the robot
     # restructures its question at most twice, then says what it could not learn

@@ -58,3 +58,16 @@ def test_per_set_scores_and_counts_survive_centring():
     assert s.images == 6 and [x.images for x in s.sets] == [3, 6]
     assert all(x.score is not None for x in s.sets)
     assert background_of([]) is None
+
+
+def test_networks_centre_by_default_and_histograms_do_not(tmp_path):
+    from homekb.learning.choose import CENTRED_MARGINS, DEFAULT_MARGINS
+    from homekb.learning.features import ColourHistogram, EfficientNetLite2
+    from homekb.learning.learner import Learner
+
+    net = Learner(None, data_dir=tmp_path, backbone=EfficientNetLite2())
+    assert net.centre and net.margin == CENTRED_MARGINS["efficientnet-lite2"]
+    hist = Learner(None, data_dir=tmp_path, backbone=ColourHistogram())
+    assert not hist.centre and hist.margin == DEFAULT_MARGINS["colour-histogram"]
+    plain = Learner(None, data_dir=tmp_path, backbone=EfficientNetLite2(), centre=False)
+    assert plain.margin == DEFAULT_MARGINS["efficientnet-lite2"]

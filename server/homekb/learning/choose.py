@@ -42,8 +42,9 @@ FALLBACK_MARGIN = 0.05
 #: Absolute margins (s1 - s2) for centred scores (Learner(centre=True), the default),
 #: calibrated the same way on photos + captioned clip-art, leave-one-out: EfficientNet-Lite2
 #: 0.025 (top-1 90.1% -> 96.3% with 19% asking; the plain network's 0.05 gives 88.1% ->
-#: 94.9% with 23%). bench/README.md has the curves.
-CENTRED_MARGINS = {"efficientnet-lite2": 0.025, "colour-histogram": 0.02, "resnet152": 0.025}
+#: 94.9% with 23%); colour histograms (centred only when asked for) 0.095. bench/README.md
+#: has the curves.
+CENTRED_MARGINS = {"efficientnet-lite2": 0.025, "colour-histogram": 0.095, "resnet152": 0.025}
 CENTRED_FALLBACK_MARGIN = 0.025
 ASK_POLICIES = ("close", "always", "never")
 

@@ -59,7 +59,8 @@ def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
                             "for the backbone)")
     learn.add_argument("--plain-scores", action="store_true",
                        help="score by plain cosines, as the thesis did, instead of cosines centred "
-                            "on what all the images found share (better on drawings)")
+                            "on what all the images found share (better on drawings; the colour "
+                            "histograms use plain cosines anyway)")
     learn.add_argument("--corpus", action="append", default=[], type=Path, metavar="DIR",
                        help="also search a folder whose file names start with WordNet IDs "
                             "(ImageNet style, n03481172_...jpg)")
@@ -146,7 +147,7 @@ def _learn(args: argparse.Namespace, open_kb) -> int:
             source = MultiSource([source] + [WordNetIdSource(d) for d in args.corpus])
         learner = Learner(kb, source=source, backbone=backbone_by_name(args.backbone),
                           images=args.images, margin=args.margin, ask=args.ask,
-                          centre=not args.plain_scores)
+                          centre=False if args.plain_scores else None)
         result = learner.learn(args.name, args.image, where=args.where, user=user, progress=progress)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))

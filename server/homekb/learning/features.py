@@ -188,6 +188,9 @@ class ColourHistogram:
     key: str = "rgb-hist-8-v1"
     dim: int = 512
     bins: int = 8
+    #: Plain cosines by default: centring does not help histograms (photos + clip-art,
+    #: leave-one-out: top-1 60.2% centred against 60.9% plain; bench/README.md).
+    centre_scores: bool = False
 
     def embed(self, images: Sequence[object]) -> np.ndarray:
         rows = []

@@ -122,14 +122,15 @@ class Learner:
     per query, "small" (10), "large" (50) or a number; ``margin``: the margin under
     which the robot asks (default: calibrated for the backbone and the scores); ``ask``:
     "close" (ask when close), "always" (also confirm a clear winner) or "never";
-    ``centre``: score by cosines centred on the images found (default; scoring.py says
-    why), or by plain cosines as the thesis did (False).
+    ``centre``: score by cosines centred on the images found (True; scoring.py says
+    why), or by plain cosines as the thesis did (False); default: the backbone's
+    ``centre_scores`` (True for the networks, False for the colour histograms).
     """
 
     def __init__(self, kb: KnowledgeBase | None, *, source: ImageSource | None = None,
                  backbone: Backbone | None = None, data_dir: str | Path | None = None,
                  images: str | int = "small", margin: float | None = None, ask: str = "close",
-                 hypernym_sets: int = HYPERNYM_SETS, centre: bool = True) -> None:
+                 hypernym_sets: int = HYPERNYM_SETS, centre: bool | None = None) -> None:
         if data_dir is None:
             if kb is None:
                 raise errors.InvalidArgument("a Learner needs a KB or a data directory")
@@ -139,8 +140,8 @@ class Learner:
         self.source = source if source is not None else default_source(data_dir)
         self.backbone = backbone or EfficientNetLite2()
         self.n = images_per_query(images)
-        self.centre = centre
-        self.margin = margin if margin is not None else default_margin(self.backbone.name, centre)
+        self.centre = centre if centre is not None else getattr(self.backbone, "centre_scores", True)
+        self.margin = margin if margin is not None else default_margin(self.backbone.name, self.centre)
         self.ask = ask
         self.hypernym_sets = hypernym_sets
         self.cache = FeatureCache(self.dir / "features")
