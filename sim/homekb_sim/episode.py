@@ -253,26 +253,12 @@ class _Checker:
         if not isinstance(value, dict):
             self.err("place", "expected a mapping: object id -> {on: furniture} or {in: furniture or room}")
             return out
-        rooms = {r.id for r in self.world.rooms}
         for key, spec in value.items():
             path = f"place.{key}"
             oid = self.object_id(path, key)
-            if not isinstance(spec, dict) or len({"on", "in"} & set(spec)) != 1:
-                self.err(path, "expected {on: furniture} or {in: furniture or room}, optionally with at: [x, y]")
-                continue
-            self.keys(path, spec, ("on", "in", "at"))
-            relation = "on" if "on" in spec else "in"
-            target = self.place_id(f"{path}.{relation}", spec[relation], rooms=relation == "in")
-            at = spec.get("at")
-            if at is not None and not (isinstance(at, list) and len(at) == 2
-                                       and all(isinstance(v, (int, float)) for v in at)):
-                self.err(f"{path}.at", f"expected [x, y], got {at!r}")
-                at = None
-            if oid and target:
-                is_room = target in rooms
-                room = target if is_room else self.world.room_of(target)
-                out[oid] = Placement(relation, target, is_room, room,
-                                     (float(at[0]), float(at[1])) if at else None)
+            placed = self.placement(path, spec)
+            if oid and placed:
+                out[oid] = placed
         return out
 
     def learn_steps(self, value: Any) -> tuple[LearnStep, ...]:
