@@ -11,7 +11,7 @@ the same methods (``homekb episode run --server HOST:PORT``).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -100,6 +100,30 @@ def place_answer(text: str):
     return answer
 
 
+def write_observations(store, observations: Sequence[Observation],
+                       known_of: Callable[[str], list[str]]) -> list[BeliefChange]:
+    """What the camera saw, into the KB: each object seen somewhere new loses its old
+    places and gains the seen one (in the observations graph); one not seen where the KB
+    had it loses that place. ``store`` is a KnowledgeBase or a HomekbClient (both take
+    retract_triples / assert_triples); ``known_of(object IRI)``: its places as believed."""
+    retract, state, changes = [], [], []
+    for o in observations:
+        known = known_of(o.object)
+        if o.place is not None and o.place in known:
+            continue
+        for old in known:
+            retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
+        if o.place is not None:
+            state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
+        if known or o.place is not None:
+            changes.append(BeliefChange(o.object, tuple(known), o.place))
+    if retract:
+        store.retract_triples(retract)
+    if state:
+        store.assert_triples(state, graph=OBSERVATIONS_GRAPH)
+    return changes
+
+
 class Reasoner(Protocol):
     """What the simulation asks of the knowledge base."""
 
@@ -177,22 +201,8 @@ class InProcessReasoner:
         if not observations:
             return []
         facts = self.kb.facts([o.object for o in observations])
-        retract, state, changes = [], [], []
-        for o in observations:
-            known = [k.iri for k in facts[o.object].known] if o.object in facts else []
-            if o.place is not None and o.place in known:
-                continue
-            for old in known:
-                retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
-            if o.place is not None:
-                state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
-            if known or o.place is not None:
-                changes.append(BeliefChange(o.object, tuple(known), o.place))
-        if retract:
-            self.kb.retract_triples(retract)
-        if state:
-            self.kb.assert_triples(state, graph=OBSERVATIONS_GRAPH)
-        return changes
+        return write_observations(
+            self.kb, observations, lambda obj: [k.iri for k in facts[obj].known] if obj in facts else [])
 
     def _places(self, entities: Sequence[Entity], grounder: Grounder) -> list[Place]:
         grounder.facts.prefetch(entities)

@@ -18,10 +18,9 @@ from homekb.client import HomekbClient
 from homekb.dialog import User
 from homekb.interpret import Interpretation
 from homekb.kbtypes import Entity
-from homekb.knowledge import OBSERVATIONS_GRAPH
 
-from .reasoner import (PROPERTIES, BeliefChange, Learned, Observation, Place, PlaceNotUnderstood,
-                       members_of, place_answer)
+from .reasoner import (BeliefChange, Learned, Observation, Place, PlaceNotUnderstood, members_of,
+                       place_answer, write_observations)
 
 HOME = "https://w3id.org/homekb/ontology#"
 _RELATION = {"isOn": "on", "isInside": "in", "inRoom": "room"}
@@ -77,22 +76,8 @@ class GrpcReasoner:
         return self._places([place for place, _prop in self.client.known_locations(object_iri)])
 
     def observe(self, observations: Sequence[Observation]) -> list[BeliefChange]:
-        retract, state, changes = [], [], []
-        for o in observations:
-            known = [place.iri for place, _prop in self.client.known_locations(o.object)]
-            if o.place is not None and o.place in known:
-                continue
-            for old in known:
-                retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
-            if o.place is not None:
-                state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
-            if known or o.place is not None:
-                changes.append(BeliefChange(o.object, tuple(known), o.place))
-        if retract:
-            self.client.retract_triples(retract)
-        if state:
-            self.client.assert_triples(state, graph=OBSERVATIONS_GRAPH)
-        return changes
+        return write_observations(self.client, observations,
+                                  lambda obj: [place.iri for place, _prop in self.client.known_locations(obj)])
 
     # -- learning ----------------------------------------------------------------------
 
