@@ -1,6 +1,6 @@
 """The Learn service (protos/homekb/v1/learn.proto): concept learning over a bidirectional stream.
 
-Built as the Command service is (``service_command``): each Learn stream is a session
+Built as the Command service is (``stream_session``): each Learn stream is a session
 of its own, whose ``Learner.learn`` runs in a thread of its own; its "user" is the
 stream — asked which sense the object has, it sends the question to the client and
 blocks until the client's next message arrives (a queue filled by a reader thread).
@@ -18,7 +18,6 @@ checks it as it checks a local file (pixels, format); the file is removed afterw
 from __future__ import annotations
 
 import os
-import queue
 import tempfile
 import threading
 from collections.abc import Iterator
@@ -30,9 +29,9 @@ from .dialog import Question
 from .kbtypes import Entity
 from .knowledge import KnowledgeBase
 from .protoconv import entity_pb, question_pb
-from .rpc_errors import Abort, invalid
-from .rpc_handlers import Limits, Malformed, checked_text
-from .service_command import _CANCELLED, _EOF, _SHUTDOWN, DialogCancelled, _End, _StreamUser
+from .rpc_errors import invalid
+from .rpc_handlers import Limits, checked_text
+from .stream_session import EOF, SessionSet, StreamSession, StreamUser
 from .v1 import command_pb2 as cmd
 from .v1 import learn_pb2 as lp
 
@@ -105,67 +104,23 @@ def learned_pb(result) -> lp.Learned:
 # ---------------------------------------------------------------- one stream
 
 
-class LearnSession:
-    """One Learn call: a reader thread, a learner thread, and the response stream."""
+class LearnSession(StreamSession):
+    """One Learn call: a Teach in, progress, scores and questions out, then what was learned."""
 
-    def __init__(self, service: LearnService, requests: Iterator, context: grpc.ServicerContext) -> None:
-        self._service = service
-        self._requests = requests
-        self._context = context
-        self._limits = service.limits
-        self._inbox: queue.Queue = queue.Queue()
-        self._outbox: queue.Queue = queue.Queue()
-        self._eof = False
-        self._ended: object | None = None  # _CANCELLED or _SHUTDOWN once the call must stop
+    rpc = "Learn"
+    what = "learn"
+    shutdown_message = "the homekb server is shutting down: the learn is stopped, nothing of it was kept"
 
-    def wake(self, why: object) -> None:
-        self._ended = self._ended or why
-        self._inbox.put(why)
-
-    def responses(self) -> Iterator[lp.LearnEvent]:
-        self._context.add_callback(self._call_ended)
-        threading.Thread(target=self._read, name="homekb-learn-reader", daemon=True).start()
-        threading.Thread(target=self._learn, name="homekb-learn", daemon=True).start()
-        while True:
-            item = self._outbox.get()
-            if isinstance(item, _End):
-                if item.error is not None:
-                    raise item.error
-                return
-            yield item
-
-    def _call_ended(self) -> None:
-        self.wake(_CANCELLED)
-        self._outbox.put(_End())
-
-    def _read(self) -> None:
-        try:
-            for message in self._requests:
-                self._inbox.put(message)
-            self._inbox.put(_EOF)
-        except Exception:  # grpc raises RpcError here when the call is cancelled
-            self.wake(_CANCELLED)
-
-    # ---------------------------------------------------------------- the learner thread
-
-    def _learn(self) -> None:
-        try:
-            message = self._next("Teach message")
-            if message is _EOF:
-                raise invalid("expected a Teach message with the name and the image")
-            if message.WhichOneof("turn") != "teach":
-                raise invalid("expected a Teach message with the name and the image first; an "
-                              "Answer is only for a question the robot asked")
-            result = self._run(message.teach)
-            self._stop_if_ended()
-            self._outbox.put(lp.LearnEvent(learned=learned_pb(result)))
-            self._outbox.put(_End())
-        except DialogCancelled:
-            self._outbox.put(_End())
-        except BaseException as exc:
-            self._outbox.put(_End(exc))
-        finally:
-            self._service.session_ended(self)
+    def work(self) -> None:
+        message = self._next("Teach message")
+        if message is EOF:
+            raise invalid("expected a Teach message with the name and the image")
+        if message.WhichOneof("turn") != "teach":
+            raise invalid("expected a Teach message with the name and the image first; an "
+                          "Answer is only for a question the robot asked")
+        result = self._run(message.teach)
+        self._stop_if_ended()
+        self._outbox.put(lp.LearnEvent(learned=learned_pb(result)))
 
     def _run(self, teach: lp.Teach):
         from .learning.images import IMAGE_SUFFIXES, ImageError
@@ -198,19 +153,12 @@ class LearnSession:
             with os.fdopen(fd, "wb") as f:
                 f.write(teach.image)
             try:
-                return learner.learn(name, tmp, where=where, user=_StreamUser(self),
+                return learner.learn(name, tmp, where=where, user=StreamUser(self),
                                      progress=self._progress, on_scores=self._scores)
             except ImageError as exc:
                 raise ImageError(str(exc).replace(tmp, shown)) from None
         finally:
             os.unlink(tmp)
-
-    def _stop_if_ended(self) -> None:
-        if self._ended is _CANCELLED or (self._ended is None and not self._context.is_active()):
-            raise DialogCancelled()   # is_active: the cancel may not have called back yet
-        if self._ended is _SHUTDOWN:
-            raise Abort(grpc.StatusCode.UNAVAILABLE, "the homekb server is shutting down: the "
-                        "learn is stopped, nothing of it was kept")
 
     def _progress(self, p) -> None:
         self._stop_if_ended()  # between the learner's steps: a cancelled learn goes no further
@@ -224,35 +172,7 @@ class LearnSession:
     def ask(self, question: Question) -> str | None:
         self._stop_if_ended()
         self._outbox.put(lp.LearnEvent(question=question_pb(question)))
-        message = self._next("answer")
-        if message is _EOF:
-            self._stop_if_ended()     # a cancelled call ends its request stream too
-            return None
-        if message.WhichOneof("turn") != "answer":
-            raise invalid(f'expected an Answer to "{question.text}", not another Teach')
-        if not message.answer.HasField("text"):
-            return None
-        return checked_text(message.answer.text, "the answer", self._limits.max_answer_chars,
-                            required=False)
-
-    def _next(self, waiting_for: str):
-        if self._eof:
-            return _EOF
-        timeout = self._limits.answer_timeout_s
-        try:
-            item = self._inbox.get(timeout=timeout)
-        except queue.Empty:
-            raise Abort(grpc.StatusCode.DEADLINE_EXCEEDED,
-                        f"no {waiting_for} within {timeout:g} s: the learn is closed") from None
-        if item is _CANCELLED:
-            raise DialogCancelled()
-        if item is _SHUTDOWN:
-            self._stop_if_ended()
-        if item is _EOF:
-            self._eof = True
-        elif isinstance(item, Malformed):
-            raise invalid(f"malformed Learn message: {item.error}")
-        return item
+        return self._answer(question, f'expected an Answer to "{question.text}", not another Teach')
 
 
 # ---------------------------------------------------------------- the service
@@ -279,9 +199,9 @@ class LearnService:
     def __init__(self, kb: KnowledgeBase, limits: Limits = Limits()) -> None:
         self.kb = kb
         self.limits = limits
-        self._lock = threading.Lock()
-        self._sessions: set[LearnSession] = set()
-        self._stopping = False
+        self._lock = threading.Lock()     # the shared backbone and source, made once
+        self._sessions = SessionSet(limits.max_learns, f"at most {limits.max_learns} learns at once; "
+                                    "try again when one has ended")
         self._backbone = None
         self._source = None
 
@@ -297,25 +217,11 @@ class LearnService:
         return Learner(self.kb, source=self._source, backbone=self._backbone, images=images, ask=ask)
 
     def Learn(self, requests: Iterator, context: grpc.ServicerContext) -> Iterator[lp.LearnEvent]:
-        session = LearnSession(self, requests, context)
-        with self._lock:
-            if self._stopping:
-                raise Abort(grpc.StatusCode.UNAVAILABLE, "the homekb server is shutting down")
-            if len(self._sessions) >= self.limits.max_learns:
-                raise Abort(grpc.StatusCode.RESOURCE_EXHAUSTED,
-                            f"at most {self.limits.max_learns} learns at once; try again when "
-                            "one has ended")
-            self._sessions.add(session)
-        return session.responses()
+        return self._sessions.admit(LearnSession(self, requests, context))
 
     def session_ended(self, session: LearnSession) -> None:
-        with self._lock:
-            self._sessions.discard(session)
+        self._sessions.ended(session)
 
     def shutdown(self) -> None:
         """Refuse new learns and stop the open ones with UNAVAILABLE."""
-        with self._lock:
-            self._stopping = True
-            sessions = list(self._sessions)
-        for s in sessions:
-            s.wake(_SHUTDOWN)
+        self._sessions.shutdown()
