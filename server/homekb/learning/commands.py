@@ -10,6 +10,7 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
@@ -175,76 +176,94 @@ def _learn_remote(args: argparse.Namespace, user, progress, interactive: bool) -
     return 0
 
 
+@dataclass
+class _Report:
+    """What ``homekb learn`` prints, from a local result or the server's answer alike."""
+
+    word: str
+    backbone: str
+    images_per_query: int
+    senses: list[tuple[bool, int, float | None, str, str, int]]  # chosen, number, score, synset, gloss, images
+    case: str
+    margin: float | None
+    margin_kind: str | None          # "absolute" / "relative"; None where not said
+    threshold: float
+    dialog: list[tuple[str, str | None]]
+    note: str
+    classes: list[tuple[str, str, str, str | None]]              # name, label, parent, synset
+    known_class: str
+    instance: tuple[str, str]                                     # name, label
+    place: tuple[str, str] | None                                 # property, place
+    message: str
+    scored: bool = True              # False: the server sent no scores (nothing to show of them)
+
+    def text(self, show_dialog: bool) -> str:
+        lines = []
+        if self.scored:
+            lines.append(f"Senses of '{self.word}' ({self.backbone}, {self.images_per_query} images per query):")
+            for chosen, number, score, synset, gloss, images in sorted(self.senses, key=lambda r: r[1]):
+                shown = "   -  " if score is None else f"{score:6.3f}"
+                lines.append(f" {'*' if chosen else ' '} {number}. {shown}  {synset:<22} {gloss[:60]}"
+                             f"  ({images} images)")
+            kind = f"{self.margin_kind} margin" if self.margin_kind else "margin"
+            lines.append(f"Case: {self.case}" + (f" ({kind} {self.margin:.3f}; asks below {self.threshold:.3f})"
+                                                 if self.margin is not None else ""))
+        if show_dialog and self.dialog:
+            lines.append("Dialog:")
+            for q, ans in self.dialog:
+                lines.append(f"  robot: {q}")
+                lines.append(f"  you:   {ans if ans is not None else '(no answer)'}")
+        if self.note:
+            lines.append(f"Note: {self.note}")
+        if self.classes:
+            lines.append("New classes:")
+            for name, label, parent, synset in self.classes:
+                lines.append(f"  {name} '{label}' ⊑ {parent}" + (f"  [{synset}]" if synset else ""))
+        else:
+            lines.append(f"Known class: {self.known_class}")
+        lines.append(f"Instance: {self.instance[0]} '{self.instance[1]}'"
+                     + (f" {self.place[0]} {self.place[1]}" if self.place else " (location unknown)"))
+        lines.append(f"robot: {self.message}")
+        return "\n".join(lines)
+
+
 def format_remote(out, show_dialog: bool = True) -> str:
     """``format_result`` for a LearnOutcome from the server (protobuf messages)."""
-    lines = []
-    s, r = out.senses, out.learned
-    if s is not None:
-        lines.append(f"Senses of '{s.word}' ({s.backbone}, {s.images_per_query} images per query):")
-        for sc in sorted(s.ranked, key=lambda x: x.number):
-            mark = "*" if sc.synset == out.sense else " "
-            score = f"{sc.score:6.3f}" if sc.HasField("score") else "   -  "
-            lines.append(f" {mark} {sc.number}. {score}  {sc.synset:<22} {sc.gloss[:60]}  ({sc.images} images)")
-        lines.append(f"Case: {s.case}" + (f" (margin {s.margin:.3f}; asks below {s.threshold:.3f})"
-                                          if s.HasField("margin") else ""))
-    if show_dialog and r.dialog:
-        lines.append("Dialog:")
-        for e in r.dialog:
-            lines.append(f"  robot: {e.question}")
-            lines.append(f"  you:   {e.answer if e.HasField('answer') else '(no answer)'}")
-    if r.note:
-        lines.append(f"Note: {r.note}")
-    u = r.update
-    if u.classes_created:
-        lines.append("New classes:")
-        for c in u.classes_created:
-            lines.append(f"  {c.entity.name} '{c.entity.label}' ⊑ {c.parent.rsplit('#', 1)[-1]}"
-                         + (f"  [{c.synset}]" if c.HasField("synset") else ""))
-    else:
-        lines.append(f"Known class: {u.word_class.name}")
-    lines.append(f"Instance: {u.instance.name} '{u.instance.label}'"
-                 + (f" {u.location_property.rsplit('#', 1)[-1]} {u.place.name}" if u.HasField("place")
-                    else " (location unknown)"))
-    lines.append(f"robot: {r.message}")
-    return "\n".join(lines)
+    from homekb.v1 import learn_pb2 as lp
+
+    r, u = out.learned, out.learned.update
+    s = out.senses if out.senses is not None else lp.Senses()
+    return _Report(
+        word=s.word, backbone=s.backbone, images_per_query=s.images_per_query,
+        senses=[(sc.synset == out.sense, sc.number, sc.score if sc.HasField("score") else None, sc.synset,
+                 sc.gloss, sc.images) for sc in s.ranked],
+        case=s.case, margin=s.margin if s.HasField("margin") else None, margin_kind=None,
+        threshold=s.threshold, scored=out.senses is not None,
+        dialog=[(e.question, e.answer if e.HasField("answer") else None) for e in r.dialog], note=r.note,
+        classes=[(c.entity.name, c.entity.label, c.parent.rsplit("#", 1)[-1],
+                  c.synset if c.HasField("synset") else None) for c in u.classes_created],
+        known_class=u.word_class.name, instance=(u.instance.name, u.instance.label),
+        place=(u.location_property.rsplit("#", 1)[-1], u.place.name) if u.HasField("place") else None,
+        message=r.message).text(show_dialog)
 
 
 def format_result(result, show_dialog: bool = True) -> str:
     """Scores per sense, the dialog, the sense chosen and what was added, for a terminal."""
     from homekb.cli import short_iri
 
-    a = result.analysis
-    lines = [f"Senses of '{result.word}' ({a.backbone}, {a.images_per_query} images per query):"]
+    a, m, u = result.analysis, result.assessment, result.update
     chosen = result.sense.synset if result.sense else None
-    for sc in sorted(a.scores, key=lambda s: s.sense.number):
-        mark = "*" if sc.sense.synset == chosen else " "
-        score = "   -  " if sc.score is None else f"{sc.score:6.3f}"
-        lines.append(f" {mark} {sc.sense.number}. {score}  {sc.sense.synset:<22} {sc.sense.gloss[:60]}"
-                     f"  ({sc.images} images)")
-    m = result.assessment
-    lines.append(f"Case: {m.case}" + (f" ({'absolute' if m.absolute else 'relative'} margin {m.margin:.3f}; "
-                                      f"asks below {m.threshold:.3f})"
-                                      if m.margin is not None else ""))
-    if show_dialog and result.decision.asked:
-        lines.append("Dialog:")
-        for q, ans in result.decision.asked:
-            lines.append(f"  robot: {q.text}")
-            lines.append(f"  you:   {ans if ans is not None else '(no answer)'}")
-    if result.decision.note:
-        lines.append(f"Note: {result.decision.note}")
-    u = result.update
-    if u.classes:
-        lines.append("New classes:")
-        for c in u.classes:
-            lines.append(f"  {short_iri(c.iri)} '{c.label}' ⊑ {short_iri(c.parent)}"
-                         + (f"  [{c.synset}]" if c.synset else ""))
-    else:
-        lines.append(f"Known class: {short_iri(u.word_class)}")
-    lines.append(f"Instance: {short_iri(u.instance)} '{u.instance_label}'"
-                 + (f" {short_iri(u.placement.property)} {short_iri(u.placement.place.iri)}"
-                    if u.placement else " (location unknown)"))
-    lines.append(f"robot: {result.message}")
-    return "\n".join(lines)
+    return _Report(
+        word=result.word, backbone=a.backbone, images_per_query=a.images_per_query,
+        senses=[(sc.sense.synset == chosen, sc.sense.number, sc.score, sc.sense.synset, sc.sense.gloss,
+                 sc.images) for sc in a.scores],
+        case=m.case, margin=m.margin, margin_kind="absolute" if m.absolute else "relative",
+        threshold=m.threshold,
+        dialog=[(q.text, ans) for q, ans in result.decision.asked], note=result.decision.note,
+        classes=[(short_iri(c.iri), c.label, short_iri(c.parent), c.synset or None) for c in u.classes],
+        known_class=short_iri(u.word_class), instance=(short_iri(u.instance), u.instance_label),
+        place=(short_iri(u.placement.property), short_iri(u.placement.place.iri)) if u.placement else None,
+        message=result.message).text(show_dialog)
 
 
 def _add(args: argparse.Namespace) -> int:
