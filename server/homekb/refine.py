@@ -241,6 +241,8 @@ class Refiner:
             try:
                 answer = parse_answer(text, expects=current.expects)
                 new = self._apply(current, answer, hyps, ref, about)
+                if _dedupe(new) == _dedupe(hyps):   # the same question would come again
+                    raise _NoFit("that does not narrow it down")
             except (AnswerSyntaxError, GroundingError, _NoFit) as exc:
                 if attempt == MAX_REASKS:
                     raise TaskFailed(f"I cannot complete the task: I could not understand "
@@ -313,8 +315,6 @@ class Refiner:
         if rooms:
             ids = {r.iri for r in rooms}
             kept = [h for h in hyps if h.room is not None and h.room.iri in ids]
-            if kept and len(kept) == len(hyps) > 1 and q.label == "options_pos":
-                raise _NoFit(f"they are all in the {where.words}")   # asking again would loop
             if kept:
                 return kept
             if (len(objs) == 1 or indefinite) and len(rooms) == 1:
