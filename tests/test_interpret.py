@@ -312,3 +312,18 @@ def test_the_truthful_user_names_the_true_place_when_it_is_offered():
     elsewhere = ask_options_pos([("fridge", "kitchen"), ("kitchen table", "kitchen")], "the orange")
     assert user.answer(elsewhere) == "on the dining table"   # furniture asked for: where it is
     assert user.answer(ask_general_pos("the orange")) == "in the living room"
+
+
+def test_an_answer_that_repeats_the_room_given_is_not_asked_again_and_again(house_kb):
+    """Any answer that leaves the hypotheses as they were would bring the same question
+    back: here the room the command already gave, to the furniture question."""
+    gadget = [("hw:gadget", "rdf:type", "knowrob:HandTool"),
+              ("hw:gadget", "rdfs:label", LiteralValue("gadget", lang="en"))]
+    house_kb.assert_triples(gadget)
+    try:
+        result, labels, user = run(house_kb, "Find the gadget in the bedroom.", *["in the bedroom"] * 8)
+    finally:
+        house_kb.retract_triples(gadget)
+    assert not result.ok and "could not understand" in result.message
+    assert labels == ["specific_pos"] * 3, labels      # asked, then restructured twice
+    assert user.asked[0].text == "In which piece of furniture in the bedroom can I find the gadget?"
