@@ -94,7 +94,8 @@ def score_sense(sense: Sense, shown: np.ndarray,
     several queries found it); with ``background``, of the unit features minus it."""
     if background is not None:
         shown = unit(shown) - background
-        vectors = _Centred(vectors, background)
+        vectors = {h.path: unit(vectors[h.path]) - background
+                   for _hyp, _q, hits, _fb, _t in per_set for h in hits if h.path in vectors}
     sets = []
     all_paths: dict[str, ImageHit] = {}
     for hyp, queries, hits, fallback, tiers in per_set:
@@ -111,21 +112,3 @@ def score_sense(sense: Sense, shown: np.ndarray,
         score = None
     return SenseScore(sense, score, len(all_paths), tuple(sets), tuple(all_paths.values()))
 
-
-class _Centred(Mapping):
-    """``vectors`` seen as unit features minus the background, computed on demand."""
-
-    def __init__(self, vectors: Mapping[str, np.ndarray], background: np.ndarray) -> None:
-        self._v, self._b = vectors, background
-
-    def __getitem__(self, key: str) -> np.ndarray:
-        return unit(self._v[key]) - self._b
-
-    def __contains__(self, key: object) -> bool:
-        return key in self._v
-
-    def __iter__(self):
-        return iter(self._v)
-
-    def __len__(self) -> int:
-        return len(self._v)
