@@ -154,14 +154,15 @@ def main() -> int:
             for key in nets:
                 right[(s, key)] += rows[s][key]["chosen"] == TRUTH[word]
     print()
+    shown = [w for w in words[1:] if w in out["objects"]]
     for s in settings:
         for key in nets:
-            cases = [out["objects"][w]["settings"][s][key]["case"] for w in words[1:] if w in out["objects"]]
-            rows = [out["objects"][w]["settings"][s][key] for w in words[1:] if w in out["objects"]]
-            after = sum(r["after_dialog"] == TRUTH[w] for w, r in zip([w for w in words[1:] if w in out["objects"]], rows))
+            rows = {w: out["objects"][w]["settings"][s][key] for w in shown}
+            close = sum(r["case"] == "close" for r in rows.values())
+            after = sum(r["after_dialog"] == TRUTH[w] for w, r in rows.items())
             print(f"  {s:<5} {key:<8}: right sense for {right[(s, key)]}/{n_obj} objects; "
-                  f"close (would ask): {cases.count('close')}; with a user who knows the object "
-                  f"answering: {after}/{n_obj} right, {sum(r['questions'] for r in rows)} questions")
+                  f"close (would ask): {close}; with a user who knows the object "
+                  f"answering: {after}/{n_obj} right, {sum(r['questions'] for r in rows.values())} questions")
     if missing:
         print(f"  no offline picture for: {', '.join(missing)} (give one with --object NAME=FILE)")
     print(f"  time per learning: baseline {1000 * times['baseline'] / max(1, runs):.0f} ms, network "
