@@ -345,17 +345,15 @@ class _Checker:
     def sense(self, path: str, name: Any, value: Any) -> str | None:
         """A noun sense of the learned word, as WordNet names it ("durian.n.02")."""
         from homekb.learning.senses import senses_of
+        from homekb.learning.truthful import TruthfulSenseUser
 
         if not isinstance(value, str) or not re.fullmatch(r"[a-z_.'-]+\.n\.\d\d", value):
             self.err(path, f"expected a WordNet noun sense such as durian.n.02, got {value!r}")
             return None
         try:
-            known = [s.synset for s in senses_of(str(name))]
+            TruthfulSenseUser(value, senses_of(str(name)))   # the user the runner will make
         except errors.KBError as exc:
             self.err(path, str(exc))
-            return None
-        if value not in known:
-            self.err(path, f"'{value}' is not a noun sense of '{name}' (its senses: {', '.join(known)})")
             return None
         return value
 
