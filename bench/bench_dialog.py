@@ -21,9 +21,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "server"))
 
-from homekb.dialog import ScriptedUser, TruthfulUser  # noqa: E402
-from homekb.interpret import Interpreter  # noqa: E402
-from homekb.knowledge import KnowledgeBase  # noqa: E402
+from homekb.api.questions import ScriptedUser  # noqa: E402
+from homekb.testing.users import TruthfulUser  # noqa: E402
+from homekb.dialog.interpret import Interpreter  # noqa: E402
+from homekb.kb.knowledge import KnowledgeBase  # noqa: E402
 
 #: (command, the object the user wants)
 COMMANDS = [

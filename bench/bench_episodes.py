@@ -25,9 +25,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "server"))
 sys.path.insert(0, str(ROOT / "sim"))
 
-from homekb.dialog import KeyedUser, ScriptedUser, TruthfulUser  # noqa: E402
-from homekb.interpret import Interpreter  # noqa: E402
-from homekb.knowledge import KnowledgeBase  # noqa: E402
+from homekb.api.questions import KeyedUser, ScriptedUser  # noqa: E402
+from homekb.testing.users import TruthfulUser  # noqa: E402
+from homekb.dialog.interpret import Interpreter  # noqa: E402
+from homekb.kb.knowledge import KnowledgeBase  # noqa: E402
 from homekb_sim.cli import CHAPTER_2, load_all  # noqa: E402
 from homekb_sim.episode import Episode  # noqa: E402
 from homekb_sim.layout import build_layout  # noqa: E402

@@ -276,7 +276,7 @@ def clean(iris: set[str]) -> set[str]:
 
 def run_ours(spec: dict[str, Any], runs: int, budget_s: float) -> dict[str, Any]:
     sys.path.insert(0, str(REPO / "server"))
-    from homekb.knowledge import KnowledgeBase
+    from homekb.kb.knowledge import KnowledgeBase
 
     out: dict[str, Any] = {"rss_base_mib": rss_mib()}
     data = Path(tempfile.mkdtemp(prefix="homekb-bench-"))

@@ -39,7 +39,7 @@ from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
 from homekb.learning.senses import senses_of  # noqa: E402
 from homekb.learning.sources import MultiSource  # noqa: E402
-from homekb.learning.truthful import TruthfulSenseUser  # noqa: E402
+from homekb.testing.senses import TruthfulSenseUser  # noqa: E402
 
 DEFAULT_PHOTOS = REPO.parent / "shared" / "images" / "imagenet-5x200"
 QUESTION_COST = 0.25    # a question is worth a quarter of a wrong sense (--question-cost)

@@ -32,7 +32,7 @@ from homekb.learning.features import ColourHistogram, EfficientNetLite2  # noqa:
 from homekb.learning.imagenet import WordNetIdSource, synset_wnid  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
 from homekb.learning.sources import MultiSource  # noqa: E402
-from homekb.learning.truthful import TruthfulSenseUser  # noqa: E402
+from homekb.testing.senses import TruthfulSenseUser  # noqa: E402
 
 #: The right sense of each object in the thesis (the senses marked blue in Table 3.3).
 TRUTH = {"pen": "pen.n.01", "drill": "drill.n.01", "durian": "durian.n.02", "nail": "nail.n.02",

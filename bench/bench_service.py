@@ -110,9 +110,9 @@ def measure(label: str, where: str, cache: bool, make_caller, clients: int, tota
 
 
 def in_process(queries: dict[str, str], clients: list[int], total: int, warmup: int) -> list[Run]:
-    from homekb.answer_cache import CachingEngine
-    from homekb.engine import get_engine
-    from homekb.knowledge import KnowledgeBase
+    from homekb.kb.answer_cache import CachingEngine
+    from homekb.kb.engine import get_engine
+    from homekb.kb.knowledge import KnowledgeBase
 
     runs = []
     with tempfile.TemporaryDirectory(prefix="bench-service-") as tmp:
@@ -158,7 +158,7 @@ def over_grpc(queries: dict[str, str], clients: list[int], total: int, warmup: i
     import grpc
     from grpc_health.v1 import health_pb2, health_pb2_grpc
 
-    from homekb.client import HomekbClient
+    from homekb.rpc.client import HomekbClient
 
     runs = []
     with tempfile.TemporaryDirectory(prefix="bench-service-") as tmp:

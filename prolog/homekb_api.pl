@@ -11,7 +11,7 @@ code; only the methods listed in method/1 can be reached.
 
 Entities travel as {"iri", "name", "label"}, literals as {"literal",
 "datatype", "lang"}, class expressions as the JSON trees that
-homekb.manchester produces.
+homekb.lang.manchester produces.
 */
 
 :- use_module(library(semweb/rdf_db)).
@@ -322,7 +322,7 @@ expr_arg(A, E) :-
 
 %!  json_expr(+JSON, -Expr) is det.
 %
-%   A class expression tree from homekb.manchester, names resolved.
+%   A class expression tree from homekb.lang.manchester, names resolved.
 json_expr(J, E) :-
     (   is_dict(J), get_dict(op, J, Op0) -> atom_string(Op, Op0)
     ;   throw(error(type_error(class_expression, J), _))

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from homekb.knowledge import KnowledgeBase
+from homekb.kb.knowledge import KnowledgeBase
 
 REPO = Path(__file__).resolve().parents[1]
 HOMEKB = REPO / ".venv" / "bin" / "homekb"

@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from homekb.client import HomekbClient
+from homekb.rpc.client import HomekbClient
 from homekb.v1 import command_pb2 as cmd
 
 REPO = Path(__file__).resolve().parents[1]

@@ -15,7 +15,7 @@ from typing import TextIO
 
 from homekb.paths import ROOT
 
-from .episode import Episode, EpisodeError, load_episode
+from homekb_sim.episode import Episode, EpisodeError, load_episode
 
 EPISODES_DIR = ROOT / "episodes"
 #: The thesis's chapter 2 experiment: Table 2.4, then the dialog examples.
@@ -70,12 +70,12 @@ def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | Non
                  server: str | None = None) -> int:
     """Run, print, write the report and the map; the exit status. ``server``: a homekb
     server's address to reason with over gRPC (default: a fresh in-process KB per episode)."""
-    from .report import format_episode, steps_table, write_report
-    from .runner import run_episode
+    from homekb_sim.report import format_episode, steps_table, write_report
+    from homekb_sim.runner import run_episode
 
     reasoner = None
     if server is not None:
-        from .reasoner_grpc import GrpcReasoner
+        from homekb_sim.reasoner_grpc import GrpcReasoner
 
         reasoner = GrpcReasoner.connect(server)
     runs = []
@@ -92,7 +92,7 @@ def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | Non
         write_report(runs, report)
         out.write(f"report: {report}\n")
     if map_path is not None:
-        from .mapdraw import write_map
+        from homekb_sim.mapdraw import write_map
 
         write_map(runs, map_path)
         out.write(f"map: {map_path}\n")
@@ -118,9 +118,9 @@ def run(args: argparse.Namespace) -> int:
         if target is not None and not target.parent.exists():
             print(f"homekb: no such directory: {target.parent}", file=sys.stderr)
             return 2
-    from homekb import errors
+    from homekb.api import errors
 
-    from .runner import LearnError
+    from homekb_sim.runner import LearnError
 
     try:
         return run_episodes(episodes, sys.stdout, report=args.report, map_path=args.map,

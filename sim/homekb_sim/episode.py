@@ -19,10 +19,10 @@ from typing import Any
 
 import yaml
 
-from homekb import errors
-from homekb.dialog import LABELS
+from homekb.api import errors
+from homekb.api.questions import LABELS
 from homekb.paths import DEFAULT_WORLD
-from homekb.world import ID_PATTERN, Placement, World, WorldError, WorldObject, _StrictLoader, load_world
+from homekb.world import (ID_PATTERN, Placement, World, WorldError, WorldObject, _StrictLoader, load_world)
 
 USER_KINDS = ("answers", "keyed", "truthful")
 EXPECT_KINDS = ("person_has", "object", "robot_in", "found", "believed", "fails")
@@ -345,7 +345,7 @@ class _Checker:
     def sense(self, path: str, name: Any, value: Any) -> str | None:
         """A noun sense of the learned word, as WordNet names it ("durian.n.02")."""
         from homekb.learning.senses import senses_of
-        from homekb.learning.truthful import TruthfulSenseUser
+        from homekb.testing.senses import TruthfulSenseUser
 
         if not isinstance(value, str) or not re.fullmatch(r"[a-z_.'-]+\.n\.\d\d", value):
             self.err(path, f"expected a WordNet noun sense such as durian.n.02, got {value!r}")

@@ -16,14 +16,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from homekb.dialog import User, ask_where_else, join_or
-from homekb.plan import Subtask
-from homekb.steps import Exchange, Record
+from homekb.api.questions import User, ask_where_else, join_or
+from homekb.api.plan import Subtask
+from homekb.api.steps import Exchange, Record
 from homekb.world import HW as _HW
 
-from .errors import ActionFailed, OutOfTime
-from .reasoner import Observation, Place, PlaceNotUnderstood, Reasoner
-from .simulation import Simulation
+from homekb_sim.errors import ActionFailed, OutOfTime
+from homekb_sim.reasoner import Observation, Place, PlaceNotUnderstood, Reasoner
+from homekb_sim.simulation import Simulation
 
 HW = str(_HW)
 

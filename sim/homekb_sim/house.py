@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import pybullet as p
 
-from .layout import BOARD, SIDES, Layout, Piece
-from .placement import Spot
+from homekb_sim.layout import BOARD, SIDES, Layout, Piece
+from homekb_sim.placement import Spot
 
 #: RGBA of the colour names world files use; anything else is drawn grey.
 COLOURS: dict[str, tuple[float, float, float, float]] = {

@@ -9,9 +9,9 @@ from pathlib import Path
 
 from PIL import Image, ImageDraw
 
-from .house import rgba
-from .layout import build_layout
-from .runner import EpisodeRun
+from homekb_sim.house import rgba
+from homekb_sim.layout import build_layout
+from homekb_sim.runner import EpisodeRun
 
 SCALE = 60           # pixels per metre
 MARGIN = 20

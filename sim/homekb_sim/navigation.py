@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import Unreachable
-from .layout import CLEARANCE, WALL_THICKNESS, Layout
+from homekb_sim.errors import Unreachable
+from homekb_sim.layout import CLEARANCE, WALL_THICKNESS, Layout
 
 RESOLUTION = 0.05  # m per cell
 

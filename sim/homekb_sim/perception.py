@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from .house import House
-from .layout import Piece
+from homekb_sim.house import House
+from homekb_sim.layout import Piece
 
 WIDTH, HEIGHT = 320, 240
 FOV = 58.0          # degrees, vertical (an Xtion-like head camera)

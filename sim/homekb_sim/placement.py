@@ -18,7 +18,7 @@ from dataclasses import dataclass, replace
 
 from homekb.world import Placement, World, WorldObject
 
-from .layout import CLEARANCE, Layout, Piece, Surface, distance_to
+from homekb_sim.layout import CLEARANCE, Layout, Piece, Surface, distance_to
 
 #: How far into a furniture (from where the robot stands) the arm reaches, horizontally.
 ARM_REACH = 0.85

@@ -15,15 +15,17 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from homekb import errors
-from homekb.answer_parser import AnswerSyntaxError, parse_answer
-from homekb.dialog import User
-from homekb.grounding import Grounder, GroundingError
-from homekb.interpret import Interpretation, Interpreter
-from homekb.kbtypes import Entity
-from homekb.knowledge import OBSERVATIONS_GRAPH, KnowledgeBase
+from homekb.api import errors
+from homekb.api.vocab import HOME_NS
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.api.questions import User
+from homekb.lang.grounding import Grounder, GroundingError
+from homekb.api.goals import Interpretation
+from homekb.dialog.interpret import Interpreter
+from homekb.api.types import Entity
+from homekb.kb.knowledge import OBSERVATIONS_GRAPH, KnowledgeBase
 
-HOME = "https://w3id.org/homekb/ontology#"
+HOME = HOME_NS
 #: How an observed relation is stated: on a furniture, inside one, on the floor of a room.
 PROPERTIES = {"on": HOME + "isOn", "in": HOME + "isInside", "room": HOME + "inRoom"}
 

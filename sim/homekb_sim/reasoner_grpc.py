@@ -13,16 +13,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from homekb import errors
-from homekb.client import HomekbClient
-from homekb.dialog import User
-from homekb.interpret import Interpretation
-from homekb.kbtypes import Entity
+from homekb.api import errors
+from homekb.api.vocab import HOME_NS
+from homekb.rpc.client import HomekbClient
+from homekb.api.questions import User
+from homekb.api.goals import Interpretation
+from homekb.api.types import Entity
 
-from .reasoner import (BeliefChange, Learned, Observation, Place, PlaceNotUnderstood, members_of,
-                       place_answer, write_observations)
+from homekb_sim.reasoner import (BeliefChange, Learned, Observation, Place, PlaceNotUnderstood, members_of, place_answer, write_observations)
 
-HOME = "https://w3id.org/homekb/ontology#"
+HOME = HOME_NS
 _RELATION = {"isOn": "on", "isInside": "in", "inRoom": "room"}
 
 

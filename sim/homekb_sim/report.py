@@ -12,9 +12,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from homekb.steps import KINDS
+from homekb.api.steps import KINDS
 
-from .runner import EpisodeRun
+from homekb_sim.runner import EpisodeRun
 
 
 def format_episode(run: EpisodeRun) -> str:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import pybullet as p
 
-from .errors import MotionFailed
+from homekb_sim.errors import MotionFailed
 
 BASE_RADIUS = 0.22
 BODY_HEIGHT = 1.0

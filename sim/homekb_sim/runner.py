@@ -15,17 +15,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from homekb.dialog import KeyedUser, Question, ScriptedUser, TruthfulUser, User
-from homekb.interpret import Interpretation
+from homekb.api.questions import KeyedUser, Question, ScriptedUser, User
+from homekb.testing.users import TruthfulUser
+from homekb.api.goals import Interpretation
 from homekb.world import HW as _HW
 from homekb.world import World
 
 from homekb.world import Placement
 
-from .episode import Command, Episode, Expectation, LearnStep, UserSpec
-from .executor import Event, Execution, Executor
-from .reasoner import InProcessReasoner, Learned, Reasoner
-from .simulation import Simulation
+from homekb_sim.episode import Command, Episode, Expectation, LearnStep, UserSpec
+from homekb_sim.executor import Event, Execution, Executor
+from homekb_sim.reasoner import InProcessReasoner, Learned, Reasoner
+from homekb_sim.simulation import Simulation
 
 HW = str(_HW)
 
@@ -145,7 +146,7 @@ def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool
     start = time.perf_counter()
     if reasoner is not None:
         return _run(episode, reasoner, gui, on_event, start)
-    from homekb.knowledge import KnowledgeBase
+    from homekb.kb.knowledge import KnowledgeBase
     from homekb.paths import default_data_dir
 
     cache = str(learning_data) if learning_data is not None else str(default_data_dir())
@@ -162,7 +163,7 @@ def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], d
     rooms = {r.id for r in episode.world.rooms}
     if episode.learn:
         from homekb.learning.senses import senses_of
-        from homekb.learning.truthful import TruthfulSenseUser
+        from homekb.testing.senses import TruthfulSenseUser
     for step in episode.learn:
         t0 = time.perf_counter()
         user = _Recording(TruthfulSenseUser(step.sense, senses_of(step.name)) if step.sense

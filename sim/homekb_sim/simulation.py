@@ -20,13 +20,13 @@ import pybullet as p
 
 from homekb.world import Placement, World
 
-from .errors import ActionFailed, OutOfTime, Unreachable
-from .house import PERSON_RADIUS, House, build_house
-from .layout import Layout, Piece, build_layout
-from .navigation import Goal, Grid, Path, ring, room_goal
-from .perception import View, look
-from .placement import ARM_REACH, GAP, Spot, place_objects, reachable
-from .robot import ARM_MAX, ARM_MIN, CARRY_HEIGHT, CARRY_REACH, LIFT_MAX, Pose, Robot
+from homekb_sim.errors import ActionFailed, OutOfTime, Unreachable
+from homekb_sim.house import PERSON_RADIUS, House, build_house
+from homekb_sim.layout import Layout, Piece, build_layout
+from homekb_sim.navigation import Goal, Grid, Path, ring, room_goal
+from homekb_sim.perception import View, look
+from homekb_sim.placement import ARM_REACH, GAP, Spot, place_objects, reachable
+from homekb_sim.robot import ARM_MAX, ARM_MIN, CARRY_HEIGHT, CARRY_REACH, LIFT_MAX, Pose, Robot
 
 TIME_STEP = 1.0 / 240.0
 PATH_EVERY = 0.25          # s between recorded path points

@@ -26,7 +26,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from homekb import errors
+from homekb.api import errors
 from homekb.learning.images import IMAGE_SUFFIXES, SVG_SUFFIXES
 from homekb.learning.senses import hyponym_lemmas, is_dominant
 from homekb.learning.sources import ImageHit, ImageQuery, SearchResult, as_query
@@ -61,7 +61,7 @@ class CaptionEntry:
 
 @functools.lru_cache(maxsize=65536)
 def _lemma(token: str) -> str:
-    from homekb.wordnet import wordnet
+    from homekb.lang.wordnet import wordnet
 
     return wordnet().morphy(token, "n") or token
 

@@ -20,8 +20,8 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from homekb.answer_parser import AnswerSyntaxError, parse_answer
-from homekb.dialog import Question, User
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.api.questions import Question, User
 from homekb.learning.scoring import SenseScore
 from homekb.learning.senses import Sense
 

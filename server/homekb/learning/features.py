@@ -21,7 +21,7 @@ from typing import Protocol
 
 import numpy as np
 
-from homekb import errors
+from homekb.api import errors
 from homekb.learning.images import ImageError, LoadedImage, load_image, sha256_file
 
 __all__ = ["Backbone", "EfficientNetLite2", "ResNet152", "ColourHistogram", "FeatureCache",

@@ -16,7 +16,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from homekb import errors
+from homekb.api import errors
 from homekb.learning.images import IMAGE_SUFFIXES
 from homekb.learning.sources import ImageHit, ImageQuery, SearchResult, as_query
 
@@ -28,7 +28,7 @@ _FILE = re.compile(r"(n\d{8})[_-]")
 
 def wnid_synset(wnid: str) -> str:
     """NLTK's name of the synset with this WordNet ID ("n03481172" -> "hammer.n.02")."""
-    from homekb.wordnet import wordnet
+    from homekb.lang.wordnet import wordnet
 
     m = _WNID.match(wnid)
     if not m:
@@ -40,7 +40,7 @@ def wnid_synset(wnid: str) -> str:
 
 
 def synset_wnid(synset: str) -> str:
-    from homekb.wordnet import wordnet
+    from homekb.lang.wordnet import wordnet
 
     return "n%08d" % wordnet().synset(synset).offset()
 
@@ -55,7 +55,7 @@ class WnidImage:
 
 @functools.lru_cache(maxsize=8192)
 def _ancestors(synset: str) -> frozenset[str]:
-    from homekb.wordnet import wordnet
+    from homekb.lang.wordnet import wordnet
 
     s = wordnet().synset(synset)
     return frozenset(x.name() for x in s.closure(lambda x: x.hypernyms() + x.instance_hypernyms()))
@@ -64,7 +64,7 @@ def _ancestors(synset: str) -> frozenset[str]:
 @functools.lru_cache(maxsize=8192)
 def _depth_below(general: str, specific: str) -> int:
     """Hypernym steps from ``specific`` up to ``general`` (0 when equal)."""
-    from homekb.wordnet import wordnet
+    from homekb.lang.wordnet import wordnet
 
     if general == specific:
         return 0

@@ -16,7 +16,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from homekb import errors
+from homekb.api import errors
 
 __all__ = ["ImageError", "LoadedImage", "MAX_BYTES", "MAX_PIXELS", "RASTER_SIZE", "load_image",
            "sha256_file", "rasteriser"]

@@ -18,9 +18,9 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from homekb import errors
-from homekb.dialog import User
-from homekb.knowledge import KnowledgeBase
+from homekb.api import errors
+from homekb.api.questions import User
+from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpora, user_corpus
 from homekb.learning.choose import Assessment, Decision, assess, decide, default_margin
 from homekb.learning.features import Backbone, EfficientNetLite2, FeatureCache, embed_files

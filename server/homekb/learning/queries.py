@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from homekb import errors
+from homekb.api import errors
 from homekb.learning.senses import HypernymSet, Sense
 from homekb.learning.sources import ImageQuery
 

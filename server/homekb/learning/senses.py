@@ -13,8 +13,8 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from homekb import errors
-from homekb.wordnet import wordnet
+from homekb.api import errors
+from homekb.lang.wordnet import wordnet
 
 __all__ = ["HypernymSet", "Sense", "UnknownWord", "senses_of", "synset_info", "is_ancestor",
            "hyponym_lemmas", "is_dominant", "normalise_word"]

@@ -16,16 +16,16 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from homekb import errors
-from homekb.answer_parser import AnswerSyntaxError, parse_answer
-from homekb.kbtypes import Entity, LiteralValue
-from homekb.knowledge import HOME_NS, KNOWROB_NS, KnowledgeBase
+from homekb.api import errors
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.api.types import Entity, LiteralValue
+from homekb.api.vocab import HOME_NS, HW_NS, KNOWROB_NS
+from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.senses import HypernymSet, Sense, is_ancestor
 
 __all__ = ["NewClass", "Placement", "UpdatePlan", "plan_update", "apply_update", "parse_where",
            "LEARNED_GRAPH", "MAX_NEW_CLASSES"]
 
-HW_NS = "https://w3id.org/homekb/world#"
 RDF_TYPE = "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type>"
 RDFS = "http://www.w3.org/2000/01/rdf-schema#"
 OWL = "http://www.w3.org/2002/07/owl#"
@@ -163,7 +163,7 @@ def _free(base: str, taken: set[str]) -> str:
 def parse_where(kb: KnowledgeBase, text: str) -> Placement | None:
     """Where the user says the object is ("on the sideboard", "in the bedroom"), grounded
     to one place; None for "I don't know". Raises InvalidArgument / NotFound."""
-    from homekb.grounding import Grounder, GroundingError
+    from homekb.lang.grounding import Grounder, GroundingError
 
     try:
         ans = parse_answer(text, "place")

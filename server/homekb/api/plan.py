@@ -1,0 +1,45 @@
+"""Subtasks: what the robot will physically do, as plain data.
+
+Each disambiguated goal becomes subtasks (thesis Algorithm 5 lines 25-28 and
+section 2.1.3): move to a place with its coordinates from the KB, find an object
+at a furniture, grasp it, place it, hand it over, return to the person. The
+simulated robot executes these; it never reads the ontology.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from homekb.api.types import Entity
+
+ACTIONS = ("move_to", "find", "grasp", "place", "hand_over")
+
+
+@dataclass(frozen=True)
+class Subtask:
+    """One physical action: ``move_to`` a target (with x, y), ``find``/``grasp`` an object at a
+    furniture, ``place`` it on a furniture, ``hand_over`` to the person."""
+
+    action: str
+    target: Entity | None = None        # where: a furniture, a room or the person
+    obj: Entity | None = None           # what: the object
+    x: float | None = None
+    y: float | None = None
+    room: Entity | None = None
+
+    def describe(self) -> str:
+        where = f"the {self.target.label}" if self.target else ""
+        if self.room and self.target and self.room.iri != self.target.iri:
+            where += f" in the {self.room.label}"
+        what = f"the {self.obj.label}" if self.obj else ""
+        return {
+            "move_to": f"Move to {where}",
+            "find": f"Find {what} at {where}",
+            "grasp": f"Grasp {what}",
+            "place": f"Place {what} on {where}",
+            "hand_over": f"Hand {what} over to the person",
+        }[self.action]
+
+    def to_json(self) -> dict:
+        d = asdict(self)
+        return {k: v for k, v in d.items() if v is not None}

@@ -1,0 +1,462 @@
+"""Command refinement: from goals with unclear objects and places to one object, one place.
+
+One algorithm per action class (thesis Algorithm 5 for bring, and its siblings),
+all built on one search: which object is meant and where it is. The KB is asked
+first (check: stated and observed facts; infer: default places from class
+axioms), the user only when the KB cannot decide. The cases after Algorithm 5 are
+covered: a unique object and place; several objects (one or several places); no
+object matching the whole description, then an alternative place from the KB;
+several alternative places.
+
+Which question to ask is a policy. ``fixed`` follows the thesis's order (class,
+then general_pos / options_pos / specific_pos). ``best`` asks the question that
+splits the remaining hypotheses best (fewest expected left), closed questions
+before open ones, so it needs fewer questions on average (bench/bench_dialog.py).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+from homekb.api import questions as dialog
+from homekb.lang.answers import Answer, AnswerSyntaxError, parse_answer
+from homekb.api.questions import Question, User
+from homekb.lang.grounding import Grounder, GroundingError
+from homekb.api.goals import Referent
+from homekb.api.types import Entity
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.api.steps import Exchange, Record
+
+MAX_REASKS = 2
+MAX_QUESTIONS = 8
+POLICIES = ("best", "fixed")
+
+
+class TaskFailed(Exception):
+    """The robot cannot complete the task; the message says why, for the user."""
+
+
+@dataclass(frozen=True)
+class Hyp:
+    """One hypothesis about the target: this object, at this place (or unknown), in this room."""
+
+    obj: Entity
+    place: Entity | None
+    room: Entity | None
+    how: str  # known | default | told | unknown
+
+
+@dataclass
+class Refiner:
+    """Runs the refinement algorithms against one KB and one user, recording every step."""
+
+    kb: KnowledgeBase
+    user: User
+    record: Record
+    policy: str = "best"
+    grounder: Grounder = None  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        if self.policy not in POLICIES:
+            raise ValueError(f"policy must be one of {POLICIES}")
+        if self.grounder is None:
+            self.grounder = Grounder(self.kb)
+
+    # ------------------------------------------------------------------ object search
+
+    def locate(self, ref: Referent, source: Referent | None = None,
+               here: Entity | None = None) -> Hyp:
+        """Which individual ``ref`` means and where it is (thesis Algorithm 5, lines 1-24).
+        ``here`` is the room an earlier clause went to: places there come first."""
+        about = ref.describe()
+        if not ref.members:
+            raise TaskFailed(f"I cannot complete the task: there is no {ref.words} in this house.")
+        if ref.kind == "class":
+            self.record.add("check", f"Check which objects are {_plural(ref.words)}: "
+                            + _labels(ref.members))
+        else:
+            self.record.add("check", f"Check that the {ref.words} is in the KB: {ref.entity.label}")
+        hyps = self._hypotheses(ref)
+        if source is not None:
+            hyps = self._restrict_to_source(hyps, ref, source)
+        elif here is not None:
+            local = [h for h in hyps if h.room is not None and h.room.iri == here.iri]
+            if local and len(local) < len(hyps):
+                self.record.add("infer", f"I am in the {here.label}: look here first, at "
+                                + _places(local))
+                hyps = local
+        return self._disambiguate(hyps, about, ref)
+
+    def _hypotheses(self, ref: Referent) -> list[Hyp]:
+        hyps: list[Hyp] = []
+        known_any, default_any = [], []
+        facts = self.grounder.facts
+        facts.prefetch(ref.members)
+        for obj in ref.members:
+            f = facts.of(obj)
+            if f.known:
+                facts.prefetch(f.known)
+                for place in f.known:
+                    hyps.append(Hyp(obj, place, self._room(place), "known"))
+                known_any.append(obj)
+            elif f.defaults:
+                for place, room in f.defaults:
+                    hyps.append(Hyp(obj, place, room, "default"))
+                default_any.append(obj)
+            else:
+                hyps.append(Hyp(obj, None, None, "unknown"))
+        if known_any:
+            self.record.add("check", "Check where " + _labels(known_any) + " " +
+                            ("is" if len(known_any) == 1 else "are") + ": "
+                            + _places([h for h in hyps if h.how == "known"]))
+        if default_any:
+            self.record.add("infer", "Infer where " + _labels(default_any) + " usually "
+                            + ("is" if len(default_any) == 1 else "are") + ": "
+                            + _places([h for h in hyps if h.how == "default"]))
+        unknown = [h.obj for h in hyps if h.how == "unknown"]
+        if unknown:
+            self.record.add("infer", "No known or usual place for " + _labels(unknown))
+        return hyps
+
+    def _restrict_to_source(self, hyps: list[Hyp], ref: Referent, source: Referent) -> list[Hyp]:
+        places = {p.iri for p in source.members}
+        is_room = all(self._is_room(p) for p in source.members)
+        matching = [h for h in hyps if h.place is not None and
+                    (h.place.iri in places or (h.room is not None and h.room.iri in places))]
+        unknown = [h for h in hyps if h.place is None]
+        where = source.describe()
+        if matching:
+            self.record.add("infer", f"Keep the places {('in' if is_room else 'at')} {where}: "
+                            + _places(matching))
+            return matching
+        if unknown:
+            # The user says where it is: believe them.
+            told = []
+            for h in unknown:
+                if is_room:
+                    told.append(Hyp(h.obj, None, source.members[0] if source.unique else None, "told"))
+                elif source.unique:
+                    told.append(Hyp(h.obj, source.members[0], self._room(source.members[0]), "told"))
+                else:
+                    told.extend(Hyp(h.obj, p, self._room(p), "told") for p in source.members)
+            self.record.add("infer", f"Take the user's word: {ref.describe()} is {_prep(is_room)} {where}")
+            return told
+        # No object matches the whole description: Algorithm 5 line 16, alternative places.
+        self.record.add("check", f"No {ref.words} is {_prep(is_room)} {where}")
+        self.record.add("infer", f"Look for alternative places for {ref.describe()}: " + _places(hyps))
+        return hyps
+
+    # ------------------------------------------------------------------ dialog
+
+    def _disambiguate(self, hyps: list[Hyp], about: str, ref: Referent) -> Hyp:
+        asked = 0
+        while True:
+            hyps = _dedupe(hyps)
+            objs = _unique_objs(hyps)
+            if len(hyps) == 1 and hyps[0].place is not None:
+                return hyps[0]
+            places = _unique_places(hyps)
+            # The thesis's Algorithm 5 always asks which object when there are several;
+            # the best-split policy knows that for "a toy" any one will do.
+            indefinite = ref.kind == "class" and not ref.definite and self.policy == "best"
+            if indefinite and len(objs) > 1 and all(h.place is None for h in hyps) and \
+                    len({h.room.iri if h.room else None for h in hyps}) == 1:
+                # "a toy in the living room": which toy does not matter, only where one is.
+                hyps = [Hyp(ref.entity, None, hyps[0].room, hyps[0].how)]
+                continue
+            if (indefinite and len(places) == 1
+                    and all(h.place is not None for h in hyps)):
+                # "a book": any of them will do, and they are all at one place.
+                self.record.add("infer", f"Any {ref.words} will do: all of them are at "
+                                + _places(hyps[:1]))
+                return Hyp(objs[0] if len(objs) == 1 else ref.entity, places[0], hyps[0].room, hyps[0].how)
+            if asked >= MAX_QUESTIONS:
+                raise TaskFailed(f"I cannot complete the task: after {asked} questions I still "
+                                 f"do not know which {ref.words} or where it is.")
+            about_now = f"the {objs[0].label}" if len(objs) == 1 else about
+            question = self._choose_question(hyps, ref, about_now)
+            hyps = self._ask_and_apply(question, hyps, ref, about_now)
+            asked += 1
+
+    def _choose_question(self, hyps: list[Hyp], ref: Referent, about: str) -> Question:
+        objs = _unique_objs(hyps)
+        placed = [h for h in hyps if h.place is not None]
+        options: list[tuple[float, int, Question]] = []
+        n = len(hyps)
+        if len(objs) > 1:
+            q = dialog.ask_class(ref.words if ref.kind == "class" else ref.entity.label)
+            # A name splits only what the user can tell apart by name.
+            options.append((_split(hyps, lambda h: h.obj.label.lower()), 0, q))
+            colours = {o.iri: self._colour(o) for o in objs}
+            if len({c for c in colours.values()}) > 1 and all(colours.values()):
+                q = dialog.ask_aspect("colour", about)
+                options.append((_split(hyps, lambda h: colours[h.obj.iri]), 1, q))
+        if placed and len(placed) == n:
+            places = _unique_places(hyps)
+            if 1 < len(places) <= 4:
+                q = dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
+                options.append((_split(hyps, lambda h: h.place.iri), 2, q))
+            elif len(places) > 4:
+                options.append((1.5, 4, dialog.ask_general_pos(about)))
+        elif not placed:
+            rooms = {h.room.iri for h in hyps if h.room is not None}
+            if len(rooms) == 1 and all(h.room is not None for h in hyps):
+                room = hyps[0].room
+                q = dialog.ask_specific_pos(about, room.label)
+                options.append((1.2, 3, q))
+            else:
+                options.append((1.5, 4, dialog.ask_general_pos(about)))
+        else:  # some placed, some not
+            options.append((1.5, 4, dialog.ask_general_pos(about)))
+        if self.policy == "fixed":
+            return self._thesis_order(hyps, ref, about, options)
+        options.sort(key=lambda o: (o[0], o[1]))
+        return options[0][2]
+
+    def _thesis_order(self, hyps, ref, about, options) -> Question:
+        """The thesis's fixed order: the class first; then for the place, an open question
+        when several places remain (Algorithm 5 line 13), specific_pos within a room."""
+        objs = _unique_objs(hyps)
+        if len(objs) > 1:
+            return dialog.ask_class(ref.words if ref.kind == "class" else ref.entity.label)
+        rooms = {h.room.iri for h in hyps if h.room is not None}
+        if all(h.place is None for h in hyps) and len(rooms) == 1 and all(h.room for h in hyps):
+            return dialog.ask_specific_pos(about, hyps[0].room.label)
+        places = _unique_places(hyps)
+        if len(places) == 2 and len({p.label for p in places}) == 1 and ref.kind == "class" \
+                and not any(h.how == "known" for h in hyps):
+            return dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
+        return dialog.ask_general_pos(about)
+
+    def _ask_and_apply(self, question: Question, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
+        current = question
+        for attempt in range(MAX_REASKS + 1):
+            text = self.user.answer(current)
+            self.record.transcript.append(Exchange(current.label, current.text, text))
+            self.record.add("ask", f'Ask "{current.text}" Answer: "{text}"' if text is not None
+                            else f'Ask "{current.text}" (no answer)')
+            if text is None:
+                raise TaskFailed(f"I cannot complete the task: I asked \"{current.text}\" "
+                                 "and got no answer.")
+            try:
+                answer = parse_answer(text, expects=current.expects)
+                new = self._apply(current, answer, hyps, ref, about)
+                if _dedupe(new) == _dedupe(hyps):   # the same question would come again
+                    raise _NoFit("that does not narrow it down")
+            except (AnswerSyntaxError, GroundingError, _NoFit) as exc:
+                if attempt == MAX_REASKS:
+                    raise TaskFailed(f"I cannot complete the task: I could not understand "
+                                     f"{_wanted(question)} ({exc}).") from None
+                current = self._restructure(question, hyps, about)
+                continue
+            return new
+        raise AssertionError("unreachable")
+
+    def _apply(self, q: Question, a: Answer, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
+        if a.kind == "unknown":
+            placed = [h for h in hyps if h.place is not None]
+            if q.label in ("general_pos", "options_pos", "specific_pos", "where_else") and placed:
+                first = placed[0]
+                self.record.add("infer", f"Nobody knows: try {_places([first])} first")
+                return [first]
+            raise _NoFit("the user does not know either")
+        if a.kind == "any":
+            first = hyps[0]
+            self.record.add("infer", f"Any will do: choose the {first.obj.label}")
+            return [h for h in hyps if h.obj.iri == first.obj.iri]
+        if a.kind == "ordinal" and q.options:
+            i = int(a.value) - 1
+            if not 0 <= i < len(q.options):
+                raise _NoFit(f"there is no option {a.value}")
+            return self._apply(q, parse_answer(q.options[i], expects=q.expects), hyps, ref, about)
+        if a.kind == "property" or (a.kind == "thing" and a.value and a.phrase is None):
+            colour = (a.value or "").lower()
+            kept = [h for h in hyps if colour in self._colour(h.obj)]
+            if not kept:
+                raise _NoFit(f"nothing here is {colour}")
+            return kept
+        if a.kind in ("yes", "no", "neither"):
+            raise _NoFit(f"'{a.text}' does not answer it")
+        if a.phrase is None:
+            raise _NoFit("no object or place in the answer")
+        if a.kind == "thing" and q.expects == "thing":
+            return self._apply_thing(a, hyps)
+        return self._apply_place(a, hyps, q, about, ref)
+
+    def _apply_thing(self, a: Answer, hyps: list[Hyp]) -> list[Hyp]:
+        said = self.grounder.ground(a.phrase, "object")
+        wanted = {m.iri for m in said.members}
+        kept = [h for h in hyps if h.obj.iri in wanted]
+        if not kept:
+            raise _NoFit(f"the {said.words} is not one of them")
+        if a.value:  # "the red one"
+            kept = [h for h in kept if a.value.lower() in self._colour(h.obj)] or kept
+        return kept
+
+    def _apply_place(self, a: Answer, hyps: list[Hyp], q: Question, about: str,
+                     ref: Referent) -> list[Hyp]:
+        where = self.grounder.ground(a.phrase, "location")
+        rooms = [m for m in where.members if self._is_room(m)]
+        furniture = [m for m in where.members if not self._is_room(m)]
+        objs = _unique_objs(hyps)
+        known_rooms = {h.room.iri for h in hyps if h.room is not None and h.place is None}
+        if furniture and known_rooms:  # "on the table", after "in the lobby"
+            furniture = [f for f in furniture if (self._room(f) or f).iri in known_rooms] or furniture
+        indefinite = ref.kind == "class" and not ref.definite
+        if furniture:
+            ids = {f.iri for f in furniture}
+            kept = [h for h in hyps if h.place is not None and h.place.iri in ids]
+            if kept:
+                return kept
+            if len(objs) == 1 or indefinite:  # the user knows better than the KB
+                obj = objs[0] if len(objs) == 1 else ref.entity
+                return [Hyp(obj, f, self._room(f), "told") for f in furniture]
+            raise _NoFit(f"none of them is on the {where.words}")
+        if rooms:
+            ids = {r.iri for r in rooms}
+            kept = [h for h in hyps if h.room is not None and h.room.iri in ids]
+            if kept:
+                return kept
+            if (len(objs) == 1 or indefinite) and len(rooms) == 1:
+                # A room where a furniture is needed: the follow-up asks which furniture.
+                self.record.add("infer", f"{about} is in the {rooms[0].label}: "
+                                "I still need the piece of furniture")
+                return [Hyp(objs[0] if len(objs) == 1 else ref.entity, None, rooms[0], "told")]
+            raise _NoFit(f"none of them is in the {where.words}")
+        raise _NoFit("that is not a place")
+
+    def _restructure(self, q: Question, hyps: list[Hyp], about: str) -> Question:
+        """The question again, with the options spelled out."""
+        if q.label == "class":
+            return dialog.ask_class(q.about, [o.label for o in _unique_objs(hyps)])
+        if q.label == "aspect":
+            return dialog.ask_aspect("colour", about, sorted({c for h in hyps for c in self._colour(h.obj)}))
+        room = next((h.room for h in hyps if h.room is not None and h.place is None), None)
+        if room is not None:
+            return dialog.ask_specific_pos(about, room.label, [f.label for f in self.furniture_in(room)])
+        places = _unique_places(hyps)
+        if places:
+            return dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
+        return dialog.Question(q.label, q.text[:-1] + "? Please tell me a room or a piece of furniture.",
+                               q.expects, q.options, q.about)
+
+    # ------------------------------------------------------------------ places
+
+    def choose_place(self, ref: Referent, what: str) -> Entity:
+        """One furniture or room for ``ref`` (a destination); asks when several fit."""
+        if not ref.members:
+            raise TaskFailed(f"I cannot complete the task: there is no {ref.words} in this house.")
+        if ref.unique:
+            self.record.add("check", f"Check {what}: the {ref.members[0].label}"
+                            + self._in_room(ref.members[0]))
+            return ref.members[0]
+        self.record.add("check", f"Check which are {_plural(ref.words)}: " + _labels(ref.members))
+        self.grounder.facts.prefetch(ref.members)
+        hyps = [Hyp(m, m, self._room(m), "known") for m in ref.members]
+        return self._disambiguate_places(hyps, ref, what)
+
+    def _disambiguate_places(self, hyps: list[Hyp], ref: Referent, what: str) -> Entity:
+        rooms = [h.room for h in hyps]
+        if len({r.iri for r in rooms if r}) == len(hyps):
+            q = Question("options_pos", f"Which {ref.words} do you mean: "
+                         + dialog.join_or([f"the one in the {r.label}" for r in rooms]) + "?",
+                         "place", tuple(f"the {ref.words} in the {r.label}" for r in rooms), ref.describe())
+        else:
+            q = dialog.ask_class(ref.words, [h.obj.label for h in hyps])
+            q = replace(q, text=q.text.replace("do you want", "do you mean"), expects="place")
+        kept = self._ask_and_apply(q, hyps, ref, ref.describe())
+        kept = _dedupe(kept)
+        if len(kept) != 1:
+            return self._disambiguate_places(kept, ref, what)
+        return kept[0].obj
+
+    def furniture_in(self, room: Entity) -> list[Entity]:
+        return list(self.kb.ask(f"Furniture and (locatedIn value <{room.iri}>)").results)
+
+    def _room(self, place: Entity) -> Entity | None:
+        f = self.grounder.facts.of(place)
+        return place if f.is_room else f.room
+
+    def _room_label(self, place: Entity) -> str:
+        room = self._room(place)
+        return room.label if room else "house"
+
+    def _in_room(self, place: Entity) -> str:
+        room = self._room(place)
+        return f" in the {room.label}" if room and room.iri != place.iri else ""
+
+    def _is_room(self, e: Entity) -> bool:
+        return self.grounder.facts.of(e).is_room
+
+    def _colour(self, obj: Entity) -> tuple[str, ...]:
+        return self.grounder.facts.of(obj).colours
+
+
+class _NoFit(Exception):
+    """An answer that does not fit the question."""
+
+
+def _split(hyps: list[Hyp], key: Callable[[Hyp], object]) -> float:
+    """Expected hypotheses left after the answer (sum of squared part sizes over total)."""
+    parts: dict[object, int] = {}
+    for h in hyps:
+        parts[key(h)] = parts.get(key(h), 0) + 1
+    return sum(n * n for n in parts.values()) / len(hyps)
+
+
+def _dedupe(hyps: list[Hyp]) -> list[Hyp]:
+    seen, out = set(), []
+    for h in hyps:
+        k = (h.obj.iri, h.place.iri if h.place else None, h.room.iri if h.room else None)
+        if k not in seen:
+            seen.add(k)
+            out.append(h)
+    return out
+
+
+def _unique_objs(hyps: list[Hyp]) -> list[Entity]:
+    seen, out = set(), []
+    for h in hyps:
+        if h.obj.iri not in seen:
+            seen.add(h.obj.iri)
+            out.append(h.obj)
+    return out
+
+
+def _unique_places(hyps: list[Hyp]) -> list[Entity]:
+    seen, out = set(), []
+    for h in hyps:
+        if h.place is not None and h.place.iri not in seen:
+            seen.add(h.place.iri)
+            out.append(h.place)
+    return out
+
+
+def _labels(entities) -> str:
+    return dialog.join_or([f"the {e.label}" for e in entities]).replace(" or ", " and ")
+
+
+def _places(hyps: list[Hyp]) -> str:
+    parts = []
+    for h in hyps:
+        if h.place is None:
+            continue
+        room = f" in the {h.room.label}" if h.room and h.room.iri != h.place.iri else ""
+        parts.append(f"the {h.place.label}{room}")
+    return dialog.join_or(list(dict.fromkeys(parts))).replace(" or ", " and ") or "nowhere"
+
+
+def _plural(words: str) -> str:
+    from homekb.lang.grounding import _plural as plural
+
+    return plural(words)
+
+
+def _prep(is_room: bool) -> str:
+    return "in" if is_room else "at"
+
+
+def _wanted(q: Question) -> str:
+    return {"class": f"which {q.about} you want", "aspect": "the colour"}.get(
+        q.label, f"where {q.about} is")

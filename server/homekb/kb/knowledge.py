@@ -1,0 +1,452 @@
+"""The knowledge facade: typed questions in, typed answers out.
+
+This is the only Python module that talks to the reasoner (DESIGN.md §3). It
+opens the journaled store in a data directory, keeps the ontology and the
+world loaded (reloading a source whose file changed), and offers the thesis's
+knowledge methods (Tables 2.1 and 2.2, in snake_case), DL queries in
+Manchester syntax, consistency checks, import, export and validated writes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from homekb.api import errors
+from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
+from homekb.lang import manchester
+from homekb.kb.engine import PrologEngine, get_engine
+from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value, Violation, value_from_json)
+from homekb.paths import DEFAULT_WORLD, ONTOLOGY_DIR, default_data_dir
+
+SOURCES_FILE = "sources.json"
+DL_KINDS = ("instances", "subclasses", "superclasses", "equivalent")
+
+_PREFIXED = re.compile(r"[A-Za-z][\w.-]*:[^\s/:]\S*\Z")
+
+
+def ref(text: str) -> dict[str, str]:
+    """A name as the API expects it: ``<IRI>`` or ``http...`` as an IRI, ``pre:local`` as a
+    prefixed name, anything else as a label or local name."""
+    text = text.strip()
+    if text.startswith("<") and text.endswith(">"):
+        return {"iri": text[1:-1]}
+    if re.match(r"[a-z][a-z0-9+.-]*://", text):
+        return {"iri": text}
+    if _PREFIXED.match(text):
+        prefix, local = text.split(":", 1)
+        return {"prefix": prefix, "local": local}
+    return {"name": text}
+
+
+def _file_digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+class KnowledgeBase:
+    """The robot's knowledge, in a data directory.
+
+    Use as a context manager, or call :meth:`open` and :meth:`close`::
+
+        with KnowledgeBase() as kb:
+            kb.ask("Drink and (hasDefaultLocation some Table)")
+
+    ``data_dir`` defaults to ``$HOMEKB_DATA`` or ``~/.local/share/homekb``;
+    ``world`` to the built-in thesis house (``None`` loads no world).
+    One SWI-Prolog runs per process, so one KnowledgeBase is open at a time.
+    """
+
+    def __init__(self, data_dir: str | Path | None = None, *,
+                 world: str | Path | None = DEFAULT_WORLD,
+                 ontology: Sequence[str | Path] | None = None,
+                 engine: PrologEngine | None = None) -> None:
+        self.data_dir = Path(data_dir) if data_dir is not None else default_data_dir()
+        self.world_path = Path(world) if world is not None else None
+        self.ontology_paths = [Path(p) for p in ontology] if ontology is not None else sorted(
+            ONTOLOGY_DIR.glob("*.ttl"))
+        self._engine = engine
+        self._open = False
+        self.world = None
+
+    # ------------------------------------------------------------------ lifecycle
+
+    def open(self) -> KnowledgeBase:
+        """Attach the data directory and make sure the ontology and the world are loaded."""
+        if self._open:
+            return self
+        self._engine = self._engine or get_engine()
+        self.data_dir.mkdir(parents=True, exist_ok=True)
+        self._call("open", dir=str(self.data_dir.resolve()))
+        self._open = True
+        try:
+            self._ensure_sources()
+        except BaseException:
+            self.close()
+            raise
+        return self
+
+    def close(self) -> None:
+        """Detach the store; everything written is already in its journal."""
+        if self._open:
+            self._call("close")
+            self._open = False
+
+    def __enter__(self) -> KnowledgeBase:
+        return self.open()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _call(self, method: str, **args: Any) -> Any:
+        if self._engine is None:
+            raise errors.EngineError("the knowledge base is not open")
+        return self._engine.call(method, args)
+
+    # ------------------------------------------------------------------ sources
+
+    def _sources_file(self) -> Path:
+        return self.data_dir / SOURCES_FILE
+
+    def _read_sources(self) -> dict[str, Any]:
+        try:
+            return json.loads(self._sources_file().read_text())
+        except (OSError, ValueError):
+            return {}
+
+    def _write_sources(self, sources: dict[str, Any]) -> None:
+        tmp = self._sources_file().with_suffix(".tmp")
+        tmp.write_text(json.dumps(sources, indent=2, sort_keys=True))
+        os.replace(tmp, self._sources_file())
+
+    def _ensure_sources(self) -> None:
+        """Load the ontology and world graphs if missing or if their files changed."""
+        sources = self._read_sources()
+        present = {g.graph: g.triples for g in self.graphs()}
+        digest = hashlib.sha256()
+        for p in self.ontology_paths:
+            digest.update(str(p.resolve()).encode())
+            digest.update(_file_digest(p).encode())
+        onto_key = digest.hexdigest()
+        if sources.get(ONTOLOGY_GRAPH, {}).get("digest") != onto_key or ONTOLOGY_GRAPH not in present:
+            self._load_ontology()
+            sources[ONTOLOGY_GRAPH] = {"files": [str(p) for p in self.ontology_paths], "digest": onto_key}
+            self._write_sources(sources)
+        if self.world_path is None:
+            return
+        from homekb.world import load_world
+
+        world_key = hashlib.sha256(str(self.world_path.resolve()).encode()
+                                   + _file_digest(self.world_path).encode()).hexdigest() \
+            if self.world_path.exists() else None
+        self.world = load_world(self.world_path, self._class_iri)
+        if sources.get(WORLD_GRAPH, {}).get("digest") != world_key or WORLD_GRAPH not in present:
+            self._call("load_text", text=self.world.to_turtle(), format="turtle", graph=WORLD_GRAPH)
+            sources[WORLD_GRAPH] = {"file": str(self.world_path), "digest": world_key}
+            self._write_sources(sources)
+
+    def _load_ontology(self) -> None:
+        texts = []
+        for p in self.ontology_paths:
+            if not p.exists():
+                raise errors.NotFound(f"ontology file not found: {p}")
+            texts.append(p.read_text(encoding="utf-8"))
+        # One graph for the whole TBox: Turtle files concatenate cleanly.
+        self._call("load_text", text="\n".join(texts), format="turtle", graph=ONTOLOGY_GRAPH)
+
+    def _class_iri(self, name: str) -> str | None:
+        """A world file's class name: our ontology's class first when an import (e.g.
+        knowrob.owl) makes the name ambiguous."""
+        try:
+            return self._call("resolve", name=name, kind="class")["iri"]
+        except errors.NotFound:
+            return None
+        except errors.Ambiguous:
+            found = [e.iri for e in self.candidates(name, kind="class")]
+            for ns in (HOME_NS, KNOWROB_NS):
+                ours = [iri for iri in found if iri.startswith(ns)]
+                if len(ours) == 1:
+                    return ours[0]
+            return None
+
+    # ------------------------------------------------------------------ DL queries
+
+    def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
+        """Answer a Manchester-syntax DL query: its instances, subclasses, superclasses or
+        equivalent classes. Raises DLSyntaxError, NotFound (an unknown name)."""
+        if kind not in DL_KINDS:
+            raise errors.InvalidArgument(f"kind must be one of {', '.join(DL_KINDS)}, not {kind!r}")
+        expr = manchester.parse(query)
+        method = "equivalents" if kind == "equivalent" else kind
+        found = self._call(method, expr=expr.to_json(), direct=direct)
+        return DLAnswer(query=str(expr), kind=kind, direct=direct,
+                        results=tuple(Entity.from_json(e) for e in found))
+
+    def _expr(self, expr: str) -> dict[str, Any]:
+        return manchester.parse(expr).to_json()
+
+    # ------------------------------------------------------------------ Table 2.1
+
+    def get_all_classes_of_individual(self, individual: str) -> list[Entity]:
+        """The classes an individual belongs to and their superclasses."""
+        return self._entities("get_all_classes_of_individual", individual=ref(individual))
+
+    def get_data_prop_values_of_indiv(self, individual: str, prop: str) -> list[LiteralValue]:
+        """The values of a data property of an individual (stated or inherited)."""
+        return [LiteralValue.from_json(v) for v in self._call(
+            "get_data_prop_values_of_indiv", individual=ref(individual), property=ref(prop))]
+
+    def get_equivalent_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        """Classes equivalent to the expression; ``direct`` gives only the stated ones."""
+        return self._entities("equivalents", expr=self._expr(expr), direct=direct)
+
+    def get_first_type_of_individual(self, individual: str, direct: bool = True) -> Entity | None:
+        """The first class of an individual: its most specific one when ``direct``."""
+        found = self._call("get_first_type_of_individual", individual=ref(individual), direct=direct)
+        return Entity.from_json(found) if found else None
+
+    def get_individuals_of_class(self, cls: str, direct: bool = False) -> list[Entity]:
+        """The individuals of a class (``direct``: not also of a subclass)."""
+        return self._entities("get_individuals_of_class", **{"class": ref(cls)}, direct=direct)
+
+    def get_instances_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        """The individuals that satisfy a class expression."""
+        return self._entities("instances", expr=self._expr(expr), direct=direct)
+
+    def get_object_property_of_individual(self, individual: str, prop: str) -> list[Entity]:
+        """The values of an object property of an individual (with inverses, sub-properties,
+        transitivity)."""
+        return self._entities("get_object_property_of_individual",
+                              individual=ref(individual), property=ref(prop))
+
+    def get_prop_values_of_indiv(self, individual: str, prop: str) -> list[Value]:
+        """The values of any property of an individual, entities or literals."""
+        return [value_from_json(v) for v in self._call(
+            "get_prop_values_of_indiv", individual=ref(individual), property=ref(prop))]
+
+    def get_super_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        """The named classes above a class expression (``direct``: the nearest)."""
+        return self._entities("superclasses", expr=self._expr(expr), direct=direct)
+
+    def get_sub_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        """The named classes below a class expression (``direct``: the nearest)."""
+        return self._entities("subclasses", expr=self._expr(expr), direct=direct)
+
+    def individual_belongs_to_class(self, individual: str, cls: str) -> bool:
+        """Whether the individual is (inferred to be) of the class."""
+        return bool(self._call("individual_belongs_to_class",
+                               individual=ref(individual), **{"class": ref(cls)}))
+
+    # ------------------------------------------------------------------ Table 2.2
+
+    def check_exists_class(self, name: str) -> bool:
+        return bool(self._call("check_exists_class", name=name))
+
+    def check_individual_exists(self, name: str) -> bool:
+        return bool(self._call("check_individual_exists", name=name))
+
+    def contains_a_data_property(self, name: str) -> bool:
+        return bool(self._call("contains_a_data_property", name=name))
+
+    def contains_a_data_type(self, name: str) -> bool:
+        return bool(self._call("contains_a_data_type", name=name))
+
+    def contains_an_individual(self, name: str) -> bool:
+        return bool(self._call("contains_an_individual", name=name))
+
+    def contains_an_object_property(self, name: str) -> bool:
+        return bool(self._call("contains_an_object_property", name=name))
+
+    def entity_exists(self, name: str) -> bool:
+        return bool(self._call("entity_exists", name=name))
+
+    def get_classes_name(self) -> list[str]:
+        """The local names of all classes."""
+        return [e.name for e in self._entities("get_classes_name")]
+
+    def get_first_instance_of_class(self, cls: str) -> Entity | None:
+        found = self._call("get_first_instance_of_class", **{"class": ref(cls)})
+        return Entity.from_json(found) if found else None
+
+    def get_immediate_super_class_of(self, cls: str) -> Entity | None:
+        """The first stated superclass of a class."""
+        found = self._call("get_immediate_super_class_of", **{"class": ref(cls)})
+        return Entity.from_json(found) if found else None
+
+    def get_individuals_name(self) -> list[str]:
+        """The local names of all individuals."""
+        return [e.name for e in self._entities("get_individuals_name")]
+
+    def get_name_of_class_as_ontology(self, name: str) -> str:
+        """The class's name as the ontology spells it ("salad bowl" -> "SaladBowl")."""
+        return str(self._call("get_name_of_class_as_ontology", **{"class": ref(name)}))
+
+    def get_one_class(self, name: str) -> Entity:
+        return self._entity("get_one_class", name=name)
+
+    def get_one_data_property(self, name: str) -> Entity:
+        return self._entity("get_one_data_property", name=name)
+
+    def get_one_data_type(self, name: str) -> Entity:
+        return self._entity("get_one_data_type", name=name)
+
+    def get_one_individual(self, name: str) -> Entity:
+        return self._entity("get_one_individual", name=name)
+
+    def get_one_object_property(self, name: str) -> Entity:
+        return self._entity("get_one_object_property", name=name)
+
+    def get_owl_datatype(self, name: str) -> Entity:
+        return self._entity("get_owl_datatype", name=name)
+
+    def get_owl_literal_of_datatype(self, value: str, datatype: str) -> LiteralValue:
+        """A literal of the datatype, after checking ``value`` is a valid lexical form of it."""
+        return LiteralValue.from_json(self._call("get_owl_literal_of_datatype",
+                                                 value=str(value), datatype=ref(datatype)))
+
+    def get_range_of_data_property(self, prop: str) -> list[Entity]:
+        return self._entities("get_range_of_data_property", property=ref(prop))
+
+    def get_super_classes_of_class(self, cls: str, direct: bool = True) -> list[Entity]:
+        """Stated superclasses (``direct``) or their closure over stated subClassOf."""
+        return self._entities("get_super_classes_of_class", **{"class": ref(cls)}, direct=direct)
+
+    # ------------------------------------------------------------------ home knowledge
+
+    def default_locations(self, obj: str) -> list[PlaceCandidate]:
+        """Where an object usually is, by its classes' axioms, with each place's room."""
+        out = []
+        for d in self._call("default_locations", object=ref(obj)):
+            out.append(PlaceCandidate(
+                place=Entity.from_json(d["place"]),
+                room=Entity.from_json(d["room"]) if d["room"] else None,
+                because=Entity.from_json(d["because"]) if "iri" in d["because"] else None))
+        return out
+
+    def room_of(self, thing: str) -> Entity | None:
+        found = self._call("room_of", thing=ref(thing))
+        return Entity.from_json(found) if found else None
+
+    def known_locations(self, obj: str) -> list[tuple[Entity, Entity]]:
+        """(place, property) pairs: where the KB knows the object is now."""
+        return [(Entity.from_json(d["place"]), Entity.from_json(d["property"]))
+                for d in self._call("known_locations", object=ref(obj))]
+
+    def facts(self, iris: Iterable[str]) -> dict[str, Facts]:
+        """Types, room, known and default places, colours and position of each thing
+        (by IRI), in one call to the reasoner."""
+        iris = list(dict.fromkeys(iris))
+        if not iris:
+            return {}
+        found = self._call("facts", things=[{"iri": i} for i in iris])
+        return {d["iri"]: Facts.from_json(d) for d in found}
+
+    def position(self, thing: str) -> dict[str, float]:
+        """Where a thing is on the floor plan: ``{"x", "y"}`` from its pose, or the centre
+        of a room's extent; empty when the KB has no coordinates for it."""
+        def num(prop: str) -> float | None:
+            vals = self.get_data_prop_values_of_indiv(thing, prop)
+            return float(vals[0].value) if vals else None
+
+        x, y = num("home:poseX"), num("home:poseY")
+        if x is not None and y is not None:
+            return {"x": x, "y": y}
+        box = [num(f"home:{k}") for k in ("minX", "minY", "maxX", "maxY")]
+        if all(v is not None for v in box):
+            return {"x": (box[0] + box[2]) / 2, "y": (box[1] + box[3]) / 2}
+        return {}
+
+    def resolve(self, name: str, kind: str = "any") -> Entity:
+        """The entity a name denotes (NotFound / Ambiguous otherwise)."""
+        return Entity.from_json(self._call("resolve", name=name, kind=kind))
+
+    def candidates(self, name: str, kind: str = "any") -> list[Entity]:
+        """Every entity of ``kind`` that a name may denote."""
+        return self._entities("candidates", name=name, kind=kind)
+
+    def lexicon(self) -> list[tuple[str, str, str]]:
+        """(normalised name, IRI, kind) for every name the KB knows."""
+        return [(d["key"], d["iri"], d["kind"]) for d in self._call("lexicon")]
+
+    def annotation_values(self, prop_iri: str) -> list[tuple[Entity, LiteralValue]]:
+        """Every (entity, literal) of one property, by its full IRI: e.g. the classes'
+        ``home:wordnetSense`` annotations, which concept learning matches words against."""
+        return [(Entity.from_json(d["subject"]), LiteralValue.from_json(d["value"]))
+                for d in self._call("annotation_values", property=prop_iri)]
+
+    # ------------------------------------------------------------------ store
+
+    def check(self) -> list[Violation]:
+        """The consistency report: empty when consistent."""
+        return [Violation.from_json(v) for v in self._call("check")]
+
+    def graphs(self) -> list[GraphInfo]:
+        return [GraphInfo(graph=d["graph"], triples=d["triples"]) for d in self._call("graphs")]
+
+    def stats(self) -> Stats:
+        d = self._call("stats")
+        return Stats(triples=d["triples"], graphs=d["graphs"], data_dir=d["data_dir"],
+                     sources=self._read_sources())
+
+    def export(self, path: str | Path) -> int:
+        """Write the whole KB as Turtle (Protégé opens it); returns the triple count."""
+        path = Path(path)
+        if path.parent and not path.parent.exists():
+            raise errors.NotFound(f"no such directory: {path.parent}")
+        return int(self._call("export", path=str(path.resolve()))["triples"])
+
+    def import_file(self, path: str | Path, graph: str | None = None) -> GraphInfo:
+        """Load a Turtle or RDF/XML file into its own graph (replacing an earlier import of it)."""
+        path = Path(path)
+        if not path.is_file():
+            raise errors.NotFound(f"no such file: {path}")
+        graph = graph or f"import:{path.name}"
+        if graph in (ONTOLOGY_GRAPH, WORLD_GRAPH):
+            raise errors.InvalidArgument(f"graph name {graph!r} is reserved")
+        d = self._call("load_file", path=str(path.resolve()), graph=graph)
+        return GraphInfo(graph=d["graph"], triples=d["triples"])
+
+    def drop_graph(self, graph: str) -> None:
+        self._call("drop_graph", graph=graph)
+
+    def assert_triples(self, triples: Iterable[tuple[str, str, str | LiteralValue | bool | int | float]],
+                       graph: str = OBSERVATIONS_GRAPH) -> int:
+        """Add triples as one all-or-nothing, journaled change. Subjects and objects are
+        names, ``pre:local`` or ``<IRI>``; literal objects are LiteralValue or Python
+        values. Refused (Inconsistent, nothing written) if it would break consistency."""
+        return int(self._call("assert_triples", graph=graph,
+                              triples=[self._triple_json(t) for t in triples])["asserted"])
+
+    def retract_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> int:
+        """Remove triples (in ``graph``, or in all graphs), as one change."""
+        args: dict[str, Any] = {"triples": [self._triple_json(t) for t in triples]}
+        if graph is not None:
+            args["graph"] = graph
+        return int(self._call("retract_triples", **args)["retracted"])
+
+    @staticmethod
+    def _triple_json(t: tuple[str, str, Any]) -> dict[str, Any]:
+        s, p, o = t
+        if isinstance(o, LiteralValue):
+            obj: dict[str, Any] = {"literal": {"value": o.value, "datatype": o.datatype, "lang": o.lang}}
+        elif isinstance(o, bool):
+            obj = {"literal": {"value": "true" if o else "false", "datatype": "xsd:boolean", "lang": None}}
+        elif isinstance(o, int):
+            obj = {"literal": {"value": str(o), "datatype": "xsd:integer", "lang": None}}
+        elif isinstance(o, float):
+            obj = {"literal": {"value": repr(o), "datatype": "xsd:double", "lang": None}}
+        else:
+            obj = ref(str(o))
+        return {"s": ref(s), "p": ref(p), "o": obj}
+
+    # ------------------------------------------------------------------ helpers
+
+    def _entities(self, method: str, **args: Any) -> list[Entity]:
+        return [Entity.from_json(e) for e in self._call(method, **args)]
+
+    def _entity(self, method: str, **args: Any) -> Entity:
+        return Entity.from_json(self._call(method, **args))

@@ -1,0 +1,682 @@
+"""Spoken commands (thesis Listing 2.1 and ordinary speech) as typed data.
+
+``parse_command(text)`` reads a command such as ``Go to the living room, take the soda,
+and place it on the coffee table`` with the LALR grammar in ``grammar/command.lark`` and
+returns a ``ParsedCommand``: one ``Clause`` per action, each with its action class
+(bring, deliver, find, go, get, place) and keyword slots (object, source, destination,
+recipient) holding ``NounPhrase``s.
+
+The grammar knows syntax, not the house: a noun phrase is an optional determiner and a
+run of ordinary words ("bottle of water", "rubik's cube"), kept as said (lower-cased)
+for the language module to ground against the KB lexicon. So a concept learned at run
+time is understood at once, and a name the KB does not have is the grounding module's
+error, not a syntax error.
+
+Rules that decide what a clause means (documented in ``grammar/README.md``):
+
+* ``take``: with a destination and no source it is a *deliver*; otherwise a *get*
+  ("take the soda" = find and grasp it; "take the cup from the sink to the table" is a
+  get that keeps both source and destination).
+* ``bring``/``give`` ``the X to the F`` is a *deliver*; ``to me`` is the recipient.
+* ``find``/``locate``/``look for``: the first located phrase after the object's name
+  (``in``/``on``/``at``/... or ``from``) is the clause's ``source``.
+* ``place``/``put``: the first located phrase after the object's name is the
+  ``destination``.
+* Any other verb: a located phrase after a name stays inside it
+  (``NounPhrase.location``): "bring me the book on the shelf in the bedroom" has the
+  object ``book`` located ``on`` the ``shelf``, itself ``in`` the ``bedroom``; only
+  ``from``/``to`` fill the clause's source and destination.
+
+Pronouns ("it", "them", "that", "this", ...) are kept as pronoun noun phrases;
+``resolve_pronouns`` replaces each by the object of the nearest earlier clause that has
+one. A pronoun with nothing before it to refer to is a syntax error.
+
+User text never becomes Prolog source: it only ever becomes these dataclasses.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import re
+import unicodedata
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable
+
+from lark import Lark, Token, Transformer, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from homekb.lang.lalr import lalr_parser
+
+__all__ = [
+    "MAX_COMMAND_LENGTH",
+    "ACTIONS",
+    "RESERVED_WORDS",
+    "HELP",
+    "CommandSyntaxError",
+    "NounPhrase",
+    "Located",
+    "Clause",
+    "ParsedCommand",
+    "parse_command",
+    "resolve_pronouns",
+]
+
+MAX_COMMAND_LENGTH = 1_000
+"""Longest command accepted, in characters: a command is spoken, not a document."""
+
+ACTIONS = ("bring", "deliver", "find", "go", "get", "place")
+"""The action classes of thesis Listing 2.1 (``take`` maps to deliver or get)."""
+
+
+RESERVED_WORDS = frozenset(
+    """
+    bring give deliver take find locate look go navigate enter get grasp pick place put
+    me up for to from of in inside into on onto at near under beside behind
+    the an a some any my your our this that these those it them and then please
+    """.split()
+)
+"""Words that are never part of a name (``of`` joins two words of one: "bottle of
+water"). Must equal the exclusion list of WORD in ``grammar/command.lark``; a test
+checks it. "robot" and "can/could/would/will you" are keywords only where a command
+starts, so "find the robot" and "bring me a can of soda" work."""
+
+HELP = (
+    "I can bring, deliver, find, go to, get, place and take things: "
+    'for example "Bring me the book" or "Go to the kitchen".'
+)
+
+END = "the end of the command"
+
+
+# ---- the typed result ----------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class NounPhrase:
+    """A noun phrase as said: the name words, its determiner, where it is said to be.
+
+    ``text`` is the name's words lower-cased and joined by single spaces ("bottle of
+    water", "rubik's cube"); for a pronoun it is the pronoun ("it"). ``span`` is the
+    (start, end) character offsets of the whole phrase (determiner and located phrase
+    included) in ``ParsedCommand.text``; it does not take part in ``==``, so phrases
+    that say the same thing compare equal wherever they were said.
+    """
+
+    text: str
+    determiner: str | None = None
+    location: "Located | None" = None
+    span: tuple[int, int] = field(default=(0, 0), compare=False)
+    pronoun: bool = False
+
+
+@dataclass(frozen=True)
+class Located:
+    """A located phrase inside a noun phrase: "the shelf *in the bedroom*"."""
+
+    preposition: str  # "in" | "inside" | "into" | "on" | "onto" | "at" | "near" | "under" | "beside" | "behind"
+    phrase: NounPhrase
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One action of a command: its action class and keyword slots (Listing 2.1).
+
+    ``action`` is the action class: bring, deliver, find, go, get or place. ``verb`` is
+    the verb as said, normalised ("bring", "give me", "get me", "look for", "pick up",
+    "take", "enter", ...). ``object`` is None for go; ``destination`` is where to go,
+    deliver or place; ``source`` where to look or take from. ``recipient`` is "me" when
+    the speaker said so ("bring me", "give me", "get me", "to me"), else None.
+    ``source_preposition`` / ``destination_preposition`` are the words that introduced
+    them ("from", "in", "on", "to", "into", ...; None for "enter the kitchen").
+    ``span`` are the clause's character offsets in ``ParsedCommand.text`` and ``text``
+    the clause's own text.
+    """
+
+    action: str
+    verb: str
+    object: NounPhrase | None
+    source: NounPhrase | None
+    destination: NounPhrase | None
+    recipient: str | None
+    span: tuple[int, int]
+    text: str
+    source_preposition: str | None = None
+    destination_preposition: str | None = None
+
+
+@dataclass(frozen=True)
+class ParsedCommand:
+    """A parsed command: its text (Unicode NFC; every span indexes it) and its clauses."""
+
+    text: str
+    clauses: tuple[Clause, ...]
+
+
+# ---- errors -------------------------------------------------------------------------
+
+
+class CommandSyntaxError(ValueError):
+    """A command that does not parse, with what a person needs to rephrase it.
+
+    ``column`` is 1-based and counts characters from the start of the text; ``found``
+    is the offending word or character (or "the end of the command"); ``expected``
+    what the grammar accepts there, in words; ``reason`` the short explanation that
+    ``str()`` wraps with the command and what the robot can do.
+    """
+
+    def __init__(self, reason: str, *, text: str, column: int,
+                 expected: list[str] | None = None, found: str = "") -> None:
+        self.reason = reason
+        self.text = text
+        self.column = column
+        self.expected = list(expected or [])
+        self.found = found
+        super().__init__(_command_message(reason, text, column))
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (_rebuild_command_error,
+                (self.reason, self.text, self.column, self.expected, self.found))
+
+
+def _rebuild_command_error(reason: str, text: str, column: int, expected: list[str],
+                           found: str) -> CommandSyntaxError:
+    return CommandSyntaxError(reason, text=text, column=column, expected=expected, found=found)
+
+
+def _shown(text: str, width: int = 80) -> str:
+    """The text as quoted back to a person: one line, at most ``width`` characters."""
+    flat = " ".join(text.split())
+    return flat if len(flat) <= width else flat[: width - 1] + "…"
+
+
+def _command_message(reason: str, text: str, column: int) -> str:
+    if not text.strip() or len(text) > MAX_COMMAND_LENGTH:
+        return f"{reason[0].upper()}{reason[1:]}. {HELP}"
+    return f'I did not understand "{_shown(text)}" (at column {column}: {reason}). {HELP}'
+
+
+# ---- error analysis (shared with homekb.lang.answers) ---------------------------------
+
+
+def _last_token(obj: Any) -> Token | None:
+    """The last token inside a parser stack value (a token, a tree or a list of them)."""
+    if isinstance(obj, Token):
+        return obj
+    children: Iterable[Any]
+    if isinstance(obj, Tree):
+        children = obj.children
+    elif isinstance(obj, (list, tuple)):
+        children = obj
+    else:
+        return None
+    for child in reversed(list(children)):
+        tok = _last_token(child)
+        if tok is not None:
+            return tok
+    return None
+
+
+def _stack_tokens(stack: list[Any]) -> list[Token]:
+    """The last token of each stack value, oldest first (values without one skipped)."""
+    out = []
+    for v in stack:
+        tok = _last_token(v)
+        if tok is not None:
+            out.append(tok)
+    return out
+
+
+def _join(items: list[str]) -> str:
+    if not items:
+        return "nothing"
+    if len(items) == 1:
+        return items[0]
+    return ", ".join(items[:-1]) + " or " + items[-1]
+
+
+def _accepted_before(parser: Lark, text: str, pos: int, start: str | None = None
+                     ) -> tuple[set[str], list[Any]]:
+    """Terminals the grammar accepts at ``pos``, exactly, and the parser stack there.
+
+    The failed parse is no guide (LALR may have reduced on the bad lookahead, and its
+    lookahead sets are merged across contexts), so the text before ``pos`` is parsed
+    again and the parser asked what it accepts next.
+    """
+    ip = parser.parse_interactive(text[:pos], start=start)
+    ip.exhaust_lexer()
+    return set(ip.accepts()), list(ip.parser_state.value_stack)
+
+
+@dataclass(frozen=True)
+class _Failure:
+    """Where and how a parse failed, before it is put into words."""
+
+    pos: int            # 0-based offset of the offending token or character
+    column: int         # 1-based column reported to the user
+    found: str          # the token, the character, or END
+    found_type: str     # terminal name, "$END", or "$CHAR" for a character no terminal takes
+    accepts: set[str]
+    stack: list[Any]
+
+
+def _analyse(parser: Lark, e: UnexpectedInput, text: str, start: str | None = None,
+             end: str = END) -> _Failure:
+    if isinstance(e, UnexpectedToken) and e.token.type == "$END":
+        pos = len(text)
+        column = len(text.rstrip()) + 1
+        found, found_type = end, "$END"
+    elif isinstance(e, UnexpectedToken):
+        pos = e.token.start_pos if e.token.start_pos is not None else len(text)
+        column = pos + 1
+        found, found_type = str(e.token), e.token.type
+    else:
+        assert isinstance(e, UnexpectedCharacters)
+        pos = e.pos_in_stream
+        column = pos + 1
+        found, found_type = (text[pos] if pos < len(text) else end), "$CHAR"
+    try:
+        accepts, stack = _accepted_before(parser, text, pos, start)
+    except UnexpectedInput:  # pragma: no cover - the prefix parsed once already
+        accepts = set(getattr(e, "expected", None) or getattr(e, "allowed", None) or ())
+        stack = []
+    return _Failure(pos, column, found, found_type, accepts, stack)
+
+
+# ---- command grammar: describing what was expected ------------------------------------
+
+_VERB_TERMINALS = frozenset({
+    "BRING", "GIVE", "DELIVER", "TAKE", "FIND", "LOCATE", "LOOK", "GO", "NAVIGATE",
+    "ENTER", "GET", "GRASP", "PICK", "PLACE", "PUT",
+})
+_LOC_PREPS = ("IN", "INSIDE", "INTO", "ON", "ONTO", "AT", "NEAR", "UNDER", "BESIDE", "BEHIND")
+_NAME_TERMINALS = frozenset({"WORD", "DET", "DEMO", "IT"})
+_PLACE_INTRO = frozenset({"TO", "INTO", "INSIDE", "ENTER", "FROM", *_LOC_PREPS})
+_END_TERMINALS = frozenset({"$END", "PUNCT", "PLEASE"})
+
+_USAGE = {
+    "BRING": "bring me the <object> [from the <place>]",
+    "GIVE": "give me the <object>",
+    "DELIVER": "deliver the <object> to the <furniture>",
+    "TAKE": "take the <object> [from the <place>] [to the <furniture>]",
+    "FIND": "find the <object> [in the <place>]",
+    "LOCATE": "locate the <object> [in the <place>]",
+    "LOOK": "look for the <object> [in the <place>]",
+    "GO": "go to the <place>",
+    "NAVIGATE": "navigate to the <place>",
+    "ENTER": "enter the <room>",
+    "GET": "get the <object> [from the <place>]",
+    "GRASP": "grasp the <object> [from the <place>]",
+    "PICK": "pick up the <object> [from the <place>]",
+    "PLACE": "place the <object> on the <furniture>",
+    "PUT": "put the <object> on the <furniture>",
+}
+
+
+def _name_role(tokens: list[Token]) -> str:
+    """What a name here would name: read from the tokens before it."""
+    for tok in reversed(tokens):
+        if tok.type in ("DET", "DEMO"):
+            continue
+        if tok.type == "WORD":
+            return "another word of the name"
+        if tok.type == "OF":
+            return "a word"
+        if tok.type in _PLACE_INTRO:
+            return "the name of a place"
+        return "the name of a thing"
+    return "the name of a thing"
+
+
+def _describe_command_expected(accepts: set[str], tokens: list[Token]) -> list[str]:
+    out: list[str] = []
+    if accepts & _VERB_TERMINALS:
+        out.append("a verb (such as 'bring', 'find' or 'go')")
+    named = accepts & _NAME_TERMINALS
+    preps = [t for t in _LOC_PREPS if t in accepts]
+    if {"IN", "ON"} <= set(preps):
+        out.append("'in', 'on' or a similar preposition")
+    else:
+        out.extend(f"'{t.lower()}'" for t in preps)
+    for t, words in (("ME", "'me'"), ("UP", "'up'"), ("FOR", "'for'"), ("FROM", "'from'"),
+                     ("TO", "'to'"), ("AND", "'and'"), ("THEN", "'then'")):
+        if t in accepts:
+            out.append(words)
+    if named:
+        out.append(_name_role(tokens))
+    if accepts & _END_TERMINALS and not accepts & _VERB_TERMINALS:
+        out.append(END)
+    return out
+
+
+def _current_verb(tokens: list[Token]) -> str | None:
+    """The verb terminal of the clause being read when the parse failed, if any."""
+    for tok in reversed(tokens):
+        if tok.type in _VERB_TERMINALS:
+            return tok.type
+        if tok.type in ("AND", "THEN", "COMMA", "SEMI", "PUNCT"):
+            return None
+    return None
+
+
+def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
+    f = _analyse(_parser(), e, text)
+    tokens = _stack_tokens(f.stack)
+    expected = _describe_command_expected(f.accepts, tokens)
+    verb = _current_verb(tokens)
+    if f.found_type == "WORD" and f.accepts & _VERB_TERMINALS and "WORD" not in f.accepts:
+        reason = f"I don't know the verb '{f.found}'"
+    elif f.found_type == "$CHAR":
+        ch = f'"{f.found}"' if f.found == "'" else f"'{f.found}'"
+        reason = f"unexpected character {ch}; expected {_join(expected)}"
+    else:
+        found = END if f.found_type == "$END" else f"'{f.found}'"
+        reason = f"expected {_join(expected)}, found {found}"
+    if verb is not None and not reason.startswith("I don't know"):
+        reason += f'; say "{_USAGE[verb]}"'
+    return CommandSyntaxError(reason, text=text, column=f.column, expected=expected, found=f.found)
+
+
+# ---- parser -------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Slot:
+    """A clause slot while the tree is built: ("source", "from", <np>), ..."""
+
+    role: str  # "source" | "destination" | "recipient"
+    preposition: str | None
+    phrase: NounPhrase | None
+    span: tuple[int, int]
+
+
+def _tok_span(tok: Token) -> tuple[int, int]:
+    return (tok.start_pos, tok.end_pos)  # type: ignore[return-value]
+
+
+def _span_of(items: Iterable[Any]) -> tuple[int, int]:
+    starts, ends = [], []
+    for it in items:
+        if it is None:
+            continue
+        if isinstance(it, Token):
+            s = _tok_span(it)
+        elif isinstance(it, (NounPhrase, _Slot)):
+            s = it.span
+        else:
+            continue
+        starts.append(s[0])
+        ends.append(s[1])
+    return (min(starts), max(ends))
+
+
+def _word(tok: Token) -> str:
+    return str(tok).lower()
+
+
+class _NameWords:
+    """The words of a name while the tree is built."""
+
+    __slots__ = ("words", "span")
+
+    def __init__(self, words: list[str], span: tuple[int, int]) -> None:
+        self.words = words
+        self.span = span
+
+
+class _PhraseBuilder(Transformer):
+    """Noun phrases, built while the LALR parser reduces (shared with answer_parser)."""
+
+    def name(self, c: list[Any]) -> _NameWords:
+        toks = [t for t in c if isinstance(t, Token)]
+        return _NameWords([_word(t) for t in toks], (toks[0].start_pos, toks[-1].end_pos))
+
+    def det(self, c: list[Token]) -> Token:
+        return c[0]
+
+    def loc_prep(self, c: list[Token]) -> Token:
+        return c[0]
+
+    def named(self, c: list[Any]) -> NounPhrase:
+        det, name = c
+        start = det.start_pos if det is not None else name.span[0]
+        return NounPhrase(" ".join(name.words), _word(det) if det is not None else None,
+                          span=(start, name.span[1]))
+
+    def pronoun(self, c: list[Token]) -> NounPhrase:
+        return NounPhrase(_word(c[0]), None, span=_tok_span(c[0]), pronoun=True)
+
+    def located(self, c: list[Any]) -> Located:
+        return Located(_word(c[0]), c[1])
+
+    def np(self, c: list[Any]) -> NounPhrase:
+        phrase = c[0]
+        loc = c[1] if len(c) > 1 else None
+        if loc is None:
+            return phrase
+        return dataclasses.replace(phrase, location=loc, span=(phrase.span[0], loc.phrase.span[1]))
+
+    def np_plain(self, c: list[Any]) -> NounPhrase:
+        return c[0]
+
+
+class _ToCommand(_PhraseBuilder):
+    """Builds the dataclasses while the LALR parser reduces (no intermediate tree)."""
+
+    # slots
+    def _slot(role: str) -> Callable[..., _Slot]:  # type: ignore[misc]
+        def build(self: "_ToCommand", c: list[Any]) -> _Slot:
+            tok, phrase = c
+            return _Slot(role, _word(tok), phrase, (tok.start_pos, phrase.span[1]))
+        return build
+
+    source = _slot("source")
+    source_plain = _slot("source")
+    look_in = _slot("source")
+    goal = _slot("destination")
+    put_on = _slot("destination")
+    del _slot
+
+    def to_me(self, c: list[Token]) -> _Slot:
+        return _Slot("recipient", "to", None, (c[0].start_pos, c[1].end_pos))
+
+    # clauses
+    def bring_me(self, c: list[Any]) -> Clause:
+        return _clause("bring", "bring", c, recipient="me")
+
+    def bring_plain(self, c: list[Any]) -> Clause:
+        return _bring_or_deliver("bring", c)
+
+    def give_me(self, c: list[Any]) -> Clause:
+        return _clause("bring", "give me", c, recipient="me")
+
+    def give_plain(self, c: list[Any]) -> Clause:
+        return _bring_or_deliver("give", c)
+
+    def get_me(self, c: list[Any]) -> Clause:
+        return _clause("bring", "get me", c, recipient="me")
+
+    def deliver(self, c: list[Any]) -> Clause:
+        return _clause("deliver", "deliver", c)
+
+    def take(self, c: list[Any]) -> Clause:
+        slots = {s.role for s in c if isinstance(s, _Slot)}
+        action = "deliver" if slots == {"destination"} else "get"
+        return _clause(action, "take", c)
+
+    def find(self, c: list[Any]) -> Clause:
+        return _clause("find", _verb(c), c)
+
+    def go(self, c: list[Any]) -> Clause:
+        toks = [t for t in c if isinstance(t, Token)]
+        phrase = c[-1]
+        prep = _word(toks[1]) if len(toks) > 1 else None
+        dest = _Slot("destination", prep, phrase, phrase.span)
+        return _clause("go", _word(toks[0]), [*toks, dest])
+
+    def get(self, c: list[Any]) -> Clause:
+        return _clause("get", _verb(c), c)
+
+    def place(self, c: list[Any]) -> Clause:
+        return _clause("place", _word(c[0]), c)
+
+    # the command
+    def start(self, c: list[Any]) -> tuple[Clause, ...]:
+        return tuple(x for x in c if isinstance(x, Clause))
+
+
+def _verb(c: list[Any]) -> str:
+    """The verb as said, normalised: "look for", "pick up" (also for "pick the X up")."""
+    first = c[0]
+    if first.type == "LOOK":
+        return "look for"
+    if first.type == "PICK":
+        return "pick up"
+    return _word(first)
+
+
+def _bring_or_deliver(verb: str, c: list[Any]) -> Clause:
+    """"bring/give the X [to me]" is a bring; "bring/give the X to the F" a deliver."""
+    if any(isinstance(s, _Slot) and s.role == "destination" for s in c):
+        return _clause("deliver", verb, c)
+    recipient = "me" if any(isinstance(s, _Slot) and s.role == "recipient" for s in c) else None
+    return _clause("bring", verb, c, recipient=recipient)
+
+
+def _clause(action: str, verb: str, c: list[Any], recipient: str | None = None) -> Clause:
+    obj = next((x for x in c if isinstance(x, NounPhrase)), None)
+    slots = {s.role: s for s in c if isinstance(s, _Slot)}
+    source = slots.get("source")
+    dest = slots.get("destination")
+    if "recipient" in slots:
+        recipient = "me"
+    return Clause(
+        action=action,
+        verb=verb,
+        object=obj,
+        source=source.phrase if source else None,
+        destination=dest.phrase if dest else None,
+        recipient=recipient,
+        span=_span_of(c),
+        text="",  # filled in by parse_command, which has the text
+        source_preposition=source.preposition if source else None,
+        destination_preposition=dest.preposition if dest else None,
+    )
+
+
+@functools.lru_cache(maxsize=1)
+def _parser() -> Lark:
+    """The LALR parser, built once (building costs tens of milliseconds; a parse, less than one)."""
+    return lalr_parser("command.lark", _ToCommand())
+
+
+def _normalise(text: str) -> str:
+    """NFC, and the typographic apostrophe as a plain one (same length, spans unchanged)."""
+    return unicodedata.normalize("NFC", text).replace("\u2019", "'").replace("\u02bc", "'")
+
+
+def _pronouns(phrase: NounPhrase | None) -> Iterable[NounPhrase]:
+    while phrase is not None:
+        if phrase.pronoun:
+            yield phrase
+        phrase = phrase.location.phrase if phrase.location else None
+
+
+def _clause_pronouns(clause: Clause) -> list[NounPhrase]:
+    out: list[NounPhrase] = []
+    for p in (clause.object, clause.source, clause.destination):
+        out.extend(_pronouns(p))
+    return sorted(out, key=lambda p: p.span)
+
+
+def _check_pronouns(text: str, clauses: tuple[Clause, ...]) -> None:
+    has_antecedent = False
+    for clause in clauses:
+        for p in _clause_pronouns(clause):
+            if not has_antecedent:
+                raise CommandSyntaxError(
+                    f"'{p.text}' has nothing to refer to: say which thing, for example "
+                    '"take the cup"',
+                    text=text, column=p.span[0] + 1, expected=["the name of a thing"],
+                    found=text[p.span[0]:p.span[1]],
+                )
+        if clause.object is not None:
+            has_antecedent = True
+
+
+def parse_command(text: str) -> ParsedCommand:
+    """Parse a spoken command into clauses (one per action) with keyword slots.
+
+    Raises CommandSyntaxError (a ValueError) for empty or whitespace-only text, text
+    longer than MAX_COMMAND_LENGTH characters, a pronoun with nothing to refer to, and
+    anything the grammar does not accept, saying where and what was not understood.
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"a command must be a str, not {type(text).__name__}")
+    if len(text) > MAX_COMMAND_LENGTH:
+        raise CommandSyntaxError(
+            f"the command is {len(text)} characters long; at most {MAX_COMMAND_LENGTH} are accepted",
+            text=text, column=MAX_COMMAND_LENGTH + 1, expected=[], found=f"{len(text)} characters",
+        )
+    if not text.strip():
+        what = "the command is empty" if not text else "the command is only whitespace"
+        raise CommandSyntaxError(what, text=text, column=1,
+                                 expected=["a verb (such as 'bring', 'find' or 'go')"], found=END)
+    norm = _normalise(text)
+    try:
+        clauses = _parser().parse(norm)
+    except UnexpectedInput as e:
+        raise _command_error(e, norm) from None
+    clauses = tuple(dataclasses.replace(c, text=norm[c.span[0]:c.span[1]]) for c in clauses)
+    _check_pronouns(norm, clauses)
+    return ParsedCommand(norm, clauses)
+
+
+def _resolve(phrase: NounPhrase | None, antecedent: NounPhrase | None) -> NounPhrase | None:
+    if phrase is None:
+        return None
+    if phrase.pronoun:
+        if antecedent is None:
+            raise ValueError(f"'{phrase.text}' has nothing to refer to")
+        return dataclasses.replace(antecedent, span=phrase.span)
+    if phrase.location is not None:
+        inner = _resolve(phrase.location.phrase, antecedent)
+        if inner is not phrase.location.phrase:
+            return dataclasses.replace(phrase, location=Located(phrase.location.preposition, inner))
+    return phrase
+
+
+def resolve_pronouns(cmd: ParsedCommand) -> ParsedCommand:
+    """The command with every pronoun replaced by its antecedent.
+
+    The antecedent of a pronoun is the object of the nearest earlier clause that has
+    one (after that clause's own pronouns are resolved): in "take the soda and place it
+    on the coffee table", "it" becomes the soda. The replacement is a copy of the
+    antecedent's NounPhrase (``pronoun=False``) whose ``span`` is the pronoun's, so it
+    still points at what was said; clause texts and spans are unchanged. Raises
+    ValueError for a pronoun with no antecedent (``parse_command`` never returns one).
+    """
+    antecedent: NounPhrase | None = None
+    out = []
+    for clause in cmd.clauses:
+        resolved = dataclasses.replace(
+            clause,
+            object=_resolve(clause.object, antecedent),
+            source=_resolve(clause.source, antecedent),
+            destination=_resolve(clause.destination, antecedent),
+        )
+        out.append(resolved)
+        if resolved.object is not None:
+            antecedent = resolved.object
+    return ParsedCommand(cmd.text, tuple(out))
+
+
+_WORD_EXCLUSION = re.compile(r"\(\?!\(\?:([a-z|]+)\)")
+
+
+def _grammar_reserved_words() -> frozenset[str]:
+    """The reserved words as the grammar's WORD terminal lists them (for a consistency test)."""
+    term = next(t for t in _parser().terminals if t.name == "WORD")
+    m = _WORD_EXCLUSION.search(term.pattern.value)
+    assert m is not None
+    return frozenset(m.group(1).split("|"))

@@ -1,0 +1,189 @@
+"""Grounding: from the words of a noun phrase to what they denote in the KB.
+
+The grammar knows no house: it hands over phrases like "the bottle of water",
+"a drink" or "the shelf in the bedroom". Here they are looked up in the KB's
+lexicon (labels, alternative labels, local names), with WordNet lemmas for
+plurals ("books" -> "book"), and typed as Listing 2.1 requires: an object must
+be graspable, a furniture a Furniture, a room a Room. A phrase denotes an
+individual ("the bottle of water") or a class ("a bottle", "the book" when no
+individual is called that), and a class comes with the individuals it covers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from homekb.api import errors
+from homekb.api.goals import Referent
+from homekb.api.vocab import HOME_NS
+from homekb.lang.commands import NounPhrase
+from homekb.lang.factcache import FactCache
+from homekb.api.types import Entity
+from homekb.kb.knowledge import KnowledgeBase
+
+HOME = HOME_NS
+GRASPABLE = HOME + "GraspableObject"
+FURNITURE = HOME + "Furniture"
+ROOM = HOME + "Room"
+
+#: role -> (class IRIs the denoted things must fall under, how to say it)
+ROLE_TYPES: dict[str, tuple[tuple[str, ...], str]] = {
+    "object": ((GRASPABLE,), "something I can pick up"),
+    "furniture": ((FURNITURE,), "a piece of furniture"),
+    "room": ((ROOM,), "a room"),
+    "location": ((FURNITURE, ROOM), "a room or a piece of furniture"),
+}
+
+
+class GroundingError(errors.KBError):
+    """A phrase that names nothing the robot knows, or something of the wrong type."""
+
+    code = "not_found"
+
+
+class UnknownWord(GroundingError):
+    """The KB has no concept for the words; they can be taught."""
+
+    def __init__(self, words: str):
+        article = "an" if words[:1] in "aeiou" else "a"
+        super().__init__(f"I don't know what {article} '{words}' is. You can teach me with "
+                         f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
+        self.words = words
+
+
+class WrongType(GroundingError):
+    """The words name something, but not of the type the command needs."""
+
+    code = "invalid_argument"
+
+
+
+
+
+@dataclass
+class Grounder:
+    """Grounds noun phrases against one KB. Caches type checks for one interpretation."""
+
+    kb: KnowledgeBase
+    facts: FactCache = None  # type: ignore[assignment]
+    _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
+    _supers: dict[str, set[str]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.facts is None:
+            self.facts = FactCache(self.kb)
+
+    def ground(self, np: NounPhrase, role: str) -> Referent:
+        """The referent of ``np`` in ``role``; raises UnknownWord or WrongType."""
+        located = None
+        if np.location is not None:
+            located = self.ground(np.location.phrase, "location")
+        words = np.text
+        entities, singular = self._lookup(words)
+        plural = singular is not None
+        if plural:
+            words = singular
+        if not entities:
+            raise UnknownWord(words)
+        allowed, what = ROLE_TYPES[role]
+        individuals = [e for e, kind in entities if kind == "individual"]
+        classes = [e for e, kind in entities if kind == "class"]
+        definite = np.determiner in (None, "the", "my", "this", "that") and not plural
+        self.facts.prefetch(individuals)
+        typed_individuals = [e for e in individuals if self._fits(e, allowed)]
+        typed_classes = [c for c in classes if self._class_fits(c, allowed)]
+        if typed_individuals and (definite or not typed_classes):
+            members = tuple(typed_individuals)
+            if located is not None:
+                members = self._filter_located(members, located) or members
+            entity = members[0]
+            kind = "individual" if len(members) == 1 else "class"
+            if kind == "class":
+                entity = typed_classes[0] if typed_classes else entity
+            return Referent(words, kind, entity, members, role, located, definite)
+        if typed_classes:
+            cls = typed_classes[0]
+            found = self.kb.ask(f"<{cls.iri}>").results
+            self.facts.prefetch(found)
+            members = tuple(m for m in found if self._fits(m, allowed))
+            if located is not None:
+                members = self._filter_located(members, located)
+            return Referent(words, "class", cls, members, role, located, definite)
+        for cls in classes:
+            # A class that overlaps the role's type without being below or above it (a
+            # learned "seal" whose one instance is a graspable washer) denotes its
+            # members of that type; "things" (above every object) still do not.
+            if self._overlaps(cls, allowed):
+                found = self.kb.ask(f"<{cls.iri}>").results
+                self.facts.prefetch(found)
+                members = tuple(m for m in found if self._fits(m, allowed))
+                if members:
+                    if located is not None:
+                        members = self._filter_located(members, located)
+                    return Referent(words, "class", cls, members, role, located, definite)
+        thing = (individuals or classes)[0]
+        raise WrongType(f"the {words} is not {what}" if individuals
+                        else f"{_plural(words)} are not {what}", details=thing)
+
+    # ------------------------------------------------------------------ helpers
+
+    def _lookup(self, words: str) -> tuple[list[tuple[Entity, str]], str | None]:
+        """The entities the words name, and the singular if they were a plural ("books")."""
+        found = self._candidates(words)
+        if found:
+            return found, None
+        from homekb.lang.wordnet import lemma
+
+        parts = words.split()
+        singular = " ".join(parts[:-1] + [lemma(parts[-1])]) if parts else words
+        if singular != words:
+            found = self._candidates(singular)
+        return found, (singular if found else None)
+
+    def _candidates(self, words: str) -> list[tuple[Entity, str]]:
+        return [(e, kind) for kind in ("individual", "class")
+                for e in self.kb.candidates(words, kind=kind)]
+
+    def _fits(self, e: Entity, allowed: tuple[str, ...]) -> bool:
+        return any(self._member(e.iri, cls, e) for cls in allowed)
+
+    def _member(self, iri: str, cls: str, e: Entity | None = None) -> bool:
+        f = self.facts.of(e or Entity(iri, "", ""))
+        return {GRASPABLE: f.is_graspable, FURNITURE: f.is_furniture, ROOM: f.is_room}[cls]
+
+    def _class_fits(self, c: Entity, allowed: tuple[str, ...]) -> bool:
+        key = (c.iri, "class:" + "|".join(allowed))
+        if key not in self._type_cache:
+            supers = {s.iri for s in self.kb.get_super_classes_of_class_expression(f"<{c.iri}>")}
+            supers.add(c.iri)
+            self._type_cache[key] = bool(supers & set(allowed))
+        return self._type_cache[key]
+
+    def _overlaps(self, c: Entity, allowed: tuple[str, ...]) -> bool:
+        """Whether no allowed class is below ``c`` (so ``c`` is not a mere ancestor)."""
+        for a in allowed:
+            if a not in self._supers:
+                self._supers[a] = {s.iri for s in self.kb.get_super_classes_of_class_expression(f"<{a}>")}
+            if c.iri in self._supers[a] or c.iri == a:
+                return False
+        return True
+
+    def _filter_located(self, members: tuple[Entity, ...], where: Referent) -> tuple[Entity, ...]:
+        """The members stated or observed to be at one of the places ``where`` denotes."""
+        places = {p.iri for p in where.members}
+        self.facts.prefetch(members)
+        kept = []
+        for m in members:
+            f = self.facts.of(m)
+            at = {k.iri for k in f.known} | ({f.room.iri} if f.room else set())
+            if places & at:
+                kept.append(m)
+        return tuple(kept)
+
+
+def _plural(words: str) -> str:
+    if words.endswith(("s", "x", "ch", "sh")):
+        return words + "es"
+    if words.endswith("y") and words[-2:-1] not in "aeiou":
+        return words[:-1] + "ies"
+    return words + "s"

@@ -1,0 +1,563 @@
+"""The Python client of a homekb server: the facade's methods, over gRPC.
+
+    from homekb.client import HomekbClient
+    with HomekbClient("127.0.0.1:50051") as kb:
+        kb.ask("Drink and (hasDefaultLocation some Table)")
+        kb.default_locations("mug")
+        result = kb.say("Find a drink", answers=["the milk"])   # an Interpretation
+        kb.assert_facts([("hw:soda", "home:isOn", "hw:dining_table")])
+        kb.learn("wrench", "wrench.png", where="on the sideboard")  # a LearnOutcome
+
+Answers come back as the same dataclasses a local KnowledgeBase returns (Entity,
+DLAnswer, Violation, PlaceCandidate, Interpretation with its plan and steps), and
+errors as the same exceptions (DLSyntaxError with its column, NotFound, ...), so
+code and output do not depend on where the KB runs. Failures of the call itself
+(unreachable, deadline, refused token) raise ``ServiceError`` with the gRPC status.
+"""
+
+from __future__ import annotations
+
+import os
+import queue
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import grpc
+from google.protobuf import empty_pb2
+
+from homekb.api import errors
+from homekb.api.vocab import OBSERVATIONS_GRAPH
+from homekb.rpc import protoconv as pc
+from homekb.api.questions import Question, ScriptedUser, User
+from homekb.api.goals import Goal, Interpretation
+from homekb.api.types import (DLAnswer, Entity, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value, Violation)
+from homekb.rpc.errors import ServiceError, error_from_rpc
+from homekb.v1 import command_pb2 as cmd
+from homekb.v1 import command_pb2_grpc
+from homekb.v1 import knowledge_pb2 as kn
+from homekb.v1 import knowledge_pb2_grpc
+from homekb.v1 import learn_pb2 as lp
+from homekb.v1 import learn_pb2_grpc
+
+SERVER_ENV = "HOMEKB_SERVER"
+TOKEN_ENV = "HOMEKB_TOKEN"
+
+Answerer = User | Callable[[Question], "str | None"]
+
+
+@dataclass(frozen=True)
+class WriteOutcome:
+    """The server's answer to a write (after ARMOR): applied or refused, and whether the
+    KB is consistent right after it."""
+
+    accepted: bool
+    count: int
+    refusal: str
+    is_consistent: bool
+    violations: tuple[Violation, ...]
+
+
+@dataclass(frozen=True)
+class DialogStatus:
+    active_dialogs: int
+    max_dialogs: int
+
+
+class _CallbackUser:
+    def __init__(self, fn: Callable[[Question], str | None]) -> None:
+        self._fn = fn
+
+    def answer(self, question: Question) -> str | None:
+        return self._fn(question)
+
+
+def _as_user(user: Answerer | None, answers: Sequence[str] | None) -> User:
+    if user is not None and answers is not None:
+        raise TypeError("give answers or user, not both")
+    if user is None:
+        return ScriptedUser(list(answers or []))
+    return user if hasattr(user, "answer") else _CallbackUser(user)  # type: ignore[arg-type]
+
+
+class Conversation:
+    """One Converse stream: say commands one after another, answering the robot's questions.
+    Use ``HomekbClient.conversation()`` as a context manager; leaving it ends the stream."""
+
+    def __init__(self, client: HomekbClient, timeout: float | None) -> None:
+        self._client = client
+        self._outgoing: queue.Queue = queue.Queue()
+        self._responses = client._command.Converse(self._requests(), timeout=timeout,
+                                                   metadata=client._metadata)
+        self._closed = False
+
+    def _requests(self) -> Iterator[cmd.ClientTurn]:
+        while True:
+            message = self._outgoing.get()
+            if message is None:
+                return
+            yield message
+
+    def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
+            policy: str = "best",
+            on_progress: Callable[[cmd.ExecutionProgress], None] | None = None) -> Interpretation:
+        """Give a command; answer each question with ``user`` (anything with
+        ``answer(question)``, or a function) or from ``answers`` in order."""
+        if policy not in pc.POLICIES:
+            raise errors.InvalidArgument(f"policy must be one of {', '.join(pc.POLICIES)}, not {policy!r}")
+        answerer = _as_user(user, answers)
+        self._outgoing.put(cmd.ClientTurn(say=cmd.Say(text=text, policy=pc.POLICIES[policy])))
+        plan = cmd.Plan()
+        try:
+            for turn in self._responses:
+                which = turn.WhichOneof("turn")
+                if which == "question":
+                    said = answerer.answer(pc.question(turn.question))
+                    answer = cmd.Answer(text=said) if said is not None else cmd.Answer()
+                    self._outgoing.put(cmd.ClientTurn(answer=answer))
+                elif which == "plan":
+                    plan = turn.plan
+                elif which == "progress" and on_progress is not None:
+                    on_progress(turn.progress)
+                elif which == "result":
+                    return pc.interpretation(plan, turn.result)
+        except grpc.RpcError as exc:
+            self._closed = True
+            raise self._client._error(exc) from None
+        raise ServiceError(grpc.StatusCode.UNKNOWN, "the server ended the dialog without a result")
+
+    def close(self) -> None:
+        """Half-close the stream and wait for the server to end it (cancel if it does not)."""
+        if self._closed:
+            return
+        self._closed = True
+        self._outgoing.put(None)
+        try:
+            for _ in self._responses:
+                pass
+        except grpc.RpcError:
+            pass
+
+    def cancel(self) -> None:
+        """Abandon the dialog at once (the server unwinds it; nothing of it is kept)."""
+        self._closed = True
+        self._responses.cancel()
+        self._outgoing.put(None)
+
+    def __enter__(self) -> Conversation:
+        return self
+
+    def __exit__(self, exc_type: object, *exc: object) -> None:
+        if exc_type is None:
+            self.close()
+        else:  # an error on our side (a user who gave up, Ctrl-C): abandon, do not finish
+            self.cancel()
+
+
+@dataclass(frozen=True)
+class LearnOutcome:
+    """What a learn over the server did: the senses scored (``senses``, a
+    ``homekb.v1.Senses``; None when no scores came, e.g. an error before) and the result
+    (``learned``, a ``homekb.v1.Learned``: the sense chosen, the dialog, the update)."""
+
+    senses: lp.Senses | None
+    learned: lp.Learned
+
+    @property
+    def sense(self) -> str | None:
+        return self.learned.sense if self.learned.HasField("sense") else None
+
+    @property
+    def message(self) -> str:
+        return self.learned.message
+
+    def to_json(self) -> dict:
+        from google.protobuf.json_format import MessageToDict
+
+        return {"senses": MessageToDict(self.senses) if self.senses is not None else None,
+                **MessageToDict(self.learned)}
+
+
+_ASK = {"close": lp.ASK_CLOSE, "always": lp.ASK_ALWAYS, "never": lp.ASK_NEVER}
+
+
+class HomekbClient:
+    """A connection to a homekb server. ``target`` defaults to ``$HOMEKB_SERVER`` or
+    127.0.0.1:50051; ``token`` to ``$HOMEKB_TOKEN``; ``root_certificates`` (PEM bytes)
+    turns TLS on (``tls=True`` uses the system's roots). ``timeout`` is each query's deadline."""
+
+    def __init__(self, target: str | None = None, *, token: str | None = None,
+                 root_certificates: bytes | None = None, tls: bool = False,
+                 timeout: float | None = 30.0, server_name: str | None = None) -> None:
+        self.target = target or os.environ.get(SERVER_ENV) or "127.0.0.1:50051"
+        self.timeout = timeout
+        token = token if token is not None else os.environ.get(TOKEN_ENV) or None
+        self._metadata = (("authorization", f"Bearer {token}"),) if token else ()
+        options = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
+        if server_name:
+            options.append(("grpc.ssl_target_name_override", server_name))
+        if root_certificates is not None or tls:
+            creds = grpc.ssl_channel_credentials(root_certificates=root_certificates)
+            self._channel = grpc.secure_channel(self.target, creds, options=options)
+        else:
+            self._channel = grpc.insecure_channel(self.target, options=options)
+        self._knowledge = knowledge_pb2_grpc.KnowledgeStub(self._channel)
+        self._command = command_pb2_grpc.CommandStub(self._channel)
+        self._learn = learn_pb2_grpc.LearnStub(self._channel)
+
+    # ------------------------------------------------------------------ plumbing
+
+    def close(self) -> None:
+        self._channel.close()
+
+    def __enter__(self) -> HomekbClient:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def channel(self) -> grpc.Channel:
+        return self._channel
+
+    def _error(self, exc: grpc.RpcError, query: str | None = None) -> Exception:
+        err = error_from_rpc(exc, query=query)
+        if isinstance(err, ServiceError) and err.status == grpc.StatusCode.UNAVAILABLE:
+            return ServiceError(err.status, f"cannot reach the homekb server at {self.target}: {err}")
+        return err
+
+    def _call(self, method: str, request: Any, *, query: str | None = None) -> Any:
+        try:
+            return getattr(self._knowledge, method)(request, timeout=self.timeout,
+                                                     metadata=self._metadata)
+        except grpc.RpcError as exc:
+            raise self._error(exc, query) from None
+
+    def _entities(self, method: str, request: Any, *, query: str | None = None) -> list[Entity]:
+        return [pc.entity(e) for e in self._call(method, request, query=query).entities]
+
+    def _maybe(self, method: str, request: Any) -> Entity | None:
+        return pc.maybe_entity(self._call(method, request), "entity")
+
+    # ------------------------------------------------------------------ DL queries
+
+    def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
+        """Answer a Manchester-syntax DL query (as ``KnowledgeBase.ask``)."""
+        if kind not in pc.DL_KINDS:
+            raise errors.InvalidArgument(f"kind must be one of {', '.join(pc.DL_KINDS)}, not {kind!r}")
+        answer = self._call("Query", kn.DLQuery(query=query, kind=pc.DL_KINDS[kind], direct=direct),
+                            query=query)
+        return pc.dl_answer(answer)
+
+    # ------------------------------------------------------------------ Table 2.1
+
+    def get_all_classes_of_individual(self, individual: str) -> list[Entity]:
+        return self._entities("GetAllClassesOfIndividual", kn.IndividualRequest(individual=individual))
+
+    def get_data_prop_values_of_indiv(self, individual: str, prop: str) -> list[LiteralValue]:
+        found = self._call("GetDataPropValuesOfIndiv",
+                           kn.PropertyOfIndividualRequest(individual=individual, property=prop))
+        return [pc.literal(v) for v in found.literals]
+
+    def get_equivalent_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        return self._entities("GetEquivalentClassesOfClassExpression",
+                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
+
+    def get_first_type_of_individual(self, individual: str, direct: bool = True) -> Entity | None:
+        return self._maybe("GetFirstTypeOfIndividual",
+                           kn.IndividualRequest(individual=individual, direct=direct))
+
+    def get_individuals_of_class(self, cls: str, direct: bool = False) -> list[Entity]:
+        return self._entities("GetIndividualsOfClass", kn.ClassRequest(class_name=cls, direct=direct))
+
+    def get_instances_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        return self._entities("GetInstancesOfClassExpression",
+                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
+
+    def get_object_property_of_individual(self, individual: str, prop: str) -> list[Entity]:
+        return self._entities("GetObjectPropertyOfIndividual",
+                              kn.PropertyOfIndividualRequest(individual=individual, property=prop))
+
+    def get_prop_values_of_indiv(self, individual: str, prop: str) -> list[Value]:
+        found = self._call("GetPropValuesOfIndiv",
+                           kn.PropertyOfIndividualRequest(individual=individual, property=prop))
+        return [pc.value(v) for v in found.values]
+
+    def get_super_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        return self._entities("GetSuperClassesOfClassExpression",
+                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
+
+    def get_sub_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
+        return self._entities("GetSubClassesOfClassExpression",
+                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
+
+    def individual_belongs_to_class(self, individual: str, cls: str) -> bool:
+        return self._call("IndividualBelongsToClass",
+                          kn.IndividualClassRequest(individual=individual, class_name=cls)).value
+
+    # ------------------------------------------------------------------ Table 2.2
+
+    def _truth(self, method: str, name: str) -> bool:
+        return self._call(method, kn.NameRequest(name=name)).value
+
+    def check_exists_class(self, name: str) -> bool:
+        return self._truth("CheckExistsClass", name)
+
+    def check_individual_exists(self, name: str) -> bool:
+        return self._truth("CheckIndividualExists", name)
+
+    def contains_a_data_property(self, name: str) -> bool:
+        return self._truth("ContainsADataProperty", name)
+
+    def contains_a_data_type(self, name: str) -> bool:
+        return self._truth("ContainsADataType", name)
+
+    def contains_an_individual(self, name: str) -> bool:
+        return self._truth("ContainsAnIndividual", name)
+
+    def contains_an_object_property(self, name: str) -> bool:
+        return self._truth("ContainsAnObjectProperty", name)
+
+    def entity_exists(self, name: str) -> bool:
+        return self._truth("EntityExists", name)
+
+    def get_classes_name(self) -> list[str]:
+        return list(self._call("GetClassesName", empty_pb2.Empty()).names)
+
+    def get_individuals_name(self) -> list[str]:
+        return list(self._call("GetIndividualsName", empty_pb2.Empty()).names)
+
+    def get_first_instance_of_class(self, cls: str) -> Entity | None:
+        return self._maybe("GetFirstInstanceOfClass", kn.ClassRequest(class_name=cls))
+
+    def get_immediate_super_class_of(self, cls: str) -> Entity | None:
+        return self._maybe("GetImmediateSuperClassOf", kn.ClassRequest(class_name=cls))
+
+    def get_name_of_class_as_ontology(self, name: str) -> str:
+        return self._call("GetNameOfClassAsOntology", kn.ClassRequest(class_name=name)).name
+
+    def _one(self, method: str, name: str) -> Entity:
+        return pc.entity(self._call(method, kn.NameRequest(name=name)))
+
+    def get_one_class(self, name: str) -> Entity:
+        return self._one("GetOneClass", name)
+
+    def get_one_data_property(self, name: str) -> Entity:
+        return self._one("GetOneDataProperty", name)
+
+    def get_one_data_type(self, name: str) -> Entity:
+        return self._one("GetOneDataType", name)
+
+    def get_one_individual(self, name: str) -> Entity:
+        return self._one("GetOneIndividual", name)
+
+    def get_one_object_property(self, name: str) -> Entity:
+        return self._one("GetOneObjectProperty", name)
+
+    def get_owl_datatype(self, name: str) -> Entity:
+        return self._one("GetOwlDatatype", name)
+
+    def get_owl_literal_of_datatype(self, value: str, datatype: str) -> LiteralValue:
+        return pc.literal(self._call("GetOwlLiteralOfDatatype",
+                                     kn.LiteralRequest(value=str(value), datatype=datatype)))
+
+    def get_range_of_data_property(self, prop: str) -> list[Entity]:
+        return self._entities("GetRangeOfDataProperty", kn.PropertyRequest(property=prop))
+
+    def get_super_classes_of_class(self, cls: str, direct: bool = True) -> list[Entity]:
+        return self._entities("GetSuperClassesOfClass", kn.ClassRequest(class_name=cls, direct=direct))
+
+    # ------------------------------------------------------------------ home knowledge
+
+    def default_locations(self, obj: str) -> list[PlaceCandidate]:
+        found = self._call("DefaultLocations", kn.IndividualRequest(individual=obj))
+        return [pc.place(p) for p in found.places]
+
+    def known_locations(self, obj: str) -> list[tuple[Entity, Entity]]:
+        found = self._call("KnownLocations", kn.IndividualRequest(individual=obj))
+        return [(pc.entity(k.place), pc.entity(k.property)) for k in found.locations]
+
+    def room_of(self, thing: str) -> Entity | None:
+        return self._maybe("RoomOf", kn.IndividualRequest(individual=thing))
+
+    # ------------------------------------------------------------------ the store
+
+    @staticmethod
+    def _facts(triples: Iterable[tuple[str, str, Any]]) -> list[kn.Fact]:
+        out = []
+        for s, p, o in triples:
+            f = kn.Fact(subject=s, predicate=p)
+            if isinstance(o, LiteralValue):
+                f.literal.CopyFrom(pc.literal_pb(o))
+            elif isinstance(o, bool):
+                f.literal.CopyFrom(pc.literal_pb(LiteralValue("true" if o else "false", "xsd:boolean")))
+            elif isinstance(o, int):
+                f.literal.CopyFrom(pc.literal_pb(LiteralValue(str(o), "xsd:integer")))
+            elif isinstance(o, float):
+                f.literal.CopyFrom(pc.literal_pb(LiteralValue(repr(o), "xsd:double")))
+            else:
+                f.entity = str(o)
+            out.append(f)
+        return out
+
+    @staticmethod
+    def _outcome(m: kn.WriteResult) -> WriteOutcome:
+        return WriteOutcome(accepted=m.accepted, count=m.count, refusal=m.refusal,
+                            is_consistent=m.is_consistent,
+                            violations=tuple(pc.violation(v) for v in m.violations))
+
+    def assert_facts(self, triples: Iterable[tuple[str, str, Any]],
+                     graph: str = OBSERVATIONS_GRAPH) -> WriteOutcome:
+        """Add facts as one all-or-nothing change; a change that would make the KB
+        inconsistent comes back not accepted, with the reason, and nothing is written.
+        Objects are names, LiteralValue or Python bool / int / float (as the facade)."""
+        return self._outcome(self._call("AssertFacts", kn.AssertRequest(facts=self._facts(triples),
+                                                                          graph=graph)))
+
+    def retract_facts(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> WriteOutcome:
+        """Remove facts (from ``graph``, or from every graph) as one change."""
+        return self._outcome(self._call("RetractFacts", kn.RetractRequest(facts=self._facts(triples),
+                                                                            graph=graph or "")))
+
+    def assert_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str = OBSERVATIONS_GRAPH) -> int:
+        """As ``KnowledgeBase.assert_triples``: the count, or errors.Inconsistent when refused."""
+        outcome = self.assert_facts(triples, graph)
+        if not outcome.accepted:
+            raise errors.Inconsistent(outcome.refusal)
+        return outcome.count
+
+    def retract_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> int:
+        """As ``KnowledgeBase.retract_triples``."""
+        outcome = self.retract_facts(triples, graph)
+        if not outcome.accepted:
+            raise errors.Inconsistent(outcome.refusal)
+        return outcome.count
+
+    def check(self) -> list[Violation]:
+        """The consistency report: empty when consistent."""
+        return [pc.violation(v) for v in self._call("Check", empty_pb2.Empty()).violations]
+
+    def export_turtle(self) -> tuple[str, int]:
+        """The whole KB as Turtle text, and its triple count."""
+        try:
+            chunks = list(self._knowledge.Export(kn.ExportRequest(), timeout=self.timeout,
+                                                 metadata=self._metadata))
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        triples = chunks[0].triples if chunks else 0
+        return b"".join(c.data for c in chunks).decode("utf-8"), triples
+
+    def export(self, path: str | Path) -> int:
+        """Write the whole KB as Turtle to a local file; returns the triple count."""
+        path = Path(path)
+        if path.parent and not path.parent.exists():
+            raise errors.NotFound(f"no such directory: {path.parent}")
+        text, triples = self.export_turtle()
+        path.write_text(text, encoding="utf-8")
+        return triples
+
+    def stats(self) -> Stats:
+        info = self._call("Info", empty_pb2.Empty())
+        return Stats(triples=info.triples, graphs=len(info.graphs), data_dir=info.data_dir or None)
+
+    def graphs(self) -> list[GraphInfo]:
+        return [GraphInfo(graph=g.graph, triples=g.triples)
+                for g in self._call("Info", empty_pb2.Empty()).graphs]
+
+    # ------------------------------------------------------------------ commands
+
+    def conversation(self, timeout: float | None = None) -> Conversation:
+        """A Converse stream for several commands in a row (``timeout``: the whole stream's)."""
+        return Conversation(self, timeout)
+
+    def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
+            policy: str = "best", timeout: float | None = None) -> Interpretation:
+        """Give the robot a command, as ``homekb say``: answers from ``answers`` in order or
+        from ``user`` (an object with ``answer(question)``, or a function of the question)."""
+        with self.conversation(timeout) as conv:
+            return conv.say(text, answers=answers, user=user, policy=policy)
+
+    def parse(self, text: str) -> list[Goal]:
+        """The goals of a command, grounded, before refinement (as ``homekb parse``)."""
+        try:
+            found = self._command.Parse(cmd.ParseRequest(text=text), timeout=self.timeout,
+                                        metadata=self._metadata)
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        return [pc.goal(g) for g in found.goals]
+
+    def dialog_status(self) -> DialogStatus:
+        try:
+            s = self._command.Status(empty_pb2.Empty(), timeout=self.timeout, metadata=self._metadata)
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        return DialogStatus(active_dialogs=s.active_dialogs, max_dialogs=s.max_dialogs)
+
+    # ------------------------------------------------------------------ learning
+
+    def learn(self, name: str, image: str | Path | bytes, *, where: str | None = None,
+              answers: Sequence[str] | None = None, user: Answerer | None = None,
+              images_per_query: int = 0, ask: str = "close",
+              on_progress: Callable[[lp.LearnProgress], None] | None = None,
+              on_senses: Callable[[lp.Senses], None] | None = None,
+              timeout: float | None = None) -> LearnOutcome:
+        """Learn a new object from its name and a picture (a file or its bytes), as
+        ``homekb learn``: the robot's question, if any, is answered by ``user`` or from
+        ``answers``; ``on_progress`` and ``on_senses`` see the turns as they come."""
+        if ask not in _ASK:
+            raise errors.InvalidArgument(f"ask must be one of {', '.join(_ASK)}, not {ask!r}")
+        answerer = _as_user(user, answers)
+        if isinstance(image, bytes):
+            data, image_name = image, ""
+        else:
+            try:
+                data, image_name = Path(image).read_bytes(), Path(image).name
+            except OSError as exc:
+                raise errors.InvalidArgument(f"cannot read the image {image}: {exc.strerror}") from None
+        teach = lp.Teach(name=name, image=data, image_name=image_name,
+                         images_per_query=images_per_query, ask=_ASK[ask])
+        if where is not None:
+            teach.where = where
+        outgoing: queue.Queue = queue.Queue()
+        outgoing.put(lp.LearnTurn(teach=teach))
+        responses = self._learn.Learn(iter(outgoing.get, None), timeout=timeout, metadata=self._metadata)
+        senses = None
+        try:
+            for event in responses:
+                which = event.WhichOneof("event")
+                if which == "progress" and on_progress is not None:
+                    on_progress(event.progress)
+                elif which == "senses":
+                    senses = event.senses
+                    if on_senses is not None:
+                        on_senses(senses)
+                elif which == "question":
+                    said = answerer.answer(pc.question(event.question))
+                    outgoing.put(lp.LearnTurn(answer=cmd.Answer(text=said) if said is not None
+                                              else cmd.Answer()))
+                elif which == "learned":
+                    outgoing.put(None)
+                    return LearnOutcome(senses, event.learned)
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        except BaseException:
+            responses.cancel()  # a user who gave up, Ctrl-C: abandon the learn, nothing is kept
+            raise
+        finally:
+            outgoing.put(None)
+        raise ServiceError(grpc.StatusCode.UNKNOWN, "the server ended the learn without a result")
+
+    def health(self, service: str = "") -> str:
+        """The standard health check: SERVING, NOT_SERVING, ... (no token needed)."""
+        from grpc_health.v1 import health_pb2, health_pb2_grpc
+
+        try:
+            reply = health_pb2_grpc.HealthStub(self._channel).Check(
+                health_pb2.HealthCheckRequest(service=service), timeout=self.timeout)
+        except grpc.RpcError as exc:
+            raise self._error(exc) from None
+        return health_pb2.HealthCheckResponse.ServingStatus.Name(reply.status)
+
+
+__all__ = ["Conversation", "DialogStatus", "HomekbClient", "LearnOutcome", "ServiceError", "WriteOutcome"]

@@ -1,0 +1,85 @@
+"""The Command service (protos/homekb/v1/command.proto): dialogs over a bidirectional stream.
+
+Each Converse stream is a session of its own, isolated from every other: its
+interpreter runs in a thread of its own, and its "user" is this stream — asked a
+question, it sends it to the client and blocks until the client's next message
+arrives (a queue filled by a reader thread). Three things wake a blocked user:
+an answer, the end of the call (cancelled, deadline passed: the dialog unwinds
+and its thread ends; interpretation writes nothing to the KB, so nothing is left
+half-done), and the server shutting down (the stream ends UNAVAILABLE). That machinery
+is ``stream_session``'s, shared with the Learn service.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import grpc
+
+from homekb.rpc import protoconv as pc
+from homekb.api.questions import Question
+from homekb.dialog.interpret import Interpreter, parse_goals
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.rpc.errors import invalid
+from homekb.rpc.handlers import Limits, checked_text
+from homekb.rpc.stream_session import EOF, SessionSet, StreamSession, StreamUser
+from homekb.v1 import command_pb2 as cmd
+
+class DialogSession(StreamSession):
+    """One Converse call: commands in, plans and results out, questions in between."""
+
+    rpc = "Converse"
+    what = "dialog"
+    shutdown_message = "the homekb server is shutting down: the dialog is closed, nothing of it was kept"
+
+    def work(self) -> None:
+        while True:
+            message = self._next("command")
+            if message is EOF:
+                break
+            if message.WhichOneof("turn") != "say":
+                raise invalid("expected a Say with a command; an Answer is only for a question "
+                              "the robot asked")
+            text = checked_text(message.say.text, "the command", self._limits.max_command_chars)
+            policy = pc.POLICY_NAMES.get(message.say.policy)
+            if policy is None:
+                raise invalid(f"unknown policy {message.say.policy}; use one of "
+                              + ", ".join(cmd.Policy.Name(v) for v in pc.POLICY_NAMES))
+            result = Interpreter(self._service.kb, policy=policy).run(text, StreamUser(self))
+            self._outbox.put(cmd.RobotTurn(plan=pc.plan_pb(result)))
+            self._outbox.put(cmd.RobotTurn(result=pc.result_pb(result)))
+
+    def ask(self, question: Question) -> str | None:
+        """Send the question, wait for the client's answer (None: it gave none)."""
+        self._outbox.put(cmd.RobotTurn(question=pc.question_pb(question)))
+        return self._answer(question, f'expected an Answer to "{question.text}", not a new command: '
+                                      "finish this dialog first (send an Answer without text to give none)")
+
+
+class CommandService:
+    """Servicer of ``homekb.v1.Command``."""
+
+    READ_ONLY = frozenset({"Parse"})  # answers that depend only on the KB and the request
+
+    def __init__(self, kb: KnowledgeBase, limits: Limits = Limits()) -> None:
+        self.kb = kb
+        self.limits = limits
+        self._sessions = SessionSet(limits.max_dialogs, f"at most {limits.max_dialogs} dialogs at once "
+                                    "(--max-dialogs); try again when one has ended")
+
+    def Converse(self, requests: Iterator, context: grpc.ServicerContext) -> Iterator[cmd.RobotTurn]:
+        return self._sessions.admit(DialogSession(self, requests, context))
+
+    def session_ended(self, session: DialogSession) -> None:
+        self._sessions.ended(session)
+
+    def Parse(self, req: cmd.ParseRequest, context) -> cmd.ParseResult:
+        text = checked_text(req.text, "the command", self.limits.max_command_chars)
+        return cmd.ParseResult(goals=[pc.goal_pb(g) for g in parse_goals(self.kb, text)])
+
+    def Status(self, req, context) -> cmd.CommandStatus:
+        return cmd.CommandStatus(active_dialogs=len(self._sessions), max_dialogs=self.limits.max_dialogs)
+
+    def shutdown(self) -> None:
+        """Refuse new dialogs and end the open ones with UNAVAILABLE."""
+        self._sessions.shutdown()
