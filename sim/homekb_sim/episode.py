@@ -22,7 +22,7 @@ import yaml
 from homekb.api import errors
 from homekb.api.questions import LABELS
 from homekb.paths import DEFAULT_WORLD
-from homekb.world import (ID_PATTERN, Placement, World, WorldError, WorldObject, _StrictLoader, load_world)
+from homekb.world import ID_PATTERN, Placement, World, WorldError, WorldObject, load_strict_yaml, load_world
 
 USER_KINDS = ("answers", "keyed", "truthful")
 EXPECT_KINDS = ("person_has", "object", "robot_in", "found", "believed", "fails")
@@ -134,7 +134,7 @@ def load_episode(path: str | Path) -> Episode:
     except (OSError, UnicodeDecodeError) as exc:
         raise EpisodeError(file, "file", f"cannot read it: {exc}") from None
     try:
-        data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+        data = load_strict_yaml(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
