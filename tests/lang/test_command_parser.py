@@ -9,8 +9,12 @@ import re
 
 import pytest
 from lark import Lark, logger as lark_logger
+from lark.exceptions import UnexpectedInput
 
-from homekb.lang.commands import (MAX_COMMAND_LENGTH, RESERVED_WORDS, Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, _grammar_reserved_words, _parser, parse_command, resolve_pronouns)
+from homekb.lang import commands
+from homekb.lang.commands import (ACTIONS, ACTIONS_DIR, MAX_COMMAND_LENGTH, RESERVED_WORDS, Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, _parser, _ToCommand, command_grammar, parse_command, resolve_pronouns)
+from homekb.lang.lalr import lalr_parser_of
+from homekb.lang.verbs import VERBS, Verb
 from homekb.paths import GRAMMAR_DIR
 
 
@@ -42,15 +46,55 @@ def test_grammar_is_conflict_free_lalr(caplog):
     lark_logger.setLevel(logging.DEBUG)
     try:
         with caplog.at_level(logging.DEBUG, logger="lark"):
-            Lark((GRAMMAR_DIR / "command.lark").read_text(encoding="utf-8"), parser="lalr",
-                 lexer="contextual", maybe_placeholders=True, debug=True)
+            Lark(command_grammar(), parser="lalr", lexer="contextual", maybe_placeholders=True,
+                 debug=True)
     finally:
         lark_logger.setLevel(logging.WARNING)
     assert not [r for r in caplog.records if "conflict" in r.getMessage().lower()]
 
 
-def test_reserved_words_match_grammar():
-    assert RESERVED_WORDS == _grammar_reserved_words()
+_KEYWORD = re.compile(r"^([A-Z_]+)\.2:\s*/(?:\(\?:)?([a-z|]+)\)?/i _B$", re.M)
+
+
+def test_reserved_words_are_the_keywords_of_the_grammar():
+    """Every keyword terminal of the composed grammar (command.lark, the action files, the
+    verbs' part) is reserved, and every reserved word is a keyword: but for ROBOT and ASK,
+    keywords only where a command starts."""
+    keywords = {name: words.split("|") for name, words in _KEYWORD.findall(command_grammar())}
+    assert {"ME", "PLEASE", "BRING", "LOOK", "PICK"} <= set(keywords)
+    said = {w for name, words in keywords.items() if name not in ("ROBOT", "ASK") for w in words}
+    assert said == RESERVED_WORDS
+    assert "robot" not in RESERVED_WORDS
+
+
+def test_each_action_file_defines_its_clause_rule():
+    assert ACTIONS == ("bring", "deliver", "find", "get", "go", "place")
+    for action in ACTIONS:
+        text = (ACTIONS_DIR / f"{action}.lark").read_text(encoding="utf-8")
+        assert re.search(rf"^{action}:", text, re.M), action
+
+
+def test_a_verb_synonym_is_one_row(monkeypatch):
+    """The docs' recipe for a synonym ("fetch" said like "bring"): one row of VERBS, and
+    the grammar, the reserved words, Clause.verb and the usage follow."""
+    fetch = Verb("fetch", "bring", "fetch me the <object> [from the <place>]")
+    monkeypatch.setattr(commands, "VERBS", (*VERBS, fetch))
+    monkeypatch.setattr("homekb.lang.verbs.VERBS", (*VERBS, fetch))
+    monkeypatch.setattr(commands, "BY_TERMINAL", {**commands.BY_TERMINAL, "FETCH": fetch})
+    parser = lalr_parser_of(command_grammar(), _ToCommand())
+    (c,) = parser.parse("fetch me the cup from the kitchen")
+    assert (c.action, c.verb, c.object, c.source, c.recipient) == (
+        "bring", "fetch", NP("cup"), NP("kitchen"), "me")
+    (c,) = parser.parse("fetch the cup to the table")
+    assert (c.action, c.verb, c.destination) == ("deliver", "fetch", NP("table"))
+    with pytest.raises(UnexpectedInput):  # reserved: never part of a name
+        parser.parse("find the fetch")
+
+
+def test_a_verb_without_a_rule_is_refused(monkeypatch):
+    monkeypatch.setattr(commands, "VERBS", (*VERBS, Verb("fetch", "fech", "fetch the <object>")))
+    with pytest.raises(ValueError, match="fech"):
+        command_grammar()
 
 
 @pytest.mark.parametrize("word", sorted(RESERVED_WORDS - {"of"}))
@@ -548,7 +592,8 @@ def test_span_not_compared_but_kept():
 
 def test_no_grammar_names_of_the_house():
     """The grammar is syntax only: it names no object, furniture or room."""
-    text = (GRAMMAR_DIR / "command.lark").read_text(encoding="utf-8")
-    code = "\n".join(line.split("//")[0] for line in text.splitlines())
-    for word in ["kitchen", "bedroom", "table", "shelf", "soda", "book", "cup", "cabinet"]:
-        assert not re.search(rf"\b{word}\b", code, re.I), word
+    for path in [GRAMMAR_DIR / "command.lark", *sorted(ACTIONS_DIR.glob("*.lark"))]:
+        text = path.read_text(encoding="utf-8")
+        code = "\n".join(line.split("//")[0] for line in text.splitlines())
+        for word in ["kitchen", "bedroom", "table", "shelf", "soda", "book", "cup", "cabinet"]:
+            assert not re.search(rf"\b{word}\b", code, re.I), (path.name, word)

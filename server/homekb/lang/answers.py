@@ -23,8 +23,8 @@ yes_no                 yes_no_answer      (only yes / no; else the general rule)
 None                   answer             thing
 =====================  =================  ==================================
 
-Names are kept as said (lower-cased), in ``command_parser.NounPhrase``; grounding them
-against the KB is the caller's job.
+Names are kept as said (lower-cased), in ``homekb.lang.phrases.NounPhrase`` (as in
+commands); grounding them against the KB is the caller's job.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from typing import Any
 from lark import Lark, Token
 from lark.exceptions import UnexpectedInput
 
-from homekb.lang.commands import NounPhrase, _analyse, _join, _normalise, _PhraseBuilder, _shown, _word
+from homekb.lang.phrases import NounPhrase, PhraseBuilder, analyse, join, normalise, shown, word
 from homekb.lang.lalr import lalr_parser
 
 __all__ = [
@@ -146,7 +146,7 @@ class AnswerSyntaxError(ValueError):
         if not text.strip() or len(text) > MAX_ANSWER_LENGTH:
             message = f"{reason[0].upper()}{reason[1:]}. {hint}"
         else:
-            message = (f'I did not understand the answer "{_shown(text)}" '
+            message = (f'I did not understand the answer "{shown(text)}" '
                        f"(at column {column}: {reason}). {hint}")
         super().__init__(message)
 
@@ -182,7 +182,7 @@ def _words(name: Any) -> str:
     return " ".join(name.words)
 
 
-class _ToAnswer(_PhraseBuilder):
+class _ToAnswer(PhraseBuilder):
     """Builds the answer while the LALR parser reduces."""
 
     def loc_prep(self, c: list[Token]) -> Token:
@@ -214,7 +214,7 @@ class _ToAnswer(_PhraseBuilder):
     # kinds
     def place(self, c: list[Any]) -> _Partial:
         prep = next(t for t in c if isinstance(t, Token) and t.type not in ("DET", "ONE"))
-        return _Partial("place", c[-1], _word(prep))
+        return _Partial("place", c[-1], word(prep))
 
     def place_bare(self, c: list[Any]) -> _Partial:
         return _Partial("place", c[0], None)
@@ -233,13 +233,13 @@ class _ToAnswer(_PhraseBuilder):
 
     def ordinal(self, c: list[Any]) -> _Partial:
         tok = next(t for t in c if isinstance(t, Token) and t.type == "ORDINAL")
-        word = _word(tok)
-        if word == "last":
+        said = word(tok)
+        if said == "last":
             n = -1
-        elif word in _ORDINALS:
-            n = _ORDINALS[word]
+        elif said in _ORDINALS:
+            n = _ORDINALS[said]
         else:
-            n = int(word[:-2])
+            n = int(said[:-2])
         return _Partial("ordinal", value=str(n))
 
     def unknown(self, c: list[Any]) -> _Partial:
@@ -253,7 +253,7 @@ class _ToAnswer(_PhraseBuilder):
         if name is None:
             return _Partial("any")
         any_tok = c[0]
-        phrase = NounPhrase(_words(name), _word(any_tok), span=(any_tok.start_pos, name.span[1]))
+        phrase = NounPhrase(_words(name), word(any_tok), span=(any_tok.start_pos, name.span[1]))
         return _Partial("any", phrase)
 
     # start rules
@@ -309,14 +309,14 @@ def _describe_answer_expected(accepts: set[str]) -> list[str]:
 
 def _answer_error(e: UnexpectedInput, text: str, start: str, expects: str | None
                   ) -> AnswerSyntaxError:
-    f = _analyse(_parser(), e, text, start, END)
+    f = analyse(_parser(), e, text, start, END)
     expected = _describe_answer_expected(f.accepts)
     found = END if f.found_type == "$END" else (f'"{f.found}"' if f.found == "'" else f"'{f.found}'")
-    shown = _join(expected) if len(expected) <= 6 else "an answer"
+    said = join(expected) if len(expected) <= 6 else "an answer"
     if f.found_type == "$CHAR":
         reason = f"unexpected character {found}"
     else:
-        reason = f"expected {shown}, found {found}"
+        reason = f"expected {said}, found {found}"
     return AnswerSyntaxError(reason, text=text, column=f.column, expected=expected,
                              found=f.found, expects=expects)
 
@@ -342,7 +342,7 @@ def parse_answer(text: str, expects: str | None = None) -> Answer:
     if not text.strip():
         what = "the answer is empty" if not text else "the answer is only whitespace"
         raise AnswerSyntaxError(what, text=text, column=1, found=END, expects=expects)
-    norm = _normalise(text)
+    norm = normalise(text)
     parser = _parser()
     part: _Partial | None = None
     start = _START_FOR[expects]

@@ -12,6 +12,14 @@ for the language module to ground against the KB lexicon. So a concept learned a
 time is understood at once, and a name the KB does not have is the grounding module's
 error, not a syntax error.
 
+The grammar is composed (``command_grammar``): ``grammar/command.lark`` (what every
+command shares), one ``grammar/actions/<action>.lark`` per action class (the rule that
+says how its clauses go), and the verbs' terminals and rules built from the table
+``homekb.lang.verbs.VERBS``. A clause rule needs no code here unless a clause of it
+means something its slots do not say (``take``, ``bring ... to the F``, ``go``): a
+rule ``<action>`` without a method of its own gives ``Clause(action=<action>)``, its
+verb, its object and its slots.
+
 Rules that decide what a clause means (documented in ``grammar/README.md``):
 
 * ``take``: with a destination and no source it is a *deliver*; otherwise a *get*
@@ -38,19 +46,22 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import re
-import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable, Iterable
 
-from lark import Lark, Token, Transformer, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark import Lark, Token
+from lark.exceptions import UnexpectedInput
 
-from homekb.lang.lalr import lalr_parser
+from homekb.lang.lalr import lalr_parser_of
+from homekb.lang.phrases import (Located, NounPhrase, PhraseBuilder, analyse, join, normalise, shown,
+                                 stack_tokens, tok_span, word)
+from homekb.lang.verbs import BY_TERMINAL, VERB_WORDS, VERBS, grammar_rules
+from homekb.paths import GRAMMAR_DIR
 
 __all__ = [
     "MAX_COMMAND_LENGTH",
     "ACTIONS",
+    "ACTIONS_DIR",
     "RESERVED_WORDS",
     "HELP",
     "CommandSyntaxError",
@@ -58,6 +69,7 @@ __all__ = [
     "Located",
     "Clause",
     "ParsedCommand",
+    "command_grammar",
     "parse_command",
     "resolve_pronouns",
 ]
@@ -65,21 +77,27 @@ __all__ = [
 MAX_COMMAND_LENGTH = 1_000
 """Longest command accepted, in characters: a command is spoken, not a document."""
 
-ACTIONS = ("bring", "deliver", "find", "go", "get", "place")
-"""The action classes of thesis Listing 2.1 (``take`` maps to deliver or get)."""
+ACTIONS_DIR = GRAMMAR_DIR / "actions"
+"""One grammar file per action class: ``<action>.lark`` defines the rule ``<action>``."""
 
+ACTIONS = tuple(sorted(p.stem for p in ACTIONS_DIR.glob("*.lark")))
+"""The action classes of thesis Listing 2.1 (``take`` maps to deliver or get): one per
+file of ``grammar/actions``; ``homekb.dialog.actions`` refines each."""
 
-RESERVED_WORDS = frozenset(
+FUNCTION_WORDS = tuple(
     """
-    bring give deliver take find locate look go navigate enter get grasp pick place put
     me up for to from of in inside into on onto at near under beside behind
     the an a some any my your our this that these those it them and then please
     """.split()
 )
+"""The keywords of ``grammar/command.lark`` that are not verbs (but for "robot" and
+"can/could/would/will you", keywords only where a command starts, so "find the robot"
+and "bring me a can of soda" work)."""
+
+RESERVED_WORDS = VERB_WORDS | frozenset(FUNCTION_WORDS)
 """Words that are never part of a name (``of`` joins two words of one: "bottle of
-water"). Must equal the exclusion list of WORD in ``grammar/command.lark``; a test
-checks it. "robot" and "can/could/would/will you" are keywords only where a command
-starts, so "find the robot" and "bring me a can of soda" work."""
+water"): the verbs and the function words. The grammar's WORD terminal is built from
+this set; a test checks that every keyword terminal of the grammar is in it."""
 
 HELP = (
     "I can bring, deliver, find, go to, get, place and take things: "
@@ -90,32 +108,6 @@ END = "the end of the command"
 
 
 # ---- the typed result ----------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class NounPhrase:
-    """A noun phrase as said: the name words, its determiner, where it is said to be.
-
-    ``text`` is the name's words lower-cased and joined by single spaces ("bottle of
-    water", "rubik's cube"); for a pronoun it is the pronoun ("it"). ``span`` is the
-    (start, end) character offsets of the whole phrase (determiner and located phrase
-    included) in ``ParsedCommand.text``; it does not take part in ``==``, so phrases
-    that say the same thing compare equal wherever they were said.
-    """
-
-    text: str
-    determiner: str | None = None
-    location: "Located | None" = None
-    span: tuple[int, int] = field(default=(0, 0), compare=False)
-    pronoun: bool = False
-
-
-@dataclass(frozen=True)
-class Located:
-    """A located phrase inside a noun phrase: "the shelf *in the bedroom*"."""
-
-    preposition: str  # "in" | "inside" | "into" | "on" | "onto" | "at" | "near" | "under" | "beside" | "behind"
-    phrase: NounPhrase
 
 
 @dataclass(frozen=True)
@@ -184,133 +176,20 @@ def _rebuild_command_error(reason: str, text: str, column: int, expected: list[s
     return CommandSyntaxError(reason, text=text, column=column, expected=expected, found=found)
 
 
-def _shown(text: str, width: int = 80) -> str:
-    """The text as quoted back to a person: one line, at most ``width`` characters."""
-    flat = " ".join(text.split())
-    return flat if len(flat) <= width else flat[: width - 1] + "…"
-
-
 def _command_message(reason: str, text: str, column: int) -> str:
     if not text.strip() or len(text) > MAX_COMMAND_LENGTH:
         return f"{reason[0].upper()}{reason[1:]}. {HELP}"
-    return f'I did not understand "{_shown(text)}" (at column {column}: {reason}). {HELP}'
-
-
-# ---- error analysis (shared with homekb.lang.answers) ---------------------------------
-
-
-def _last_token(obj: Any) -> Token | None:
-    """The last token inside a parser stack value (a token, a tree or a list of them)."""
-    if isinstance(obj, Token):
-        return obj
-    children: Iterable[Any]
-    if isinstance(obj, Tree):
-        children = obj.children
-    elif isinstance(obj, (list, tuple)):
-        children = obj
-    else:
-        return None
-    for child in reversed(list(children)):
-        tok = _last_token(child)
-        if tok is not None:
-            return tok
-    return None
-
-
-def _stack_tokens(stack: list[Any]) -> list[Token]:
-    """The last token of each stack value, oldest first (values without one skipped)."""
-    out = []
-    for v in stack:
-        tok = _last_token(v)
-        if tok is not None:
-            out.append(tok)
-    return out
-
-
-def _join(items: list[str]) -> str:
-    if not items:
-        return "nothing"
-    if len(items) == 1:
-        return items[0]
-    return ", ".join(items[:-1]) + " or " + items[-1]
-
-
-def _accepted_before(parser: Lark, text: str, pos: int, start: str | None = None
-                     ) -> tuple[set[str], list[Any]]:
-    """Terminals the grammar accepts at ``pos``, exactly, and the parser stack there.
-
-    The failed parse is no guide (LALR may have reduced on the bad lookahead, and its
-    lookahead sets are merged across contexts), so the text before ``pos`` is parsed
-    again and the parser asked what it accepts next.
-    """
-    ip = parser.parse_interactive(text[:pos], start=start)
-    ip.exhaust_lexer()
-    return set(ip.accepts()), list(ip.parser_state.value_stack)
-
-
-@dataclass(frozen=True)
-class _Failure:
-    """Where and how a parse failed, before it is put into words."""
-
-    pos: int            # 0-based offset of the offending token or character
-    column: int         # 1-based column reported to the user
-    found: str          # the token, the character, or END
-    found_type: str     # terminal name, "$END", or "$CHAR" for a character no terminal takes
-    accepts: set[str]
-    stack: list[Any]
-
-
-def _analyse(parser: Lark, e: UnexpectedInput, text: str, start: str | None = None,
-             end: str = END) -> _Failure:
-    if isinstance(e, UnexpectedToken) and e.token.type == "$END":
-        pos = len(text)
-        column = len(text.rstrip()) + 1
-        found, found_type = end, "$END"
-    elif isinstance(e, UnexpectedToken):
-        pos = e.token.start_pos if e.token.start_pos is not None else len(text)
-        column = pos + 1
-        found, found_type = str(e.token), e.token.type
-    else:
-        assert isinstance(e, UnexpectedCharacters)
-        pos = e.pos_in_stream
-        column = pos + 1
-        found, found_type = (text[pos] if pos < len(text) else end), "$CHAR"
-    try:
-        accepts, stack = _accepted_before(parser, text, pos, start)
-    except UnexpectedInput:  # pragma: no cover - the prefix parsed once already
-        accepts = set(getattr(e, "expected", None) or getattr(e, "allowed", None) or ())
-        stack = []
-    return _Failure(pos, column, found, found_type, accepts, stack)
+    return f'I did not understand "{shown(text)}" (at column {column}: {reason}). {HELP}'
 
 
 # ---- command grammar: describing what was expected ------------------------------------
 
-_VERB_TERMINALS = frozenset({
-    "BRING", "GIVE", "DELIVER", "TAKE", "FIND", "LOCATE", "LOOK", "GO", "NAVIGATE",
-    "ENTER", "GET", "GRASP", "PICK", "PLACE", "PUT",
-})
+_VERB_TERMINALS = frozenset(BY_TERMINAL)
 _LOC_PREPS = ("IN", "INSIDE", "INTO", "ON", "ONTO", "AT", "NEAR", "UNDER", "BESIDE", "BEHIND")
 _NAME_TERMINALS = frozenset({"WORD", "DET", "DEMO", "IT"})
-_PLACE_INTRO = frozenset({"TO", "INTO", "INSIDE", "ENTER", "FROM", *_LOC_PREPS})
+_PLACE_INTRO = frozenset({"TO", "INTO", "INSIDE", "FROM", *_LOC_PREPS,
+                          *(v.terminal for v in VERBS if v.names == "place")})
 _END_TERMINALS = frozenset({"$END", "PUNCT", "PLEASE"})
-
-_USAGE = {
-    "BRING": "bring me the <object> [from the <place>]",
-    "GIVE": "give me the <object>",
-    "DELIVER": "deliver the <object> to the <furniture>",
-    "TAKE": "take the <object> [from the <place>] [to the <furniture>]",
-    "FIND": "find the <object> [in the <place>]",
-    "LOCATE": "locate the <object> [in the <place>]",
-    "LOOK": "look for the <object> [in the <place>]",
-    "GO": "go to the <place>",
-    "NAVIGATE": "navigate to the <place>",
-    "ENTER": "enter the <room>",
-    "GET": "get the <object> [from the <place>]",
-    "GRASP": "grasp the <object> [from the <place>]",
-    "PICK": "pick up the <object> [from the <place>]",
-    "PLACE": "place the <object> on the <furniture>",
-    "PUT": "put the <object> on the <furniture>",
-}
 
 
 def _name_role(tokens: list[Token]) -> str:
@@ -360,21 +239,52 @@ def _current_verb(tokens: list[Token]) -> str | None:
 
 
 def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
-    f = _analyse(_parser(), e, text)
-    tokens = _stack_tokens(f.stack)
+    f = analyse(_parser(), e, text, end=END)
+    tokens = stack_tokens(f.stack)
     expected = _describe_command_expected(f.accepts, tokens)
     verb = _current_verb(tokens)
     if f.found_type == "WORD" and f.accepts & _VERB_TERMINALS and "WORD" not in f.accepts:
         reason = f"I don't know the verb '{f.found}'"
     elif f.found_type == "$CHAR":
         ch = f'"{f.found}"' if f.found == "'" else f"'{f.found}'"
-        reason = f"unexpected character {ch}; expected {_join(expected)}"
+        reason = f"unexpected character {ch}; expected {join(expected)}"
     else:
         found = END if f.found_type == "$END" else f"'{f.found}'"
-        reason = f"expected {_join(expected)}, found {found}"
+        reason = f"expected {join(expected)}, found {found}"
     if verb is not None and not reason.startswith("I don't know"):
-        reason += f'; say "{_USAGE[verb]}"'
+        reason += f'; say "{BY_TERMINAL[verb].usage}"'
     return CommandSyntaxError(reason, text=text, column=f.column, expected=expected, found=f.found)
+
+
+# ---- the grammar ---------------------------------------------------------------------
+
+
+def _word_terminal() -> str:
+    """WORD: a word of a name, never a reserved word (verbs first, as in the table)."""
+    reserved = [*dict.fromkeys([*(v.words.split()[0] for v in VERBS), *FUNCTION_WORDS])]
+    return ("WORD: /(?!(?:" + "|".join(reserved) + r")(?![^\W_]|['’-][^\W_]))"
+            r"[^\W_]+(?:['’-][^\W_]+)*/i" + "\n")
+
+
+def command_grammar() -> str:
+    """The command grammar as the parser reads it: ``grammar/command.lark``, each action
+    file of ``grammar/actions`` in turn, the rule ``clause`` (one alternative per action),
+    the verbs' rules and terminals (``homekb.lang.verbs``) and WORD.
+
+    Raises ValueError for a verb whose frame no action file uses (it could never be said).
+    """
+    actions = {a: (ACTIONS_DIR / f"{a}.lark").read_text(encoding="utf-8") for a in ACTIONS}
+    used = "\n".join(actions.values())
+    for v in VERBS:
+        if f"_{v.frame}_verb" not in used:
+            raise ValueError(f"the verb {v.words!r} has the frame {v.frame!r}, but no file of "
+                             f"{ACTIONS_DIR} uses _{v.frame}_verb")
+    parts = [(GRAMMAR_DIR / "command.lark").read_text(encoding="utf-8")]
+    parts += [f"// ---- grammar/actions/{a}.lark\n{text}" for a, text in actions.items()]
+    parts.append("?clause: " + " | ".join(ACTIONS) + "\n")
+    parts.append(grammar_rules())
+    parts.append(_word_terminal())
+    return "\n".join(parts)
 
 
 # ---- parser -------------------------------------------------------------------------
@@ -390,17 +300,13 @@ class _Slot:
     span: tuple[int, int]
 
 
-def _tok_span(tok: Token) -> tuple[int, int]:
-    return (tok.start_pos, tok.end_pos)  # type: ignore[return-value]
-
-
 def _span_of(items: Iterable[Any]) -> tuple[int, int]:
     starts, ends = [], []
     for it in items:
         if it is None:
             continue
         if isinstance(it, Token):
-            s = _tok_span(it)
+            s = tok_span(it)
         elif isinstance(it, (NounPhrase, _Slot)):
             s = it.span
         else:
@@ -410,64 +316,17 @@ def _span_of(items: Iterable[Any]) -> tuple[int, int]:
     return (min(starts), max(ends))
 
 
-def _word(tok: Token) -> str:
-    return str(tok).lower()
+class _ToCommand(PhraseBuilder):
+    """Builds the dataclasses while the LALR parser reduces (no intermediate tree).
 
-
-class _NameWords:
-    """The words of a name while the tree is built."""
-
-    __slots__ = ("words", "span")
-
-    def __init__(self, words: list[str], span: tuple[int, int]) -> None:
-        self.words = words
-        self.span = span
-
-
-class _PhraseBuilder(Transformer):
-    """Noun phrases, built while the LALR parser reduces (shared with answer_parser)."""
-
-    def name(self, c: list[Any]) -> _NameWords:
-        toks = [t for t in c if isinstance(t, Token)]
-        return _NameWords([_word(t) for t in toks], (toks[0].start_pos, toks[-1].end_pos))
-
-    def det(self, c: list[Token]) -> Token:
-        return c[0]
-
-    def loc_prep(self, c: list[Token]) -> Token:
-        return c[0]
-
-    def named(self, c: list[Any]) -> NounPhrase:
-        det, name = c
-        start = det.start_pos if det is not None else name.span[0]
-        return NounPhrase(" ".join(name.words), _word(det) if det is not None else None,
-                          span=(start, name.span[1]))
-
-    def pronoun(self, c: list[Token]) -> NounPhrase:
-        return NounPhrase(_word(c[0]), None, span=_tok_span(c[0]), pronoun=True)
-
-    def located(self, c: list[Any]) -> Located:
-        return Located(_word(c[0]), c[1])
-
-    def np(self, c: list[Any]) -> NounPhrase:
-        phrase = c[0]
-        loc = c[1] if len(c) > 1 else None
-        if loc is None:
-            return phrase
-        return dataclasses.replace(phrase, location=loc, span=(phrase.span[0], loc.phrase.span[1]))
-
-    def np_plain(self, c: list[Any]) -> NounPhrase:
-        return c[0]
-
-
-class _ToCommand(_PhraseBuilder):
-    """Builds the dataclasses while the LALR parser reduces (no intermediate tree)."""
+    A clause rule ``<action>`` (or an alias of one of its alternatives) with a method
+    here is read by that method; any other is read by ``__default__``."""
 
     # slots
     def _slot(role: str) -> Callable[..., _Slot]:  # type: ignore[misc]
         def build(self: "_ToCommand", c: list[Any]) -> _Slot:
             tok, phrase = c
-            return _Slot(role, _word(tok), phrase, (tok.start_pos, phrase.span[1]))
+            return _Slot(role, word(tok), phrase, (tok.start_pos, phrase.span[1]))
         return build
 
     source = _slot("source")
@@ -480,45 +339,39 @@ class _ToCommand(_PhraseBuilder):
     def to_me(self, c: list[Token]) -> _Slot:
         return _Slot("recipient", "to", None, (c[0].start_pos, c[1].end_pos))
 
-    # clauses
+    # clauses that mean more than their slots say
     def bring_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", "bring", c, recipient="me")
+        return _clause("bring", _verb(c), c, recipient="me")
 
     def bring_plain(self, c: list[Any]) -> Clause:
-        return _bring_or_deliver("bring", c)
+        return _bring_or_deliver(_verb(c), c)
 
     def give_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", "give me", c, recipient="me")
+        return _clause("bring", _verb(c) + " me", c, recipient="me")
 
     def give_plain(self, c: list[Any]) -> Clause:
-        return _bring_or_deliver("give", c)
+        return _bring_or_deliver(_verb(c), c)
 
     def get_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", "get me", c, recipient="me")
-
-    def deliver(self, c: list[Any]) -> Clause:
-        return _clause("deliver", "deliver", c)
+        return _clause("bring", _verb(c) + " me", c, recipient="me")
 
     def take(self, c: list[Any]) -> Clause:
         slots = {s.role for s in c if isinstance(s, _Slot)}
         action = "deliver" if slots == {"destination"} else "get"
-        return _clause(action, "take", c)
-
-    def find(self, c: list[Any]) -> Clause:
-        return _clause("find", _verb(c), c)
+        return _clause(action, _verb(c), c)
 
     def go(self, c: list[Any]) -> Clause:
         toks = [t for t in c if isinstance(t, Token)]
         phrase = c[-1]
-        prep = _word(toks[1]) if len(toks) > 1 else None
+        prep = word(toks[1]) if len(toks) > 1 else None
         dest = _Slot("destination", prep, phrase, phrase.span)
-        return _clause("go", _word(toks[0]), [*toks, dest])
+        return _clause("go", _verb(c), [*toks, dest])
 
-    def get(self, c: list[Any]) -> Clause:
-        return _clause("get", _verb(c), c)
-
-    def place(self, c: list[Any]) -> Clause:
-        return _clause("place", _word(c[0]), c)
+    # every other clause: its action is its rule's name
+    def __default__(self, data: Any, children: list[Any], meta: Any) -> Any:
+        if data in ACTIONS:
+            return _clause(str(data), _verb(children), children)
+        return super().__default__(data, children, meta)
 
     # the command
     def start(self, c: list[Any]) -> tuple[Clause, ...]:
@@ -527,12 +380,7 @@ class _ToCommand(_PhraseBuilder):
 
 def _verb(c: list[Any]) -> str:
     """The verb as said, normalised: "look for", "pick up" (also for "pick the X up")."""
-    first = c[0]
-    if first.type == "LOOK":
-        return "look for"
-    if first.type == "PICK":
-        return "pick up"
-    return _word(first)
+    return BY_TERMINAL[c[0].type].words
 
 
 def _bring_or_deliver(verb: str, c: list[Any]) -> Clause:
@@ -567,12 +415,7 @@ def _clause(action: str, verb: str, c: list[Any], recipient: str | None = None) 
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
     """The LALR parser, built once (building costs tens of milliseconds; a parse, less than one)."""
-    return lalr_parser("command.lark", _ToCommand())
-
-
-def _normalise(text: str) -> str:
-    """NFC, and the typographic apostrophe as a plain one (same length, spans unchanged)."""
-    return unicodedata.normalize("NFC", text).replace("\u2019", "'").replace("\u02bc", "'")
+    return lalr_parser_of(command_grammar(), _ToCommand())
 
 
 def _pronouns(phrase: NounPhrase | None) -> Iterable[NounPhrase]:
@@ -622,7 +465,7 @@ def parse_command(text: str) -> ParsedCommand:
         what = "the command is empty" if not text else "the command is only whitespace"
         raise CommandSyntaxError(what, text=text, column=1,
                                  expected=["a verb (such as 'bring', 'find' or 'go')"], found=END)
-    norm = _normalise(text)
+    norm = normalise(text)
     try:
         clauses = _parser().parse(norm)
     except UnexpectedInput as e:
@@ -669,14 +512,3 @@ def resolve_pronouns(cmd: ParsedCommand) -> ParsedCommand:
         if resolved.object is not None:
             antecedent = resolved.object
     return ParsedCommand(cmd.text, tuple(out))
-
-
-_WORD_EXCLUSION = re.compile(r"\(\?!\(\?:([a-z|]+)\)")
-
-
-def _grammar_reserved_words() -> frozenset[str]:
-    """The reserved words as the grammar's WORD terminal lists them (for a consistency test)."""
-    term = next(t for t in _parser().terminals if t.name == "WORD")
-    m = _WORD_EXCLUSION.search(term.pattern.value)
-    assert m is not None
-    return frozenset(m.group(1).split("|"))
