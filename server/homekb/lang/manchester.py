@@ -26,6 +26,7 @@ from typing import Any, ClassVar, Literal as _Lit, Union
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
+from homekb.api.errors import DLSyntaxError  # defined with the other errors, so rpc and the client need no lang
 from homekb.lang.lalr import lalr_parser
 
 __all__ = [
@@ -450,63 +451,6 @@ _NAME_TERMINALS = frozenset({"NAME", "QUOTED_NAME", "PNAME", "IRI"})
 _LITERAL_TERMINALS = frozenset({"TRUE", "FALSE", "INT", "SIGNED_INT", "DECIMAL", "DOUBLE", "STRING"})
 _NUMBER_TERMINALS = frozenset({"INT", "SIGNED_INT", "DECIMAL", "DOUBLE"})
 END = "end of query"
-
-
-class DLSyntaxError(ValueError):
-    """A DL query that does not parse: says where (1-based line and column), what the
-    grammar expected there (human words, sorted) and what it found instead."""
-
-    def __init__(
-        self,
-        reason: str,
-        *,
-        text: str,
-        line: int,
-        column: int,
-        expected: list[str] | None = None,
-        found: str = "",
-        show_query: bool = True,
-    ) -> None:
-        self.reason = reason
-        self.text = text
-        self.line = line
-        self.column = column
-        self.expected = sorted(expected or [])
-        self.found = found
-        self._show_query = show_query
-        where = f"column {column}" if "\n" not in text else f"line {line}, column {column}"
-        message = f"DL query syntax error at {where}: {reason}"
-        if show_query and text.strip():
-            message += "\n" + _caret_excerpt(text, line, column)
-        super().__init__(message)
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        # keyword-only constructor: rebuild explicitly so the error survives pickling
-        # (a worker thread or process may hand it to the caller)
-        return (_rebuild_error, (self.reason, self.text, self.line, self.column,
-                                 self.expected, self.found, self._show_query))
-
-
-def _rebuild_error(reason: str, text: str, line: int, column: int, expected: list[str],
-                   found: str, show_query: bool) -> DLSyntaxError:
-    return DLSyntaxError(reason, text=text, line=line, column=column, expected=expected,
-                         found=found, show_query=show_query)
-
-
-def _caret_excerpt(text: str, line: int, column: int, width: int = 72) -> str:
-    """The offending line (a window of it, if long) with a caret under the column."""
-    lines = text.splitlines() or [""]
-    src = lines[min(line, len(lines)) - 1].expandtabs(1) if line >= 1 else lines[0]
-    col = max(column, 1)
-    start = 0
-    if len(src) > width:
-        start = max(0, min(col - 1 - width // 2, len(src) - width))
-        src = src[start : start + width]
-        if start > 0:
-            src = "…" + src[1:]
-        if start + width < len(lines[min(line, len(lines)) - 1]):
-            src = src[:-1] + "…"
-    return "  " + src + "\n  " + " " * (col - 1 - start) + "^"
 
 
 def _join_expected(items: list[str]) -> str:
