@@ -1,7 +1,9 @@
-"""The typed values the knowledge facade returns.
+"""The typed values the knowledge API takes and returns.
 
 Everything that crosses the boundary out of the knowledge base is one of these
-dataclasses, never a raw Prolog term or a string to parse (DESIGN.md §3).
+dataclasses, never a raw Prolog term or a string to parse: the facade builds them
+from the reasoner's JSON, the gRPC client from the wire messages, and both hand
+out the very same values.
 """
 
 from __future__ import annotations
@@ -63,6 +65,14 @@ def value_from_json(d: dict[str, Any]) -> Value:
     return LiteralValue.from_json(d) if "literal" in d else Entity.from_json(d)
 
 
+#: the object of a fact to write: a name (``pre:local``, ``<IRI>``, a label) or a literal,
+#: given as a LiteralValue or as a Python bool / int / float (typed xsd:boolean, integer, double)
+FactObject = str | LiteralValue | bool | int | float
+
+#: a fact to write: (subject, predicate, object); subject and predicate are names
+FactTriple = tuple[str, str, FactObject]
+
+
 @dataclass(frozen=True)
 class Triple:
     """A stated triple named in a consistency report; the object is an IRI or a literal."""
@@ -112,6 +122,23 @@ class PlaceCandidate:
     place: Entity
     room: Entity | None
     because: Entity | None
+
+
+@dataclass(frozen=True)
+class Place:
+    """A piece of furniture or a room, as the robot names it to a person: a place an answer
+    to "where?" names, a room's furniture, where the KB believes an object is."""
+
+    iri: str
+    label: str
+    is_room: bool
+    room_label: str | None = None  # the room a piece of furniture is in (None for a room)
+
+    def describe(self) -> str:
+        """"the shelf in the bedroom", "the kitchen"."""
+        if self.is_room or not self.room_label:
+            return f"the {self.label}"
+        return f"the {self.label} in the {self.room_label}"
 
 
 @dataclass(frozen=True)
