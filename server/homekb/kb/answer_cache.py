@@ -1,7 +1,7 @@
 """A cache of the reasoner's answers to read-only requests, emptied by any other request.
 
 Every call into Prolog costs a trip to the engine's thread (about half a
-millisecond, DESIGN.md §3), which caps one process at well under 1,000 queries
+millisecond), which caps one process at well under 1,000 queries
 a second. A server answers the same questions again and again (the robot's
 dialogs, its clients' polls), so it wraps the engine in this cache: a request
 whose method is on the read-only list and whose arguments are identical is
@@ -22,33 +22,12 @@ from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
 
+from homekb.api.protocol import read_only_prolog_methods
 from homekb.kb.engine import PrologEngine
 
-#: methods of prolog/homekb_api.pl that only read the store
-READ_ONLY = frozenset({
-    # DL queries
-    "instances", "subclasses", "superclasses", "equivalents",
-    # Table 2.1
-    "get_all_classes_of_individual", "get_data_prop_values_of_indiv",
-    "get_equivalent_classes_of_class_expression", "get_first_type_of_individual",
-    "get_individuals_of_class", "get_instances_of_class_expression",
-    "get_object_property_of_individual", "get_prop_values_of_indiv",
-    "get_super_classes_of_class_expression", "get_sub_classes_of_class_expression",
-    "individual_belongs_to_class",
-    # Table 2.2
-    "check_exists_class", "check_individual_exists", "contains_an_individual",
-    "contains_a_data_property", "contains_an_object_property", "contains_a_data_type",
-    "entity_exists", "get_classes_name", "get_individuals_name", "get_first_instance_of_class",
-    "get_immediate_super_class_of", "get_super_classes_of_class", "get_name_of_class_as_ontology",
-    "get_one_class", "get_one_individual", "get_one_data_property", "get_one_object_property",
-    "get_one_data_type", "get_owl_datatype", "get_range_of_data_property",
-    "get_owl_literal_of_datatype",
-    # home knowledge, names
-    "default_locations", "room_of", "known_locations", "facts", "resolve", "candidates",
-    "lexicon", "describe",
-    # the store, read
-    "graphs", "stats", "check",
-})
+#: methods of prolog/homekb_api.pl that only read the store: the declared reads of the
+#: knowledge API (homekb.api.protocol) and the engine's own reads
+READ_ONLY = read_only_prolog_methods()
 
 
 @dataclass

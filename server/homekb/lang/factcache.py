@@ -11,13 +11,15 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
+from homekb.api.protocol import KnowledgeAPI
 from homekb.api.types import Entity, Facts
-from homekb.kb.knowledge import KnowledgeBase
 
 
 @dataclass
 class FactCache:
-    kb: KnowledgeBase
+    """The facts of the things one interpretation looks at, from any KnowledgeAPI."""
+
+    kb: KnowledgeAPI
     _facts: dict[str, Facts] = field(default_factory=dict)
 
     def prefetch(self, entities: Iterable[Entity]) -> None:

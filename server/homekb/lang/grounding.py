@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 
 from homekb.api import errors
 from homekb.api.goals import Referent
+from homekb.api.protocol import KnowledgeAPI
+from homekb.api.types import Entity
 from homekb.api.vocab import HOME_NS
 from homekb.lang.commands import NounPhrase
 from homekb.lang.factcache import FactCache
-from homekb.api.types import Entity
-from homekb.kb.knowledge import KnowledgeBase
 
 HOME = HOME_NS
 GRASPABLE = HOME + "GraspableObject"
@@ -62,9 +62,10 @@ class WrongType(GroundingError):
 
 @dataclass
 class Grounder:
-    """Grounds noun phrases against one KB. Caches type checks for one interpretation."""
+    """Grounds noun phrases against one KB (the facade or a client: any KnowledgeAPI).
+    Caches type checks for one interpretation."""
 
-    kb: KnowledgeBase
+    kb: KnowledgeAPI
     facts: FactCache = None  # type: ignore[assignment]
     _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
     _supers: dict[str, set[str]] = field(default_factory=dict)
