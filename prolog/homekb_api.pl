@@ -243,6 +243,11 @@ call_method(retract_triples, A, R) :-
     guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G))),
     length(Ts, N), R = _{retracted: N}.
 call_method(sync, _, true).
+call_method(methods, _, R) :-
+    % The methods reachable through api/2: Python checks them against its declaration
+    % of the knowledge API (server/homekb/api/protocol.py).
+    findall(M, ( clause(call_method(M, _, _), _), atom(M) ), Ms),
+    sort(Ms, R).
 call_method(open, A, R) :-
     text_arg(A, dir, D), kb_open(D), R = true.
 call_method(close, _, true) :-

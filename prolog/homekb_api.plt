@@ -136,6 +136,12 @@ test(unknown_method, Code == invalid_argument) :-
     error_code(R, Code),
     error_message(R, Msg),
     assertion(sub_string(Msg, _, _, _, "halt")).
+test(methods_lists_what_api_reaches, [HasSelf, HasQuery, Internal, Sorted] == [true, true, false, true]) :-
+    req(methods, _{}, R), ok(R, Ms),
+    ( memberchk("methods", Ms) -> HasSelf = true ; HasSelf = false ),
+    ( memberchk("get_one_class", Ms) -> HasQuery = true ; HasQuery = false ),
+    ( memberchk("guarded_write", Ms) -> Internal = true ; Internal = false ),
+    ( msort(Ms, Ms), sort(Ms, Ms) -> Sorted = true ; Sorted = false ).
 test(internal_predicate_is_not_a_method, Code == invalid_argument) :-
     json('{"m": "guarded_write", "a": {}}', R),
     error_code(R, Code).

@@ -1,10 +1,13 @@
 """The knowledge facade: typed questions in, typed answers out.
 
-This is the only Python module that talks to the reasoner (DESIGN.md §3). It
-opens the journaled store in a data directory, keeps the ontology and the
-world loaded (reloading a source whose file changed), and offers the thesis's
-knowledge methods (Tables 2.1 and 2.2, in snake_case), DL queries in
-Manchester syntax, consistency checks, import, export and validated writes.
+This is the only Python module that talks to the reasoner, through the one engine
+thread. It opens the journaled store in a data directory, keeps the ontology and the
+world loaded (reloading a source whose file changed), and implements the knowledge API
+(``homekb.api.protocol.KnowledgeAPI``: the thesis's knowledge methods of Tables 2.1 and
+2.2 in snake_case, DL queries in Manchester syntax, home knowledge, places as the robot
+says them, consistency checks, export and validated writes), plus what only a local
+store has: open, close, import, dropping a graph. Each method runs the Prolog method
+the declaration names, or composes others where it names none.
 """
 
 from __future__ import annotations
@@ -18,10 +21,13 @@ from pathlib import Path
 from typing import Any
 
 from homekb.api import errors
+from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate, Stats,
+                              Value, Violation, value_from_json)
 from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
-from homekb.lang import manchester
 from homekb.kb.engine import PrologEngine, get_engine
-from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value, Violation, value_from_json)
+from homekb.lang import manchester
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.lang.grounding import Grounder, GroundingError
 from homekb.paths import DEFAULT_WORLD, ONTOLOGY_DIR, default_data_dir
 
 SOURCES_FILE = "sources.json"
@@ -202,7 +208,8 @@ class KnowledgeBase:
 
     def get_equivalent_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
         """Classes equivalent to the expression; ``direct`` gives only the stated ones."""
-        return self._entities("equivalents", expr=self._expr(expr), direct=direct)
+        return self._entities("get_equivalent_classes_of_class_expression", expr=self._expr(expr),
+                              direct=direct)
 
     def get_first_type_of_individual(self, individual: str, direct: bool = True) -> Entity | None:
         """The first class of an individual: its most specific one when ``direct``."""
@@ -215,7 +222,7 @@ class KnowledgeBase:
 
     def get_instances_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
         """The individuals that satisfy a class expression."""
-        return self._entities("instances", expr=self._expr(expr), direct=direct)
+        return self._entities("get_instances_of_class_expression", expr=self._expr(expr), direct=direct)
 
     def get_object_property_of_individual(self, individual: str, prop: str) -> list[Entity]:
         """The values of an object property of an individual (with inverses, sub-properties,
@@ -230,11 +237,11 @@ class KnowledgeBase:
 
     def get_super_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
         """The named classes above a class expression (``direct``: the nearest)."""
-        return self._entities("superclasses", expr=self._expr(expr), direct=direct)
+        return self._entities("get_super_classes_of_class_expression", expr=self._expr(expr), direct=direct)
 
     def get_sub_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
         """The named classes below a class expression (``direct``: the nearest)."""
-        return self._entities("subclasses", expr=self._expr(expr), direct=direct)
+        return self._entities("get_sub_classes_of_class_expression", expr=self._expr(expr), direct=direct)
 
     def individual_belongs_to_class(self, individual: str, cls: str) -> bool:
         """Whether the individual is (inferred to be) of the class."""
@@ -244,24 +251,31 @@ class KnowledgeBase:
     # ------------------------------------------------------------------ Table 2.2
 
     def check_exists_class(self, name: str) -> bool:
+        """Whether some class is called ``name``."""
         return bool(self._call("check_exists_class", name=name))
 
     def check_individual_exists(self, name: str) -> bool:
+        """Whether some individual is called ``name``."""
         return bool(self._call("check_individual_exists", name=name))
 
     def contains_a_data_property(self, name: str) -> bool:
+        """Whether some data property is called ``name``."""
         return bool(self._call("contains_a_data_property", name=name))
 
     def contains_a_data_type(self, name: str) -> bool:
+        """Whether some datatype is called ``name``."""
         return bool(self._call("contains_a_data_type", name=name))
 
     def contains_an_individual(self, name: str) -> bool:
+        """Whether some individual is called ``name``."""
         return bool(self._call("contains_an_individual", name=name))
 
     def contains_an_object_property(self, name: str) -> bool:
+        """Whether some object property is called ``name``."""
         return bool(self._call("contains_an_object_property", name=name))
 
     def entity_exists(self, name: str) -> bool:
+        """Whether anything (class, individual, property, datatype) is called ``name``."""
         return bool(self._call("entity_exists", name=name))
 
     def get_classes_name(self) -> list[str]:
@@ -269,6 +283,7 @@ class KnowledgeBase:
         return [e.name for e in self._entities("get_classes_name")]
 
     def get_first_instance_of_class(self, cls: str) -> Entity | None:
+        """The first individual of a class, or None."""
         found = self._call("get_first_instance_of_class", **{"class": ref(cls)})
         return Entity.from_json(found) if found else None
 
@@ -286,21 +301,27 @@ class KnowledgeBase:
         return str(self._call("get_name_of_class_as_ontology", **{"class": ref(name)}))
 
     def get_one_class(self, name: str) -> Entity:
+        """The class called ``name``."""
         return self._entity("get_one_class", name=name)
 
     def get_one_data_property(self, name: str) -> Entity:
+        """The data property called ``name``."""
         return self._entity("get_one_data_property", name=name)
 
     def get_one_data_type(self, name: str) -> Entity:
+        """The datatype called ``name``."""
         return self._entity("get_one_data_type", name=name)
 
     def get_one_individual(self, name: str) -> Entity:
+        """The individual called ``name``."""
         return self._entity("get_one_individual", name=name)
 
     def get_one_object_property(self, name: str) -> Entity:
+        """The object property called ``name``."""
         return self._entity("get_one_object_property", name=name)
 
     def get_owl_datatype(self, name: str) -> Entity:
+        """The OWL datatype called ``name`` ("xsd:double", "boolean")."""
         return self._entity("get_owl_datatype", name=name)
 
     def get_owl_literal_of_datatype(self, value: str, datatype: str) -> LiteralValue:
@@ -309,6 +330,7 @@ class KnowledgeBase:
                                                  value=str(value), datatype=ref(datatype)))
 
     def get_range_of_data_property(self, prop: str) -> list[Entity]:
+        """The datatypes a data property ranges over."""
         return self._entities("get_range_of_data_property", property=ref(prop))
 
     def get_super_classes_of_class(self, cls: str, direct: bool = True) -> list[Entity]:
@@ -328,6 +350,7 @@ class KnowledgeBase:
         return out
 
     def room_of(self, thing: str) -> Entity | None:
+        """The room a thing is in, or None."""
         found = self._call("room_of", thing=ref(thing))
         return Entity.from_json(found) if found else None
 
@@ -378,6 +401,49 @@ class KnowledgeBase:
         return [(Entity.from_json(d["subject"]), LiteralValue.from_json(d["value"]))
                 for d in self._call("annotation_values", property=prop_iri)]
 
+    # ------------------------------------------------------------------ places, as the robot says them
+
+    def resolve_place(self, text: str) -> list[Place]:
+        """The places a person's answer to "where?" names ("in the kitchen", "on the shelf
+        in the bedroom"): parsed by the answer grammar, grounded as a room or furniture.
+        Raises PlaceNotUnderstood for an answer that names no place."""
+        try:
+            answer = parse_answer(text, expects="place")
+        except AnswerSyntaxError as exc:
+            raise errors.PlaceNotUnderstood(f"I did not understand '{text}' as a place ({exc})") from None
+        if answer.phrase is None:
+            raise errors.PlaceNotUnderstood(f"'{text}' names no room or piece of furniture")
+        grounder = Grounder(self)
+        try:
+            referent = grounder.ground(answer.phrase, "location")
+        except GroundingError as exc:
+            raise errors.PlaceNotUnderstood(str(exc)) from None
+        return self._places(referent.members, grounder)
+
+    def furniture_in(self, room: str) -> list[Place]:
+        """The furniture of a room."""
+        iri = self._iri(room)
+        return self._places(self.ask(f"Furniture and (locatedIn value <{iri}>)").results, Grounder(self))
+
+    def known_places(self, obj: str) -> list[Place]:
+        """Where the KB believes an object is now (stated or observed)."""
+        grounder = Grounder(self)
+        return self._places(grounder.facts.of(Entity(self._iri(obj), "", "")).known, grounder)
+
+    def _iri(self, name: str) -> str:
+        """The IRI an individual's name stands for (an IRI as given, else resolved)."""
+        r = ref(name)
+        return r["iri"] if "iri" in r else self.resolve(name, kind="individual").iri
+
+    @staticmethod
+    def _places(entities: Sequence[Entity], grounder: Grounder) -> list[Place]:
+        grounder.facts.prefetch(entities)
+        out = []
+        for e in entities:
+            f = grounder.facts.of(e)
+            out.append(Place(e.iri, e.label, f.is_room, f.room.label if f.room and not f.is_room else None))
+        return out
+
     # ------------------------------------------------------------------ store
 
     def check(self) -> list[Violation]:
@@ -385,9 +451,11 @@ class KnowledgeBase:
         return [Violation.from_json(v) for v in self._call("check")]
 
     def graphs(self) -> list[GraphInfo]:
+        """The named graphs of the store and their sizes."""
         return [GraphInfo(graph=d["graph"], triples=d["triples"]) for d in self._call("graphs")]
 
     def stats(self) -> Stats:
+        """Size of the store: triples, graphs, the data directory, and the source files loaded."""
         d = self._call("stats")
         return Stats(triples=d["triples"], graphs=d["graphs"], data_dir=d["data_dir"],
                      sources=self._read_sources())
@@ -411,17 +479,17 @@ class KnowledgeBase:
         return GraphInfo(graph=d["graph"], triples=d["triples"])
 
     def drop_graph(self, graph: str) -> None:
+        """Remove a named graph and its triples, as one journaled change."""
         self._call("drop_graph", graph=graph)
 
-    def assert_triples(self, triples: Iterable[tuple[str, str, str | LiteralValue | bool | int | float]],
-                       graph: str = OBSERVATIONS_GRAPH) -> int:
+    def assert_triples(self, triples: Iterable[FactTriple], graph: str = OBSERVATIONS_GRAPH) -> int:
         """Add triples as one all-or-nothing, journaled change. Subjects and objects are
         names, ``pre:local`` or ``<IRI>``; literal objects are LiteralValue or Python
         values. Refused (Inconsistent, nothing written) if it would break consistency."""
         return int(self._call("assert_triples", graph=graph,
                               triples=[self._triple_json(t) for t in triples])["asserted"])
 
-    def retract_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> int:
+    def retract_triples(self, triples: Iterable[FactTriple], graph: str | None = None) -> int:
         """Remove triples (in ``graph``, or in all graphs), as one change."""
         args: dict[str, Any] = {"triples": [self._triple_json(t) for t in triples]}
         if graph is not None:
@@ -429,7 +497,7 @@ class KnowledgeBase:
         return int(self._call("retract_triples", **args)["retracted"])
 
     @staticmethod
-    def _triple_json(t: tuple[str, str, Any]) -> dict[str, Any]:
+    def _triple_json(t: FactTriple) -> dict[str, Any]:
         s, p, o = t
         if isinstance(o, LiteralValue):
             obj: dict[str, Any] = {"literal": {"value": o.value, "datatype": o.datatype, "lang": o.lang}}
