@@ -104,6 +104,26 @@ class LiteralRequest(_message.Message):
     datatype: str
     def __init__(self, value: _Optional[str] = ..., datatype: _Optional[str] = ...) -> None: ...
 
+class IrisRequest(_message.Message):
+    __slots__ = ("iris",)
+    IRIS_FIELD_NUMBER: _ClassVar[int]
+    iris: _containers.RepeatedScalarFieldContainer[str]
+    def __init__(self, iris: _Optional[_Iterable[str]] = ...) -> None: ...
+
+class ResolveRequest(_message.Message):
+    __slots__ = ("name", "kind")
+    NAME_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    name: str
+    kind: str
+    def __init__(self, name: _Optional[str] = ..., kind: _Optional[str] = ...) -> None: ...
+
+class PlaceTextRequest(_message.Message):
+    __slots__ = ("text",)
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    def __init__(self, text: _Optional[str] = ...) -> None: ...
+
 class Entities(_message.Message):
     __slots__ = ("entities",)
     ENTITIES_FIELD_NUMBER: _ClassVar[int]
@@ -176,6 +196,92 @@ class KnownLocationList(_message.Message):
     locations: _containers.RepeatedCompositeFieldContainer[KnownLocation]
     def __init__(self, locations: _Optional[_Iterable[_Union[KnownLocation, _Mapping]]] = ...) -> None: ...
 
+class ThingFacts(_message.Message):
+    __slots__ = ("entity", "is_graspable", "is_furniture", "is_room", "room", "known", "defaults", "colours", "x", "y")
+    ENTITY_FIELD_NUMBER: _ClassVar[int]
+    IS_GRASPABLE_FIELD_NUMBER: _ClassVar[int]
+    IS_FURNITURE_FIELD_NUMBER: _ClassVar[int]
+    IS_ROOM_FIELD_NUMBER: _ClassVar[int]
+    ROOM_FIELD_NUMBER: _ClassVar[int]
+    KNOWN_FIELD_NUMBER: _ClassVar[int]
+    DEFAULTS_FIELD_NUMBER: _ClassVar[int]
+    COLOURS_FIELD_NUMBER: _ClassVar[int]
+    X_FIELD_NUMBER: _ClassVar[int]
+    Y_FIELD_NUMBER: _ClassVar[int]
+    entity: _types_pb2.Entity
+    is_graspable: bool
+    is_furniture: bool
+    is_room: bool
+    room: _types_pb2.Entity
+    known: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    defaults: _containers.RepeatedCompositeFieldContainer[Place]
+    colours: _containers.RepeatedScalarFieldContainer[str]
+    x: float
+    y: float
+    def __init__(self, entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., is_graspable: _Optional[bool] = ..., is_furniture: _Optional[bool] = ..., is_room: _Optional[bool] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., known: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., defaults: _Optional[_Iterable[_Union[Place, _Mapping]]] = ..., colours: _Optional[_Iterable[str]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ...) -> None: ...
+
+class FactsList(_message.Message):
+    __slots__ = ("facts",)
+    FACTS_FIELD_NUMBER: _ClassVar[int]
+    facts: _containers.RepeatedCompositeFieldContainer[ThingFacts]
+    def __init__(self, facts: _Optional[_Iterable[_Union[ThingFacts, _Mapping]]] = ...) -> None: ...
+
+class FloorPosition(_message.Message):
+    __slots__ = ("x", "y")
+    X_FIELD_NUMBER: _ClassVar[int]
+    Y_FIELD_NUMBER: _ClassVar[int]
+    x: float
+    y: float
+    def __init__(self, x: _Optional[float] = ..., y: _Optional[float] = ...) -> None: ...
+
+class LexiconEntry(_message.Message):
+    __slots__ = ("key", "iri", "kind")
+    KEY_FIELD_NUMBER: _ClassVar[int]
+    IRI_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    key: str
+    iri: str
+    kind: str
+    def __init__(self, key: _Optional[str] = ..., iri: _Optional[str] = ..., kind: _Optional[str] = ...) -> None: ...
+
+class LexiconEntries(_message.Message):
+    __slots__ = ("entries",)
+    ENTRIES_FIELD_NUMBER: _ClassVar[int]
+    entries: _containers.RepeatedCompositeFieldContainer[LexiconEntry]
+    def __init__(self, entries: _Optional[_Iterable[_Union[LexiconEntry, _Mapping]]] = ...) -> None: ...
+
+class Annotation(_message.Message):
+    __slots__ = ("subject", "value")
+    SUBJECT_FIELD_NUMBER: _ClassVar[int]
+    VALUE_FIELD_NUMBER: _ClassVar[int]
+    subject: _types_pb2.Entity
+    value: _types_pb2.Literal
+    def __init__(self, subject: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., value: _Optional[_Union[_types_pb2.Literal, _Mapping]] = ...) -> None: ...
+
+class Annotations(_message.Message):
+    __slots__ = ("annotations",)
+    ANNOTATIONS_FIELD_NUMBER: _ClassVar[int]
+    annotations: _containers.RepeatedCompositeFieldContainer[Annotation]
+    def __init__(self, annotations: _Optional[_Iterable[_Union[Annotation, _Mapping]]] = ...) -> None: ...
+
+class PlaceInfo(_message.Message):
+    __slots__ = ("iri", "label", "is_room", "room_label")
+    IRI_FIELD_NUMBER: _ClassVar[int]
+    LABEL_FIELD_NUMBER: _ClassVar[int]
+    IS_ROOM_FIELD_NUMBER: _ClassVar[int]
+    ROOM_LABEL_FIELD_NUMBER: _ClassVar[int]
+    iri: str
+    label: str
+    is_room: bool
+    room_label: str
+    def __init__(self, iri: _Optional[str] = ..., label: _Optional[str] = ..., is_room: _Optional[bool] = ..., room_label: _Optional[str] = ...) -> None: ...
+
+class PlaceInfos(_message.Message):
+    __slots__ = ("places",)
+    PLACES_FIELD_NUMBER: _ClassVar[int]
+    places: _containers.RepeatedCompositeFieldContainer[PlaceInfo]
+    def __init__(self, places: _Optional[_Iterable[_Union[PlaceInfo, _Mapping]]] = ...) -> None: ...
+
 class Fact(_message.Message):
     __slots__ = ("subject", "predicate", "entity", "literal")
     SUBJECT_FIELD_NUMBER: _ClassVar[int]
@@ -245,6 +351,12 @@ class GraphInfo(_message.Message):
     graph: str
     triples: int
     def __init__(self, graph: _Optional[str] = ..., triples: _Optional[int] = ...) -> None: ...
+
+class GraphList(_message.Message):
+    __slots__ = ("graphs",)
+    GRAPHS_FIELD_NUMBER: _ClassVar[int]
+    graphs: _containers.RepeatedCompositeFieldContainer[GraphInfo]
+    def __init__(self, graphs: _Optional[_Iterable[_Union[GraphInfo, _Mapping]]] = ...) -> None: ...
 
 class KBInfo(_message.Message):
     __slots__ = ("triples", "graphs", "data_dir")

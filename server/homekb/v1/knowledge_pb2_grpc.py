@@ -217,6 +217,51 @@ class KnowledgeStub:
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
                 response_deserializer=homekb_dot_v1_dot_knowledge__pb2.MaybeEntity.FromString,
                 _registered_method=True)
+        self.Facts = channel.unary_unary(
+                '/homekb.v1.Knowledge/Facts',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IrisRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.FactsList.FromString,
+                _registered_method=True)
+        self.Position = channel.unary_unary(
+                '/homekb.v1.Knowledge/Position',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.FloorPosition.FromString,
+                _registered_method=True)
+        self.Resolve = channel.unary_unary(
+                '/homekb.v1.Knowledge/Resolve',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_types__pb2.Entity.FromString,
+                _registered_method=True)
+        self.Candidates = channel.unary_unary(
+                '/homekb.v1.Knowledge/Candidates',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Entities.FromString,
+                _registered_method=True)
+        self.Lexicon = channel.unary_unary(
+                '/homekb.v1.Knowledge/Lexicon',
+                request_serializer=google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.LexiconEntries.FromString,
+                _registered_method=True)
+        self.AnnotationValues = channel.unary_unary(
+                '/homekb.v1.Knowledge/AnnotationValues',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.PropertyRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Annotations.FromString,
+                _registered_method=True)
+        self.ResolvePlace = channel.unary_unary(
+                '/homekb.v1.Knowledge/ResolvePlace',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.PlaceTextRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+                _registered_method=True)
+        self.FurnitureIn = channel.unary_unary(
+                '/homekb.v1.Knowledge/FurnitureIn',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+                _registered_method=True)
+        self.KnownPlaces = channel.unary_unary(
+                '/homekb.v1.Knowledge/KnownPlaces',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+                _registered_method=True)
         self.AssertFacts = channel.unary_unary(
                 '/homekb.v1.Knowledge/AssertFacts',
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.AssertRequest.SerializeToString,
@@ -241,6 +286,11 @@ class KnowledgeStub:
                 '/homekb.v1.Knowledge/Info',
                 request_serializer=google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
                 response_deserializer=homekb_dot_v1_dot_knowledge__pb2.KBInfo.FromString,
+                _registered_method=True)
+        self.Graphs = channel.unary_unary(
+                '/homekb.v1.Knowledge/Graphs',
+                request_serializer=google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.GraphList.FromString,
                 _registered_method=True)
 
 
@@ -491,6 +541,76 @@ class KnowledgeServicer:
         context.set_details('Method not implemented!')
         raise NotImplementedError('Method not implemented!')
 
+    def Facts(self, request, context):
+        """What the dialog needs to know of each thing (by IRI), in one call: types, room, known and
+        default places, colours, position.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Position(self, request, context):
+        """Where a thing is on the floor plan: its pose, or the centre of a room; unset x and y when
+        the KB has no coordinates for it.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Resolve(self, request, context):
+        """---- names --------------------------------------------------------------------------
+
+        The entity a name denotes (NOT_FOUND, or INVALID_ARGUMENT with homekb-error: ambiguous).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Candidates(self, request, context):
+        """Every entity of the kind that a name may denote.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Lexicon(self, request, context):
+        """Every name the KB knows: (normalised name, IRI, kind).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def AnnotationValues(self, request, context):
+        """Every (entity, literal) of one property given by its full IRI, e.g. home:wordnetSense.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def ResolvePlace(self, request, context):
+        """---- places, as the robot says them ---------------------------------------------------
+
+        The places a person's answer to "where?" names ("on the shelf in the bedroom"). An answer
+        that names no place is INVALID_ARGUMENT with homekb-error: place_not_understood.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def FurnitureIn(self, request, context):
+        """The furniture of a room (individual: the room).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def KnownPlaces(self, request, context):
+        """Where the KB believes an object is now (stated or observed).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
     def AssertFacts(self, request, context):
         """---- the store ------------------------------------------------------------------------
 
@@ -524,6 +644,13 @@ class KnowledgeServicer:
 
     def Info(self, request, context):
         """Size and graphs of the KB.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Graphs(self, request, context):
+        """The named graphs and their sizes.
         """
         context.set_code(grpc.StatusCode.UNIMPLEMENTED)
         context.set_details('Method not implemented!')
@@ -712,6 +839,51 @@ def add_KnowledgeServicer_to_server(servicer, server):
                     request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
                     response_serializer=homekb_dot_v1_dot_knowledge__pb2.MaybeEntity.SerializeToString,
             ),
+            'Facts': grpc.unary_unary_rpc_method_handler(
+                    servicer.Facts,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IrisRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.FactsList.SerializeToString,
+            ),
+            'Position': grpc.unary_unary_rpc_method_handler(
+                    servicer.Position,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.FloorPosition.SerializeToString,
+            ),
+            'Resolve': grpc.unary_unary_rpc_method_handler(
+                    servicer.Resolve,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_types__pb2.Entity.SerializeToString,
+            ),
+            'Candidates': grpc.unary_unary_rpc_method_handler(
+                    servicer.Candidates,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Entities.SerializeToString,
+            ),
+            'Lexicon': grpc.unary_unary_rpc_method_handler(
+                    servicer.Lexicon,
+                    request_deserializer=google_dot_protobuf_dot_empty__pb2.Empty.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.LexiconEntries.SerializeToString,
+            ),
+            'AnnotationValues': grpc.unary_unary_rpc_method_handler(
+                    servicer.AnnotationValues,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.PropertyRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Annotations.SerializeToString,
+            ),
+            'ResolvePlace': grpc.unary_unary_rpc_method_handler(
+                    servicer.ResolvePlace,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.PlaceTextRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.SerializeToString,
+            ),
+            'FurnitureIn': grpc.unary_unary_rpc_method_handler(
+                    servicer.FurnitureIn,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.SerializeToString,
+            ),
+            'KnownPlaces': grpc.unary_unary_rpc_method_handler(
+                    servicer.KnownPlaces,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.SerializeToString,
+            ),
             'AssertFacts': grpc.unary_unary_rpc_method_handler(
                     servicer.AssertFacts,
                     request_deserializer=homekb_dot_v1_dot_knowledge__pb2.AssertRequest.FromString,
@@ -736,6 +908,11 @@ def add_KnowledgeServicer_to_server(servicer, server):
                     servicer.Info,
                     request_deserializer=google_dot_protobuf_dot_empty__pb2.Empty.FromString,
                     response_serializer=homekb_dot_v1_dot_knowledge__pb2.KBInfo.SerializeToString,
+            ),
+            'Graphs': grpc.unary_unary_rpc_method_handler(
+                    servicer.Graphs,
+                    request_deserializer=google_dot_protobuf_dot_empty__pb2.Empty.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.GraphList.SerializeToString,
             ),
     }
     generic_handler = grpc.method_handlers_generic_handler(
@@ -1722,6 +1899,249 @@ class Knowledge:
             _registered_method=True)
 
     @staticmethod
+    def Facts(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Facts',
+            homekb_dot_v1_dot_knowledge__pb2.IrisRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.FactsList.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Position(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Position',
+            homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.FloorPosition.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Resolve(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Resolve',
+            homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.SerializeToString,
+            homekb_dot_v1_dot_types__pb2.Entity.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Candidates(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Candidates',
+            homekb_dot_v1_dot_knowledge__pb2.ResolveRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Entities.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Lexicon(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Lexicon',
+            google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.LexiconEntries.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def AnnotationValues(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/AnnotationValues',
+            homekb_dot_v1_dot_knowledge__pb2.PropertyRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Annotations.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def ResolvePlace(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/ResolvePlace',
+            homekb_dot_v1_dot_knowledge__pb2.PlaceTextRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def FurnitureIn(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/FurnitureIn',
+            homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def KnownPlaces(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/KnownPlaces',
+            homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
     def AssertFacts(request,
             target,
             options=(),
@@ -1846,6 +2266,33 @@ class Knowledge:
             '/homekb.v1.Knowledge/Info',
             google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
             homekb_dot_v1_dot_knowledge__pb2.KBInfo.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Graphs(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Graphs',
+            google_dot_protobuf_dot_empty__pb2.Empty.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.GraphList.FromString,
             options,
             channel_credentials,
             insecure,
