@@ -8,11 +8,16 @@
         kb.assert_facts([("hw:soda", "home:isOn", "hw:dining_table")])
         kb.learn("wrench", "wrench.png", where="on the sideboard")  # a LearnOutcome
 
+The client implements the knowledge API (``homekb.api.protocol.KnowledgeAPI``), as the
+facade does: its uniform methods are built from the declaration by :func:`_uniform`
+(arguments into the request's fields, the reply back into the declared result type);
+only those declared ``custom`` are written below, with the Command and Learn services.
 Answers come back as the same dataclasses a local KnowledgeBase returns (Entity,
-DLAnswer, Violation, PlaceCandidate, Interpretation with its plan and steps), and
-errors as the same exceptions (DLSyntaxError with its column, NotFound, ...), so
-code and output do not depend on where the KB runs. Failures of the call itself
-(unreachable, deadline, refused token) raise ``ServiceError`` with the gRPC status.
+DLAnswer, Violation, PlaceCandidate, Place, Interpretation with its plan and steps), and
+errors as the same exceptions (DLSyntaxError with its column, NotFound,
+PlaceNotUnderstood, ...), so code and output do not depend on where the KB runs.
+Failures of the call itself (unreachable, deadline, refused token) raise
+``ServiceError`` with the gRPC status.
 """
 
 from __future__ import annotations
@@ -28,11 +33,12 @@ import grpc
 from google.protobuf import empty_pb2
 
 from homekb.api import errors
+from homekb.api.goals import Goal, Interpretation
+from homekb.api.protocol import Declared, Text, declared_methods
+from homekb.api.questions import Question, ScriptedUser, User
+from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
 from homekb.api.vocab import OBSERVATIONS_GRAPH
 from homekb.rpc import protoconv as pc
-from homekb.api.questions import Question, ScriptedUser, User
-from homekb.api.goals import Goal, Interpretation
-from homekb.api.types import (DLAnswer, Entity, GraphInfo, LiteralValue, PlaceCandidate, Stats, Value, Violation)
 from homekb.rpc.errors import ServiceError, error_from_rpc
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import command_pb2_grpc
@@ -234,12 +240,6 @@ class HomekbClient:
         except grpc.RpcError as exc:
             raise self._error(exc, query) from None
 
-    def _entities(self, method: str, request: Any, *, query: str | None = None) -> list[Entity]:
-        return [pc.entity(e) for e in self._call(method, request, query=query).entities]
-
-    def _maybe(self, method: str, request: Any) -> Entity | None:
-        return pc.maybe_entity(self._call(method, request), "entity")
-
     # ------------------------------------------------------------------ DL queries
 
     def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
@@ -250,141 +250,10 @@ class HomekbClient:
                             query=query)
         return pc.dl_answer(answer)
 
-    # ------------------------------------------------------------------ Table 2.1
-
-    def get_all_classes_of_individual(self, individual: str) -> list[Entity]:
-        return self._entities("GetAllClassesOfIndividual", kn.IndividualRequest(individual=individual))
-
-    def get_data_prop_values_of_indiv(self, individual: str, prop: str) -> list[LiteralValue]:
-        found = self._call("GetDataPropValuesOfIndiv",
-                           kn.PropertyOfIndividualRequest(individual=individual, property=prop))
-        return [pc.literal(v) for v in found.literals]
-
-    def get_equivalent_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
-        return self._entities("GetEquivalentClassesOfClassExpression",
-                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
-
-    def get_first_type_of_individual(self, individual: str, direct: bool = True) -> Entity | None:
-        return self._maybe("GetFirstTypeOfIndividual",
-                           kn.IndividualRequest(individual=individual, direct=direct))
-
-    def get_individuals_of_class(self, cls: str, direct: bool = False) -> list[Entity]:
-        return self._entities("GetIndividualsOfClass", kn.ClassRequest(class_name=cls, direct=direct))
-
-    def get_instances_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
-        return self._entities("GetInstancesOfClassExpression",
-                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
-
-    def get_object_property_of_individual(self, individual: str, prop: str) -> list[Entity]:
-        return self._entities("GetObjectPropertyOfIndividual",
-                              kn.PropertyOfIndividualRequest(individual=individual, property=prop))
-
-    def get_prop_values_of_indiv(self, individual: str, prop: str) -> list[Value]:
-        found = self._call("GetPropValuesOfIndiv",
-                           kn.PropertyOfIndividualRequest(individual=individual, property=prop))
-        return [pc.value(v) for v in found.values]
-
-    def get_super_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
-        return self._entities("GetSuperClassesOfClassExpression",
-                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
-
-    def get_sub_classes_of_class_expression(self, expr: str, direct: bool = False) -> list[Entity]:
-        return self._entities("GetSubClassesOfClassExpression",
-                              kn.ClassExpressionRequest(expression=expr, direct=direct), query=expr)
-
-    def individual_belongs_to_class(self, individual: str, cls: str) -> bool:
-        return self._call("IndividualBelongsToClass",
-                          kn.IndividualClassRequest(individual=individual, class_name=cls)).value
-
-    # ------------------------------------------------------------------ Table 2.2
-
-    def _truth(self, method: str, name: str) -> bool:
-        return self._call(method, kn.NameRequest(name=name)).value
-
-    def check_exists_class(self, name: str) -> bool:
-        return self._truth("CheckExistsClass", name)
-
-    def check_individual_exists(self, name: str) -> bool:
-        return self._truth("CheckIndividualExists", name)
-
-    def contains_a_data_property(self, name: str) -> bool:
-        return self._truth("ContainsADataProperty", name)
-
-    def contains_a_data_type(self, name: str) -> bool:
-        return self._truth("ContainsADataType", name)
-
-    def contains_an_individual(self, name: str) -> bool:
-        return self._truth("ContainsAnIndividual", name)
-
-    def contains_an_object_property(self, name: str) -> bool:
-        return self._truth("ContainsAnObjectProperty", name)
-
-    def entity_exists(self, name: str) -> bool:
-        return self._truth("EntityExists", name)
-
-    def get_classes_name(self) -> list[str]:
-        return list(self._call("GetClassesName", empty_pb2.Empty()).names)
-
-    def get_individuals_name(self) -> list[str]:
-        return list(self._call("GetIndividualsName", empty_pb2.Empty()).names)
-
-    def get_first_instance_of_class(self, cls: str) -> Entity | None:
-        return self._maybe("GetFirstInstanceOfClass", kn.ClassRequest(class_name=cls))
-
-    def get_immediate_super_class_of(self, cls: str) -> Entity | None:
-        return self._maybe("GetImmediateSuperClassOf", kn.ClassRequest(class_name=cls))
-
-    def get_name_of_class_as_ontology(self, name: str) -> str:
-        return self._call("GetNameOfClassAsOntology", kn.ClassRequest(class_name=name)).name
-
-    def _one(self, method: str, name: str) -> Entity:
-        return pc.entity(self._call(method, kn.NameRequest(name=name)))
-
-    def get_one_class(self, name: str) -> Entity:
-        return self._one("GetOneClass", name)
-
-    def get_one_data_property(self, name: str) -> Entity:
-        return self._one("GetOneDataProperty", name)
-
-    def get_one_data_type(self, name: str) -> Entity:
-        return self._one("GetOneDataType", name)
-
-    def get_one_individual(self, name: str) -> Entity:
-        return self._one("GetOneIndividual", name)
-
-    def get_one_object_property(self, name: str) -> Entity:
-        return self._one("GetOneObjectProperty", name)
-
-    def get_owl_datatype(self, name: str) -> Entity:
-        return self._one("GetOwlDatatype", name)
-
-    def get_owl_literal_of_datatype(self, value: str, datatype: str) -> LiteralValue:
-        return pc.literal(self._call("GetOwlLiteralOfDatatype",
-                                     kn.LiteralRequest(value=str(value), datatype=datatype)))
-
-    def get_range_of_data_property(self, prop: str) -> list[Entity]:
-        return self._entities("GetRangeOfDataProperty", kn.PropertyRequest(property=prop))
-
-    def get_super_classes_of_class(self, cls: str, direct: bool = True) -> list[Entity]:
-        return self._entities("GetSuperClassesOfClass", kn.ClassRequest(class_name=cls, direct=direct))
-
-    # ------------------------------------------------------------------ home knowledge
-
-    def default_locations(self, obj: str) -> list[PlaceCandidate]:
-        found = self._call("DefaultLocations", kn.IndividualRequest(individual=obj))
-        return [pc.place(p) for p in found.places]
-
-    def known_locations(self, obj: str) -> list[tuple[Entity, Entity]]:
-        found = self._call("KnownLocations", kn.IndividualRequest(individual=obj))
-        return [(pc.entity(k.place), pc.entity(k.property)) for k in found.locations]
-
-    def room_of(self, thing: str) -> Entity | None:
-        return self._maybe("RoomOf", kn.IndividualRequest(individual=thing))
-
     # ------------------------------------------------------------------ the store
 
     @staticmethod
-    def _facts(triples: Iterable[tuple[str, str, Any]]) -> list[kn.Fact]:
+    def _facts(triples: Iterable[FactTriple]) -> list[kn.Fact]:
         out = []
         for s, p, o in triples:
             f = kn.Fact(subject=s, predicate=p)
@@ -407,27 +276,26 @@ class HomekbClient:
                             is_consistent=m.is_consistent,
                             violations=tuple(pc.violation(v) for v in m.violations))
 
-    def assert_facts(self, triples: Iterable[tuple[str, str, Any]],
-                     graph: str = OBSERVATIONS_GRAPH) -> WriteOutcome:
+    def assert_facts(self, triples: Iterable[FactTriple], graph: str = OBSERVATIONS_GRAPH) -> WriteOutcome:
         """Add facts as one all-or-nothing change; a change that would make the KB
         inconsistent comes back not accepted, with the reason, and nothing is written.
         Objects are names, LiteralValue or Python bool / int / float (as the facade)."""
         return self._outcome(self._call("AssertFacts", kn.AssertRequest(facts=self._facts(triples),
                                                                           graph=graph)))
 
-    def retract_facts(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> WriteOutcome:
+    def retract_facts(self, triples: Iterable[FactTriple], graph: str | None = None) -> WriteOutcome:
         """Remove facts (from ``graph``, or from every graph) as one change."""
         return self._outcome(self._call("RetractFacts", kn.RetractRequest(facts=self._facts(triples),
                                                                             graph=graph or "")))
 
-    def assert_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str = OBSERVATIONS_GRAPH) -> int:
+    def assert_triples(self, triples: Iterable[FactTriple], graph: str = OBSERVATIONS_GRAPH) -> int:
         """As ``KnowledgeBase.assert_triples``: the count, or errors.Inconsistent when refused."""
         outcome = self.assert_facts(triples, graph)
         if not outcome.accepted:
             raise errors.Inconsistent(outcome.refusal)
         return outcome.count
 
-    def retract_triples(self, triples: Iterable[tuple[str, str, Any]], graph: str | None = None) -> int:
+    def retract_triples(self, triples: Iterable[FactTriple], graph: str | None = None) -> int:
         """As ``KnowledgeBase.retract_triples``."""
         outcome = self.retract_facts(triples, graph)
         if not outcome.accepted:
@@ -458,12 +326,9 @@ class HomekbClient:
         return triples
 
     def stats(self) -> Stats:
+        """Size of the store: triples, graphs, the server's data directory."""
         info = self._call("Info", empty_pb2.Empty())
         return Stats(triples=info.triples, graphs=len(info.graphs), data_dir=info.data_dir or None)
-
-    def graphs(self) -> list[GraphInfo]:
-        return [GraphInfo(graph=g.graph, triples=g.triples)
-                for g in self._call("Info", empty_pb2.Empty()).graphs]
 
     # ------------------------------------------------------------------ commands
 
@@ -558,6 +423,44 @@ class HomekbClient:
         except grpc.RpcError as exc:
             raise self._error(exc) from None
         return health_pb2.HealthCheckResponse.ServingStatus.Name(reply.status)
+
+
+def _uniform(d: Declared) -> Callable[..., Any]:
+    """The client method of a uniform declared one: its arguments into the RPC's request,
+    the reply back into the declared result type (errors as the facade raises them)."""
+    codec = pc.reply_codec(d)
+    pc.check_request(d)
+    signature = d.signature
+    query = next((p for p, kind in d.text.items() if kind is Text.EXPRESSION), None)
+
+    def method(self: HomekbClient, *args: Any, **kwargs: Any) -> Any:
+        bound = signature.bind(self, *args, **kwargs)
+        bound.apply_defaults()
+        arguments = {k: v for k, v in bound.arguments.items() if k != "self"}
+        reply = self._call(d.rpc, pc.request_pb(d, arguments),
+                           query=arguments[query] if query is not None else None)
+        return codec.from_pb(reply)
+
+    method.__name__ = d.name
+    method.__qualname__ = f"HomekbClient.{d.name}"
+    method.__doc__ = d.doc
+    method.__signature__ = signature  # type: ignore[attr-defined]
+    return method
+
+
+def _drive(cls: type[HomekbClient]) -> None:
+    """Add a method for each uniform declared one; the custom ones must be written above."""
+    for d in declared_methods():
+        written = d.name in vars(cls)
+        if d.custom and not written:
+            raise TypeError(f"{cls.__name__} must write {d.name} by hand (declared custom)")
+        if not d.custom:
+            if written:
+                raise TypeError(f"{cls.__name__}.{d.name} is written by hand but declared uniform")
+            setattr(cls, d.name, _uniform(d))
+
+
+_drive(HomekbClient)
 
 
 __all__ = ["Conversation", "DialogStatus", "HomekbClient", "LearnOutcome", "ServiceError", "WriteOutcome"]

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import grpc
 
 from homekb.api import errors
-from homekb.lang.manchester import DLSyntaxError
+from homekb.api.errors import DLSyntaxError
 
 ERROR_KEY = "homekb-error"
 DETAILS_KEY = "homekb-error-details-bin"
@@ -30,6 +30,17 @@ _CODES = {
     "invalid_argument": grpc.StatusCode.INVALID_ARGUMENT,
     "failed_precondition": grpc.StatusCode.FAILED_PRECONDITION,
 }
+
+#: errors a client raises as their very class, not only by status code: ``homekb-error``
+#: carries the name (an Ambiguous is INVALID_ARGUMENT, as a bad query is)
+_BY_KIND: dict[str, type[errors.KBError]] = {
+    "ambiguous": errors.Ambiguous,
+    "place_not_understood": errors.PlaceNotUnderstood,
+}
+
+
+def _kind(exc: errors.KBError) -> str:
+    return next((kind for kind, cls in _BY_KIND.items() if isinstance(exc, cls)), exc.code)
 
 
 @dataclass(frozen=True)
@@ -64,8 +75,7 @@ def status_for(exc: BaseException) -> RpcStatus:
         return RpcStatus(grpc.StatusCode.INVALID_ARGUMENT, str(exc),
                          ((ERROR_KEY, "dl_syntax"), (DETAILS_KEY, details)))
     if isinstance(exc, errors.KBError) and exc.code in _CODES:
-        kind = "ambiguous" if isinstance(exc, errors.Ambiguous) else exc.code
-        return RpcStatus(_CODES[kind], str(exc), ((ERROR_KEY, kind),))
+        return RpcStatus(_CODES[exc.code], str(exc), ((ERROR_KEY, _kind(exc)),))
     log.error("internal error while serving a call", exc_info=exc)
     return RpcStatus(grpc.StatusCode.INTERNAL,
                      f"internal error in the homekb server (a bug, please report): "
@@ -107,8 +117,8 @@ def error_from_rpc(err: grpc.RpcError, *, query: str | None = None) -> Exception
                                  show_query=d["show_query"])
         except (ValueError, KeyError, TypeError):
             pass
-    if kind == "ambiguous":
-        return errors.Ambiguous(message)
+    if kind in _BY_KIND:
+        return _BY_KIND[kind](message)
     if code == grpc.StatusCode.NOT_FOUND:
         return errors.NotFound(message)
     if code == grpc.StatusCode.INVALID_ARGUMENT:

@@ -8,12 +8,21 @@ KnowledgeBase reads a remote answer the same way and the CLI prints it the same.
 
 from __future__ import annotations
 
-from homekb.api.questions import Question
-from homekb.api.goals import Referent
-from homekb.api.goals import Goal, Interpretation, Keyword
-from homekb.api.types import DLAnswer, Entity, LiteralValue, PlaceCandidate, Triple, Value, Violation
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from google.protobuf import empty_pb2, message_factory
+from google.protobuf.descriptor import FieldDescriptor, MethodDescriptor
+from google.protobuf.message import Message
+
+from homekb.api.goals import Goal, Interpretation, Keyword, Referent
 from homekb.api.plan import Subtask
+from homekb.api.protocol import Declared
+from homekb.api.questions import Question
 from homekb.api.steps import Exchange, Record, Step
+from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, Triple, Value,
+                              Violation)
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import knowledge_pb2 as kn
 from homekb.v1 import types_pb2 as ty
@@ -103,6 +112,177 @@ def place_pb(p: PlaceCandidate) -> kn.Place:
 def place(m: kn.Place) -> PlaceCandidate:
     return PlaceCandidate(place=entity(m.place), room=maybe_entity(m, "room"),
                           because=maybe_entity(m, "because"))
+
+
+def facts_pb(f: Facts) -> kn.ThingFacts:
+    m = kn.ThingFacts(entity=entity_pb(f.entity), is_graspable=f.is_graspable, is_furniture=f.is_furniture,
+                      is_room=f.is_room, known=[entity_pb(k) for k in f.known],
+                      defaults=[place_pb(PlaceCandidate(p, r, None)) for p, r in f.defaults],
+                      colours=list(f.colours))
+    if f.room is not None:
+        m.room.CopyFrom(entity_pb(f.room))
+    if f.x is not None:
+        m.x = f.x
+    if f.y is not None:
+        m.y = f.y
+    return m
+
+
+def facts(m: kn.ThingFacts) -> Facts:
+    return Facts(entity=entity(m.entity), is_graspable=m.is_graspable, is_furniture=m.is_furniture,
+                 is_room=m.is_room, room=maybe_entity(m, "room"), known=tuple(entity(k) for k in m.known),
+                 defaults=tuple((entity(p.place), maybe_entity(p, "room")) for p in m.defaults),
+                 colours=tuple(m.colours), x=m.x if m.HasField("x") else None,
+                 y=m.y if m.HasField("y") else None)
+
+
+def place_info_pb(p: Place) -> kn.PlaceInfo:
+    m = kn.PlaceInfo(iri=p.iri, label=p.label, is_room=p.is_room)
+    if p.room_label is not None:
+        m.room_label = p.room_label
+    return m
+
+
+def place_info(m: kn.PlaceInfo) -> Place:
+    return Place(iri=m.iri, label=m.label, is_room=m.is_room,
+                 room_label=m.room_label if m.HasField("room_label") else None)
+
+
+def _position_pb(p: dict[str, float]) -> kn.FloorPosition:
+    m = kn.FloorPosition()
+    if "x" in p and "y" in p:
+        m.x, m.y = p["x"], p["y"]
+    return m
+
+
+def _position(m: kn.FloorPosition) -> dict[str, float]:
+    return {"x": m.x, "y": m.y} if m.HasField("x") and m.HasField("y") else {}
+
+
+# ---------------------------------------------------------------- the knowledge API's uniform RPCs
+
+KNOWLEDGE = kn.DESCRIPTOR.services_by_name["Knowledge"]
+
+
+@dataclass(frozen=True)
+class Codec:
+    """A declared result type as a reply message, both ways."""
+
+    message: type[Message]
+    to_pb: Callable[[Any], Message]
+    from_pb: Callable[[Any], Any]
+
+
+#: declared result type -> its reply message; a new result type of the API gets a line here
+REPLIES: Mapping[Any, Codec] = {
+    list[Entity]: Codec(kn.Entities, lambda v: kn.Entities(entities=[entity_pb(e) for e in v]),
+                        lambda m: [entity(e) for e in m.entities]),
+    Entity | None: Codec(kn.MaybeEntity,
+                         lambda v: kn.MaybeEntity(entity=entity_pb(v)) if v is not None else kn.MaybeEntity(),
+                         lambda m: maybe_entity(m, "entity")),
+    Entity: Codec(ty.Entity, entity_pb, entity),
+    bool: Codec(kn.Truth, lambda v: kn.Truth(value=v), lambda m: m.value),
+    str: Codec(kn.ClassName, lambda v: kn.ClassName(name=v), lambda m: m.name),
+    list[str]: Codec(kn.Names, lambda v: kn.Names(names=v), lambda m: list(m.names)),
+    LiteralValue: Codec(ty.Literal, literal_pb, literal),
+    list[LiteralValue]: Codec(kn.Literals, lambda v: kn.Literals(literals=[literal_pb(x) for x in v]),
+                              lambda m: [literal(x) for x in m.literals]),
+    list[Value]: Codec(kn.Values, lambda v: kn.Values(values=[value_pb(x) for x in v]),
+                       lambda m: [value(x) for x in m.values]),
+    list[PlaceCandidate]: Codec(kn.Places, lambda v: kn.Places(places=[place_pb(p) for p in v]),
+                                lambda m: [place(p) for p in m.places]),
+    list[tuple[Entity, Entity]]: Codec(
+        kn.KnownLocationList,
+        lambda v: kn.KnownLocationList(locations=[kn.KnownLocation(place=entity_pb(p), property=entity_pb(q))
+                                                  for p, q in v]),
+        lambda m: [(entity(k.place), entity(k.property)) for k in m.locations]),
+    dict[str, Facts]: Codec(kn.FactsList, lambda v: kn.FactsList(facts=[facts_pb(f) for f in v.values()]),
+                            lambda m: {f.entity.iri: facts(f) for f in m.facts}),
+    dict[str, float]: Codec(kn.FloorPosition, _position_pb, _position),
+    list[tuple[str, str, str]]: Codec(
+        kn.LexiconEntries,
+        lambda v: kn.LexiconEntries(entries=[kn.LexiconEntry(key=k, iri=i, kind=c) for k, i, c in v]),
+        lambda m: [(e.key, e.iri, e.kind) for e in m.entries]),
+    list[tuple[Entity, LiteralValue]]: Codec(
+        kn.Annotations,
+        lambda v: kn.Annotations(annotations=[kn.Annotation(subject=entity_pb(e), value=literal_pb(x))
+                                              for e, x in v]),
+        lambda m: [(entity(a.subject), literal(a.value)) for a in m.annotations]),
+    list[Place]: Codec(kn.PlaceInfos, lambda v: kn.PlaceInfos(places=[place_info_pb(p) for p in v]),
+                       lambda m: [place_info(p) for p in m.places]),
+    list[GraphInfo]: Codec(kn.GraphList,
+                           lambda v: kn.GraphList(graphs=[kn.GraphInfo(graph=g.graph, triples=g.triples) for g in v]),
+                           lambda m: [GraphInfo(graph=g.graph, triples=g.triples) for g in m.graphs]),
+}
+
+
+def rpc_of(d: Declared) -> MethodDescriptor:
+    """The Knowledge RPC that carries a declared method (KeyError: the .proto lacks it)."""
+    return KNOWLEDGE.methods_by_name[d.rpc]
+
+
+def reply_codec(d: Declared) -> Codec:
+    """The codec of a uniform method's result; TypeError when it is not the RPC's reply."""
+    codec = REPLIES.get(d.returns)
+    if codec is None:
+        raise TypeError(f"{d.name}: no reply codec for {d.returns} (add one to protoconv.REPLIES, "
+                        "or declare the method custom)")
+    if codec.message.DESCRIPTOR is not rpc_of(d).output_type:
+        raise TypeError(f"{d.name}: {d.returns} travels as {codec.message.DESCRIPTOR.name}, "
+                        f"but {d.rpc} returns {rpc_of(d).output_type.name}")
+    return codec
+
+
+def request_class(d: Declared) -> type[Message]:
+    """The request message of a declared method's RPC."""
+    return message_factory.GetMessageClass(rpc_of(d).input_type)
+
+
+def _request_field(d: Declared, cls: type[Message], param: str) -> FieldDescriptor:
+    try:
+        return cls.DESCRIPTOR.fields_by_name[d.field_of(param)]
+    except KeyError:
+        raise TypeError(f"{d.name}: {cls.DESCRIPTOR.name} has no field {d.field_of(param)!r} "
+                        f"for the argument {param!r}") from None
+
+
+def check_request(d: Declared) -> None:
+    """TypeError unless the RPC's request has a field for every argument of ``d``."""
+    cls = request_class(d)
+    if cls is empty_pb2.Empty and d.parameters:
+        raise TypeError(f"{d.name} takes arguments, but {d.rpc} takes google.protobuf.Empty")
+    for p in d.parameters:
+        _request_field(d, cls, p.name)
+
+
+def request_pb(d: Declared, arguments: Mapping[str, Any]) -> Message:
+    """The request of a uniform method's RPC, from the caller's arguments (each into the field
+    the declaration names; None leaves a field unset)."""
+    cls = request_class(d)
+    m = cls()
+    for name, v in arguments.items():
+        f = _request_field(d, cls, name)
+        if f.is_repeated:
+            getattr(m, f.name).extend(str(x) for x in v)
+        elif v is not None:
+            setattr(m, f.name, str(v) if f.type == FieldDescriptor.TYPE_STRING else v)
+    return m
+
+
+def request_arguments(d: Declared, m: Message) -> dict[str, Any]:
+    """The arguments a uniform method's request carries, by parameter name. A field left unset
+    (where the field has presence) means the parameter's declared default."""
+    cls = type(m)
+    out: dict[str, Any] = {}
+    for p in d.parameters:
+        f = _request_field(d, cls, p.name)
+        if f.is_repeated:
+            out[p.name] = list(getattr(m, f.name))
+        elif f.has_presence and not m.HasField(f.name) and p.default is not p.empty:
+            out[p.name] = p.default
+        else:
+            out[p.name] = getattr(m, f.name)
+    return out
 
 
 # ---------------------------------------------------------------- dialog

@@ -1,9 +1,12 @@
 """The Knowledge service (protos/homekb/v1/knowledge.proto) over the knowledge facade.
 
-Each method checks what the client sent (names non-empty and within the limits,
-facts complete, graphs writable), asks the one open KnowledgeBase, and turns the
-dataclasses it gets into messages. Errors are raised, never handled here: the
-handlers (rpc_handlers.py) map every one to its status code.
+Every RPC carries one method of the knowledge API (``homekb.api.protocol``). The uniform
+ones are not written here: :func:`_uniform` builds each from its declaration (check the
+request's strings by their declared kind, call the facade, turn the declared result type
+into the reply). Only the RPCs declared ``custom`` are methods below: the DL query with its
+kind enum, the writes with their ARMOR-style answer, the consistency report, the export
+stream, the store's info. Errors are raised, never handled here: the handlers
+(rpc/handlers.py) map every one to its status code.
 """
 
 from __future__ import annotations
@@ -11,19 +14,22 @@ from __future__ import annotations
 import re
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import grpc
+from google.protobuf.message import Message
 
 from homekb.api import errors
-from homekb.rpc import protoconv as pc
+from homekb.api.protocol import Declared, Text, declared_methods, read_only_rpcs
 from homekb.api.types import LiteralValue, Violation
-from homekb.kb.knowledge import OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH, KnowledgeBase
-from homekb.rpc.handlers import Limits, check_plane, checked_text
+from homekb.api.vocab import OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.rpc import protoconv as pc
 from homekb.rpc.errors import invalid
+from homekb.rpc.handlers import Limits, check_plane, checked_text
 from homekb.v1 import knowledge_pb2 as kn
-from homekb.v1 import types_pb2 as ty
 
 EXPORT_CHUNK_BYTES = 256 * 1024
 _GRAPH_NAME = re.compile(r"[\w.:/#@+-]{1,200}\Z")
@@ -42,22 +48,12 @@ def _unknown_subject_prefix(exc: errors.EngineError) -> errors.NotFound | None:
 
 
 class KnowledgeService:
-    """Servicer of ``homekb.v1.Knowledge``: one method per RPC, named as in the .proto."""
+    """Servicer of ``homekb.v1.Knowledge``: one method per RPC, named as in the .proto (the
+    uniform ones added from the declaration by :func:`_uniform`)."""
 
     #: RPCs whose answer depends only on the KB's triples and the request (the server may
-    #: answer repeats from its ResponseMemo until the next write)
-    READ_ONLY = frozenset({
-        "Query", "GetAllClassesOfIndividual", "GetDataPropValuesOfIndiv",
-        "GetEquivalentClassesOfClassExpression", "GetFirstTypeOfIndividual", "GetIndividualsOfClass",
-        "GetInstancesOfClassExpression", "GetObjectPropertyOfIndividual", "GetPropValuesOfIndiv",
-        "GetSuperClassesOfClassExpression", "GetSubClassesOfClassExpression", "IndividualBelongsToClass",
-        "CheckExistsClass", "CheckIndividualExists", "ContainsADataProperty", "ContainsADataType",
-        "ContainsAnIndividual", "ContainsAnObjectProperty", "EntityExists", "GetClassesName",
-        "GetFirstInstanceOfClass", "GetImmediateSuperClassOf", "GetIndividualsName",
-        "GetNameOfClassAsOntology", "GetOneClass", "GetOneDataProperty", "GetOneDataType",
-        "GetOneIndividual", "GetOneObjectProperty", "GetOwlDatatype", "GetOwlLiteralOfDatatype",
-        "GetRangeOfDataProperty", "GetSuperClassesOfClass", "DefaultLocations", "KnownLocations",
-        "RoomOf", "Info"})
+    #: answer repeats from its ResponseMemo until the next write): the declared reads
+    READ_ONLY = read_only_rpcs()
 
     def __init__(self, kb: KnowledgeBase, limits: Limits = Limits()) -> None:
         self.kb = kb
@@ -77,6 +73,30 @@ class KnowledgeService:
         check_plane(value, what)
         return value
 
+    def _text(self, value: str, what: str, kind: Text) -> str:
+        """A string argument, checked as its declaration says."""
+        if kind is Text.NAME:
+            return self._name(value, what)
+        if kind is Text.EXPRESSION:
+            return self._expr(value)
+        limit = self.limits.max_name_chars if kind is Text.LEXICAL else self.limits.max_answer_chars
+        checked_text(value, what, limit, required=False)
+        return value  # passed on exactly as sent
+
+    def _arguments(self, d: Declared, req: Message) -> dict[str, Any]:
+        """The facade's arguments for a uniform RPC's request, each string checked."""
+        args = pc.request_arguments(d, req)
+        for name, value in args.items():
+            what, kind = d.field_of(name), d.text_of(name)
+            if isinstance(value, str):
+                args[name] = self._text(value, what, kind)
+            elif isinstance(value, list):
+                if len(value) > self.limits.max_facts:
+                    raise invalid(f"{len(value)} {what} in one request; at most {self.limits.max_facts} "
+                                  "are accepted")
+                args[name] = [self._text(v, f"{what} {i}", kind) for i, v in enumerate(value, 1)]
+        return args
+
     # ------------------------------------------------------------------ DL queries
 
     def Query(self, req: kn.DLQuery, ctx: grpc.ServicerContext) -> kn.DLAnswer:
@@ -85,152 +105,6 @@ class KnowledgeService:
             raise invalid(f"unknown DL query kind {req.kind}; use one of "
                           + ", ".join(kn.DLKind.Name(v) for v in pc.DL_KIND_NAMES))
         return pc.dl_answer_pb(self.kb.ask(self._expr(req.query, "the query"), kind=kind, direct=req.direct))
-
-    # ------------------------------------------------------------------ Table 2.1
-
-    def _entities(self, found) -> kn.Entities:
-        return kn.Entities(entities=[pc.entity_pb(e) for e in found])
-
-    def _maybe(self, found) -> kn.MaybeEntity:
-        return kn.MaybeEntity(entity=pc.entity_pb(found)) if found is not None else kn.MaybeEntity()
-
-    def GetAllClassesOfIndividual(self, req: kn.IndividualRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_all_classes_of_individual(self._name(req.individual, "individual")))
-
-    def GetDataPropValuesOfIndiv(self, req: kn.PropertyOfIndividualRequest, ctx) -> kn.Literals:
-        found = self.kb.get_data_prop_values_of_indiv(self._name(req.individual, "individual"),
-                                                      self._name(req.property, "property"))
-        return kn.Literals(literals=[pc.literal_pb(v) for v in found])
-
-    def GetEquivalentClassesOfClassExpression(self, req: kn.ClassExpressionRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_equivalent_classes_of_class_expression(
-            self._expr(req.expression), direct=req.direct))
-
-    def GetFirstTypeOfIndividual(self, req: kn.IndividualRequest, ctx) -> kn.MaybeEntity:
-        direct = req.direct if req.HasField("direct") else True
-        return self._maybe(self.kb.get_first_type_of_individual(
-            self._name(req.individual, "individual"), direct=direct))
-
-    def GetIndividualsOfClass(self, req: kn.ClassRequest, ctx) -> kn.Entities:
-        direct = req.direct if req.HasField("direct") else False
-        return self._entities(self.kb.get_individuals_of_class(self._name(req.class_name, "class_name"),
-                                                               direct=direct))
-
-    def GetInstancesOfClassExpression(self, req: kn.ClassExpressionRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_instances_of_class_expression(self._expr(req.expression),
-                                                                        direct=req.direct))
-
-    def GetObjectPropertyOfIndividual(self, req: kn.PropertyOfIndividualRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_object_property_of_individual(
-            self._name(req.individual, "individual"), self._name(req.property, "property")))
-
-    def GetPropValuesOfIndiv(self, req: kn.PropertyOfIndividualRequest, ctx) -> kn.Values:
-        found = self.kb.get_prop_values_of_indiv(self._name(req.individual, "individual"),
-                                                 self._name(req.property, "property"))
-        return kn.Values(values=[pc.value_pb(v) for v in found])
-
-    def GetSuperClassesOfClassExpression(self, req: kn.ClassExpressionRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_super_classes_of_class_expression(self._expr(req.expression),
-                                                                            direct=req.direct))
-
-    def GetSubClassesOfClassExpression(self, req: kn.ClassExpressionRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_sub_classes_of_class_expression(self._expr(req.expression),
-                                                                          direct=req.direct))
-
-    def IndividualBelongsToClass(self, req: kn.IndividualClassRequest, ctx) -> kn.Truth:
-        return kn.Truth(value=self.kb.individual_belongs_to_class(
-            self._name(req.individual, "individual"), self._name(req.class_name, "class_name")))
-
-    # ------------------------------------------------------------------ Table 2.2
-
-    def _truth(self, method: str, req: kn.NameRequest) -> kn.Truth:
-        return kn.Truth(value=getattr(self.kb, method)(self._name(req.name, "name")))
-
-    def CheckExistsClass(self, req, ctx):
-        return self._truth("check_exists_class", req)
-
-    def CheckIndividualExists(self, req, ctx):
-        return self._truth("check_individual_exists", req)
-
-    def ContainsADataProperty(self, req, ctx):
-        return self._truth("contains_a_data_property", req)
-
-    def ContainsADataType(self, req, ctx):
-        return self._truth("contains_a_data_type", req)
-
-    def ContainsAnIndividual(self, req, ctx):
-        return self._truth("contains_an_individual", req)
-
-    def ContainsAnObjectProperty(self, req, ctx):
-        return self._truth("contains_an_object_property", req)
-
-    def EntityExists(self, req, ctx):
-        return self._truth("entity_exists", req)
-
-    def GetClassesName(self, req, ctx) -> kn.Names:
-        return kn.Names(names=self.kb.get_classes_name())
-
-    def GetIndividualsName(self, req, ctx) -> kn.Names:
-        return kn.Names(names=self.kb.get_individuals_name())
-
-    def GetFirstInstanceOfClass(self, req: kn.ClassRequest, ctx) -> kn.MaybeEntity:
-        return self._maybe(self.kb.get_first_instance_of_class(self._name(req.class_name, "class_name")))
-
-    def GetImmediateSuperClassOf(self, req: kn.ClassRequest, ctx) -> kn.MaybeEntity:
-        return self._maybe(self.kb.get_immediate_super_class_of(self._name(req.class_name, "class_name")))
-
-    def GetNameOfClassAsOntology(self, req: kn.ClassRequest, ctx) -> kn.ClassName:
-        return kn.ClassName(name=self.kb.get_name_of_class_as_ontology(
-            self._name(req.class_name, "class_name")))
-
-    def _one(self, method: str, req: kn.NameRequest) -> ty.Entity:
-        return pc.entity_pb(getattr(self.kb, method)(self._name(req.name, "name")))
-
-    def GetOneClass(self, req, ctx):
-        return self._one("get_one_class", req)
-
-    def GetOneDataProperty(self, req, ctx):
-        return self._one("get_one_data_property", req)
-
-    def GetOneDataType(self, req, ctx):
-        return self._one("get_one_data_type", req)
-
-    def GetOneIndividual(self, req, ctx):
-        return self._one("get_one_individual", req)
-
-    def GetOneObjectProperty(self, req, ctx):
-        return self._one("get_one_object_property", req)
-
-    def GetOwlDatatype(self, req, ctx):
-        return self._one("get_owl_datatype", req)
-
-    def GetOwlLiteralOfDatatype(self, req: kn.LiteralRequest, ctx) -> ty.Literal:
-        # the lexical form is checked for size only, and passed on exactly as sent
-        checked_text(req.value, "value", self.limits.max_name_chars, required=False)
-        return pc.literal_pb(self.kb.get_owl_literal_of_datatype(
-            req.value, self._name(req.datatype, "datatype")))
-
-    def GetRangeOfDataProperty(self, req: kn.PropertyRequest, ctx) -> kn.Entities:
-        return self._entities(self.kb.get_range_of_data_property(self._name(req.property, "property")))
-
-    def GetSuperClassesOfClass(self, req: kn.ClassRequest, ctx) -> kn.Entities:
-        direct = req.direct if req.HasField("direct") else True
-        return self._entities(self.kb.get_super_classes_of_class(self._name(req.class_name, "class_name"),
-                                                                 direct=direct))
-
-    # ------------------------------------------------------------------ home knowledge
-
-    def DefaultLocations(self, req: kn.IndividualRequest, ctx) -> kn.Places:
-        found = self.kb.default_locations(self._name(req.individual, "individual"))
-        return kn.Places(places=[pc.place_pb(p) for p in found])
-
-    def KnownLocations(self, req: kn.IndividualRequest, ctx) -> kn.KnownLocationList:
-        found = self.kb.known_locations(self._name(req.individual, "individual"))
-        return kn.KnownLocationList(locations=[
-            kn.KnownLocation(place=pc.entity_pb(p), property=pc.entity_pb(prop)) for p, prop in found])
-
-    def RoomOf(self, req: kn.IndividualRequest, ctx) -> kn.MaybeEntity:
-        return self._maybe(self.kb.room_of(self._name(req.individual, "individual")))
 
     # ------------------------------------------------------------------ the store
 
@@ -320,3 +194,32 @@ class KnowledgeService:
         return kn.KBInfo(triples=stats.triples, data_dir=stats.data_dir or "",
                          graphs=[kn.GraphInfo(graph=g.graph, triples=g.triples)
                                  for g in self.kb.graphs()])
+
+
+def _uniform(d: Declared) -> Callable[[KnowledgeService, Message, grpc.ServicerContext], Message]:
+    """The handler of a uniform RPC: the request's fields as the facade method's arguments,
+    its result as the reply the declared result type travels as."""
+    codec = pc.reply_codec(d)
+    pc.check_request(d)
+
+    def handler(self: KnowledgeService, req: Message, ctx: grpc.ServicerContext) -> Message:
+        return codec.to_pb(getattr(self.kb, d.name)(**self._arguments(d, req)))
+
+    handler.__name__ = handler.__qualname__ = d.rpc
+    handler.__doc__ = f"``KnowledgeBase.{d.name}``: {d.doc}"
+    return handler
+
+
+def _drive(cls: type[KnowledgeService]) -> None:
+    """Add a handler for each uniform declared method; the custom ones must be written above."""
+    for d in declared_methods():
+        written = d.rpc in vars(cls)
+        if d.custom and not written:
+            raise TypeError(f"{cls.__name__} must write {d.rpc} by hand (declared custom)")
+        if not d.custom:
+            if written:
+                raise TypeError(f"{cls.__name__}.{d.rpc} is written by hand but declared uniform")
+            setattr(cls, d.rpc, _uniform(d))
+
+
+_drive(KnowledgeService)
