@@ -8,16 +8,17 @@ their ARMOR-style answer, export, limits, malformed bytes, and many clients at o
 
 from __future__ import annotations
 
+import importlib.util
 import threading
 from collections import Counter
+from pathlib import Path
+from types import ModuleType
 
 import grpc
 import pytest
 import rdflib
 from google.protobuf import empty_pb2
 
-import test_kb_writes as local_write_tests
-import test_knowledge as local_tests
 from homekb.api import errors
 from homekb.rpc.client import HomekbClient
 from homekb.api.types import LiteralValue
@@ -25,6 +26,20 @@ from homekb.rpc.errors import ERROR_KEY, ServiceError
 from homekb.v1 import knowledge_pb2 as kn
 from homekb.v1 import knowledge_pb2_grpc, types_pb2
 from homekb_server import start_server
+
+
+def _facade_tests(name: str) -> ModuleType:
+    """A test module of tests/kb, loaded by its path (the folders are no packages) under a
+    name of its own, so that pytest does not collect its tests twice."""
+    path = Path(__file__).resolve().parents[1] / "kb" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"facade_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+local_tests = _facade_tests("test_knowledge")
+local_write_tests = _facade_tests("test_kb_writes")
 
 READ_TESTS = [
     "test_mug_default_places_are_the_cabinets_with_their_rooms",
@@ -162,12 +177,28 @@ def test_every_knowledge_rpc_answers(remote, stub):
     assert (known.place.name, known.property.name) == ("dining_table", "isOn")
     assert call("RoomOf", ind(individual="bottle of water")).entity.name == "living_room"
     assert not call("RoomOf", ind(individual="hammer")).HasField("entity")
+    (mug,) = call("Facts", kn.IrisRequest(iris=["https://w3id.org/homekb/world#mug"])).facts
+    assert mug.entity.name == "mug" and mug.is_graspable and not mug.is_room and mug.defaults
+    at = call("Position", ind(individual="kitchen"))
+    assert at.HasField("x") and at.HasField("y")
+    assert call("Resolve", kn.ResolveRequest(name="sofa", kind="individual")).name == "sofa"
+    assert {e.name for e in call("Candidates", kn.ResolveRequest(name="sofa")).entities} == {"sofa", "Sofa"}
+    assert any(e.key == "salad bowl" for e in call("Lexicon", empty_pb2.Empty()).entries)
+    senses = call("AnnotationValues", kn.PropertyRequest(
+        property="https://w3id.org/homekb/ontology#wordnetSense")).annotations
+    assert any(a.subject.name == "Mug" for a in senses)
+    (shelf,) = call("ResolvePlace", kn.PlaceTextRequest(text="on the shelf in the bedroom")).places
+    assert (shelf.label, shelf.is_room, shelf.room_label) == ("shelf", False, "bedroom")
+    assert "fridge" in {p.label for p in call("FurnitureIn", ind(individual="kitchen")).places}
+    (table,) = call("KnownPlaces", ind(individual="hw:bottle_of_water")).places
+    assert table.label == "dining table"
     report = call("Check", empty_pb2.Empty())
     assert report.is_consistent and not report.violations
     chunks = list(call("Export", kn.ExportRequest()))
     assert chunks[0].triples > 1000
     info = call("Info", empty_pb2.Empty())
     assert info.triples == chunks[0].triples and {"ontology", "world"} <= {g.graph for g in info.graphs}
+    assert list(call("Graphs", empty_pb2.Empty()).graphs) == list(info.graphs)
     fact = kn.Fact(subject="hw:hammer", predicate="home:isOn", entity="hw:lobby_table")
     added = call("AssertFacts", kn.AssertRequest(facts=[fact]))
     assert added.accepted and added.count == 1 and added.is_consistent
