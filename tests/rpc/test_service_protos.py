@@ -19,6 +19,7 @@ import pytest
 from google.protobuf import descriptor_pb2
 from importlib.metadata import version
 
+from homekb.api.protocol import declared_methods
 from homekb.rpc.client import HomekbClient
 from homekb.rpc.service_command import CommandService
 from homekb.rpc.service_knowledge import KnowledgeService
@@ -100,4 +101,5 @@ def test_every_rpc_is_reached_by_the_client_library():
                     learn_pb2.DESCRIPTOR.services_by_name["Learn"]):
         for m in service.methods:
             assert f'"{m.name}"' in source or f"._command.{m.name}(" in source \
-                or f"._knowledge.{m.name}(" in source or f"._learn.{m.name}(" in source, m.name
+                or f"._knowledge.{m.name}(" in source or f"._learn.{m.name}(" in source \
+                or m.name in {d.rpc for d in declared_methods() if not d.custom}, m.name  # built from it
