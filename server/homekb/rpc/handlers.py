@@ -4,7 +4,7 @@ Written out rather than taken from the generated ``add_*Servicer_to_server`` for
 reasons a client can notice: a request that does not decode (bad bytes, invalid
 UTF-8) is INVALID_ARGUMENT here instead of grpc's INTERNAL "Exception deserializing
 request!", and every exception goes through one mapping to a status code
-(``rpc_errors.status_for``), so no servicer method handles errors by itself.
+(``homekb.rpc.errors.status_for``), so no servicer method handles errors by itself.
 """
 
 from __future__ import annotations

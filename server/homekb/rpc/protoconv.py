@@ -217,8 +217,12 @@ REPLIES: Mapping[Any, Codec] = {
 
 
 def rpc_of(d: Declared) -> MethodDescriptor:
-    """The Knowledge RPC that carries a declared method (KeyError: the .proto lacks it)."""
-    return KNOWLEDGE.methods_by_name[d.rpc]
+    """The Knowledge RPC that carries a declared method (TypeError: the .proto lacks it)."""
+    try:
+        return KNOWLEDGE.methods_by_name[d.rpc]
+    except KeyError:
+        raise TypeError(f"{d.name} is declared to travel as {d.rpc}, which homekb.v1.Knowledge lacks: add it "
+                        "to protos/homekb/v1/knowledge.proto and run scripts/gen_protos.py") from None
 
 
 def reply_codec(d: Declared) -> Codec:
