@@ -20,6 +20,10 @@ from homekb.kb.knowledge import KnowledgeBase
 REPO = Path(__file__).resolve().parents[1]
 HOMEKB = REPO / ".venv" / "bin" / "homekb"
 
+#: The real-server fixtures (``serve``, ``server``, ``remote``) that the service tests of
+#: tests/rpc and tests/sim share.
+pytest_plugins = ["homekb_server"]
+
 
 @pytest.fixture(scope="module")
 def house_kb(tmp_path_factory) -> Iterator[KnowledgeBase]:

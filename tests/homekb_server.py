@@ -3,6 +3,11 @@
 The server runs in a process of its own (one SWI-Prolog per process, and the test
 process may hold a KB of its own). It is started with ``--listen 127.0.0.1:0`` and
 prints the port the OS gave it, so no port is guessed and none is raced for.
+
+The module is also a pytest plugin (``pytest_plugins`` in ``tests/conftest.py``), so
+its fixtures are the one definition that the service tests of every folder share:
+``serve`` starts servers for a test module and stops them at its end, ``server`` is
+one such server on the thesis house, ``remote`` a client of it.
 """
 
 from __future__ import annotations
@@ -14,8 +19,11 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import pytest
 
 from homekb.rpc.client import HomekbClient
 from homekb.v1 import command_pb2 as cmd
@@ -85,6 +93,46 @@ def start_server(data_dir: Path, *extra: str, env: dict[str, str] | None = None,
         raise RuntimeError(f"homekb serve exited with {proc.returncode}:\n{server.output()}")
     server.address = address
     return server
+
+
+@pytest.fixture(scope="module")
+def serve(request, tmp_path_factory) -> Iterator[Callable[..., ServerProcess]]:
+    """``serve(*options, data_dir=None, env=None)`` starts a server for this test module (in a
+    fresh data directory unless one is given). At the module's end each one still running gets
+    SIGTERM and must exit 0; a server that does not is a teardown error, with its output."""
+    started: list[ServerProcess] = []
+
+    def start(*options: str, data_dir: Path | None = None, env: dict[str, str] | None = None) -> ServerProcess:
+        if data_dir is None:
+            data_dir = tmp_path_factory.mktemp(request.module.__name__.rsplit(".", 1)[-1])
+        srv = start_server(data_dir, *options, env=env)
+        started.append(srv)
+        return srv
+
+    yield start
+    failures = []
+    for srv in reversed(started):
+        try:
+            code = srv.terminate()
+        except subprocess.TimeoutExpired:
+            srv.kill()
+            code = None
+        if code != 0:
+            failures.append(f"the server on {srv.address} exited with {code}:\n{srv.output()}")
+    assert not failures, "\n".join(failures)
+
+
+@pytest.fixture(scope="module")
+def server(serve) -> ServerProcess:
+    """One server on the thesis house, shared by the tests of a module."""
+    return serve()
+
+
+@pytest.fixture(scope="module")
+def remote(server) -> Iterator[HomekbClient]:
+    """A client of ``server``, open for the tests of a module."""
+    with server.client() as client:
+        yield client
 
 
 class Stream:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from conftest import run_homekb
-from homekb_server import start_server
 
 CASES = [
     ["ask", "Drink and (hasDefaultLocation some Table)"],
@@ -25,13 +24,6 @@ CASES = [
     ["parse", "Go to the living room, take the soda, and place it on the coffee table"],
     ["parse", "Find the durian", "--json"],
 ]
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    srv = start_server(tmp_path_factory.mktemp("cli-server"))
-    yield srv
-    assert srv.terminate() == 0, srv.output()
 
 
 @pytest.mark.parametrize("args", CASES, ids=lambda a: " ".join(a)[:60])

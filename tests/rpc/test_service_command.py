@@ -22,7 +22,7 @@ from homekb.dialog.interpret import Interpreter, parse_goals
 from homekb.rpc.errors import ServiceError
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import command_pb2_grpc
-from homekb_server import Stream, start_server, wait_until
+from homekb_server import Stream, wait_until
 
 DIALOGS = [  # command, answers (the thesis's dialogs on its house)
     ("Find a drink", ["the milk"]),
@@ -33,19 +33,6 @@ DIALOGS = [  # command, answers (the thesis's dialogs on its house)
     ("Find the durian", []),
     ("Bring me the book", []),
 ]
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    srv = start_server(tmp_path_factory.mktemp("cmd-data"))
-    yield srv
-    assert srv.terminate() == 0, srv.output()
-
-
-@pytest.fixture(scope="module")
-def remote(server):
-    with server.client() as c:
-        yield c
 
 
 @pytest.fixture(scope="module")
@@ -324,11 +311,9 @@ def test_status_reports_the_limit(stub):
 
 
 @pytest.fixture(scope="module")
-def small_server(tmp_path_factory):
-    srv = start_server(tmp_path_factory.mktemp("cmd-small"), "--max-dialogs", "1",
-                       "--answer-timeout", "2")
-    yield srv
-    assert srv.terminate() == 0, srv.output()
+def small_server(serve):
+    """A server that holds one dialog at a time and waits 2 s for an answer."""
+    return serve("--max-dialogs", "1", "--answer-timeout", "2")
 
 
 def test_too_many_dialogs_are_resource_exhausted_with_the_limit(small_server):

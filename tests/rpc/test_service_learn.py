@@ -22,20 +22,18 @@ from homekb.rpc.errors import ServiceError
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import learn_pb2 as lp
 from homekb.v1 import learn_pb2_grpc
-from homekb_server import start_server
 
 WRENCH = TUXPAINT_DIR / "household" / "tools" / "wrench.png"
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory, learning_cache):
+def server(serve, tmp_path_factory, learning_cache):
+    """A server whose KB shares the run's learning cache, so each image goes through the network once."""
     data = tmp_path_factory.mktemp("learn-server") / "data"
     data.mkdir()
     (learning_cache / "learning").mkdir(exist_ok=True)
     (data / "learning").symlink_to(learning_cache / "learning")
-    s = start_server(data)
-    yield s
-    assert s.terminate() == 0, s.output()
+    return serve(data_dir=data)
 
 
 @pytest.fixture()

@@ -25,13 +25,6 @@ from homekb.v1 import command_pb2_grpc
 from homekb_server import Stream, homekb_command, start_server
 
 
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    srv = start_server(tmp_path_factory.mktemp("life-data"))
-    yield srv
-    assert srv.terminate() == 0, srv.output()
-
-
 # ---------------------------------------------------------------- health and reflection
 
 

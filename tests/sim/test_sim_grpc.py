@@ -3,22 +3,12 @@
 
 from __future__ import annotations
 
-import pytest
-
 from conftest import REPO, run_homekb
-from homekb_server import start_server
 from homekb_sim.episode import load_episode
 from homekb_sim.reasoner_grpc import GrpcReasoner
 from homekb_sim.runner import run_episode
 
 EPISODES = REPO / "episodes" / "table_2_4"
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    srv = start_server(tmp_path_factory.mktemp("sim-server"))
-    yield srv
-    srv.terminate()
 
 
 def test_find_the_makeup_over_grpc(server):
