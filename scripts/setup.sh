@@ -77,7 +77,9 @@ if ! venv_ok; then
 fi
 
 # ---------------------------------------------------------------- pip install
-# Re-run pip only when pyproject.toml (or the checkout's location, or the Python) changed.
+# Re-run pip only when pyproject.toml (or the checkout's location, or the Python) changed:
+# the stamp holds their hash. An existing .venv so gets new dependencies, console scripts
+# and entry points (the `homekb.cli` subcommands) as soon as pyproject.toml names them.
 STAMP="$VENV/.homekb-installed"
 want="$(
     {

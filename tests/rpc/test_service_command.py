@@ -16,7 +16,7 @@ import pytest
 from google.protobuf import empty_pb2
 
 from homekb.api import errors
-from homekb.cli.main import format_interpretation
+from homekb.cli.say import format_interpretation
 from homekb.api.questions import ScriptedUser
 from homekb.dialog.interpret import Interpreter, parse_goals
 from homekb.rpc.errors import ServiceError

@@ -1,7 +1,8 @@
-"""The ``homekb learn`` and ``homekb images`` commands (the CLI's concept learning part).
+"""``homekb learn`` and ``homekb images``: concept learning from the command line.
 
-Kept apart from ``homekb.cli`` so the learning options live with the learning code;
-``cli.build_parser`` adds these parsers and ``cli._dispatch`` hands the commands here.
+``learn`` runs the learner on a local KB, or with --server the server's Learn service,
+and prints both in one layout (``_Report``); ``images`` maintains and searches the
+offline image corpora the learner draws its example images from.
 """
 
 from __future__ import annotations
@@ -9,14 +10,26 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
+from homekb.api import errors
+from homekb.api.questions import User
+from homekb.api.vocab import short_iri
+from homekb.cli.common import (EXIT_OK, Subparsers, add_common, add_remote, data_dir, open_client,
+                               open_kb, shows_help, user_for)
+from homekb.learning.captions import CaptionIndex, FolderRegistry
+from homekb.learning.features import BACKBONES, backbone_by_name
+from homekb.learning.imagenet import WordNetIdSource
+from homekb.learning.learner import Learner, LearnResult, Progress, default_source, learning_dir
 from homekb.learning.queries import SETTINGS
+from homekb.learning.sources import MultiSource
 
-__all__ = ["add_parsers", "run", "format_result"]
+if TYPE_CHECKING:
+    from homekb.rpc.client import LearnOutcome
+
+__all__ = ["add_parsers", "format_result", "format_remote"]
 
 
 def _images_arg(text: str) -> str | int:
@@ -28,10 +41,8 @@ def _images_arg(text: str) -> str | int:
         raise argparse.ArgumentTypeError(f"'small', 'large' or a number, not {text!r}") from None
 
 
-def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
+def add_parsers(sub: Subparsers) -> None:
     """Add ``learn`` and ``images`` to the CLI's subparsers."""
-    from homekb.learning.features import BACKBONES
-
     learn = sub.add_parser(
         "learn", help="learn a new object from its name and a picture (WordNet + image analysis)",
         description="Learn a new object concept (thesis chapter 3): the noun senses of NAME in "
@@ -67,9 +78,12 @@ def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
                             "(ImageNet style, n03481172_...jpg)")
     learn.add_argument("--quiet", action="store_true", help="no progress on stderr")
     learn.add_argument("--json", action="store_true", help="print the whole result as JSON")
-    common(learn)
+    add_common(learn)
+    add_remote(learn)
+    learn.set_defaults(handler=_learn)
 
     images = sub.add_parser("images", help="the image corpora used for learning: add a folder, search")
+    images.set_defaults(handler=shows_help(images))
     isub = images.add_subparsers(dest="images_command", metavar="ACTION")
     add = isub.add_parser("add", help="add a folder of captioned or named pictures",
                           description="Add a folder of your own pictures to the images the robot "
@@ -77,33 +91,18 @@ def add_parsers(sub, common: Callable[[argparse.ArgumentParser], None]) -> None:
                                       "file of the same name beside it, else its file name "
                                       "(red_mug-2.jpg: 'red mug'); folder names count too.")
     add.add_argument("folder", type=Path, metavar="DIR")
-    common(add)
+    add_common(add)
+    add.set_defaults(handler=_add)
     search = isub.add_parser("search", help="show the images a query finds")
     search.add_argument("query", help='e.g. "washer seal"')
     search.add_argument("-n", type=int, default=10, help="how many (default 10)")
     search.add_argument("--json", action="store_true")
-    common(search)
+    add_common(search)
+    search.set_defaults(handler=_search)
     info = isub.add_parser("info", help="the corpora and how many images each has")
     info.add_argument("--json", action="store_true")
-    common(info)
-
-
-def run(args: argparse.Namespace, open_kb: Callable[[argparse.Namespace], object],
-        parser: argparse.ArgumentParser | None = None) -> int:
-    """Run ``learn`` or ``images ACTION``; returns the exit status."""
-    if args.command == "learn":
-        return _learn(args, open_kb)
-    if args.images_command is None:
-        if parser is not None:
-            parser.parse_args(["images", "--help"])
-        return 2
-    return {"add": _add, "search": _search, "info": _info}[args.images_command](args)
-
-
-def _data_dir(args: argparse.Namespace) -> Path:
-    from homekb.paths import default_data_dir
-
-    return Path(args.data_dir) if args.data_dir is not None else default_data_dir()
+    add_common(info)
+    info.set_defaults(handler=_info)
 
 
 class _Progress:
@@ -114,7 +113,7 @@ class _Progress:
         self.tty = out.isatty()
         self.stage = None
 
-    def __call__(self, p) -> None:
+    def __call__(self, p: Progress) -> None:
         line = f"[{p.stage}] {p.message}"
         if self.tty:
             self.out.write("\r\033[K" + line[:150])
@@ -127,17 +126,9 @@ class _Progress:
         self.out.flush()
 
 
-def _learn(args: argparse.Namespace, open_kb) -> int:
-    from homekb.api.questions import ScriptedUser, TerminalUser
-    from homekb.learning.captions import CaptionIndex
-    from homekb.learning.features import backbone_by_name
-    from homekb.learning.imagenet import WordNetIdSource
-    from homekb.learning.learner import Learner, default_source
-    from homekb.learning.sources import MultiSource
-
+def _learn(args: argparse.Namespace) -> int:
     interactive = not args.answer
-    user = (TerminalUser(sys.stdin, sys.stderr if args.json else sys.stdout) if interactive
-            else ScriptedUser(list(args.answer)))
+    user = user_for(args.answer, args.json)
     progress = None if args.quiet else _Progress(sys.stderr)
     if getattr(args, "server", None):
         return _learn_remote(args, user, progress, interactive)
@@ -154,26 +145,23 @@ def _learn(args: argparse.Namespace, open_kb) -> int:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
     else:
         print(format_result(result, show_dialog=not interactive))
-    return 0
+    return EXIT_OK
 
 
-def _learn_remote(args: argparse.Namespace, user, progress, interactive: bool) -> int:
+def _learn_remote(args: argparse.Namespace, user: User, progress: _Progress | None, interactive: bool) -> int:
     """``homekb learn --server HOST:PORT``: the same learn, by the server's Learn service."""
-    from homekb.api import errors
-    from homekb.cli.main import _client
-
     if args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2" or args.plain_scores:
         raise errors.InvalidArgument("--corpus, --margin, --plain-scores and --backbone are the "
                                      "server's own settings: leave them out with --server")
     n = {"small": 0, "large": 50}.get(args.images, args.images)
-    with _client(args) as client:
+    with open_client(args) as client:
         out = client.learn(args.name, args.image, where=args.where, user=user, images_per_query=n,
                            ask=args.ask, on_progress=progress, timeout=None)
     if args.json:
         print(json.dumps(out.to_json(), indent=2, ensure_ascii=False))
     else:
         print(format_remote(out, show_dialog=not interactive))
-    return 0
+    return EXIT_OK
 
 
 @dataclass
@@ -227,8 +215,9 @@ class _Report:
         return "\n".join(lines)
 
 
-def format_remote(out, show_dialog: bool = True) -> str:
+def format_remote(out: LearnOutcome, show_dialog: bool = True) -> str:
     """``format_result`` for a LearnOutcome from the server (protobuf messages)."""
+    # The wire messages load only with --server (see ``open_client``).
     from homekb.v1 import learn_pb2 as lp
 
     r, u = out.learned, out.learned.update
@@ -247,10 +236,8 @@ def format_remote(out, show_dialog: bool = True) -> str:
         message=r.message).text(show_dialog)
 
 
-def format_result(result, show_dialog: bool = True) -> str:
+def format_result(result: LearnResult, show_dialog: bool = True) -> str:
     """Scores per sense, the dialog, the sense chosen and what was added, for a terminal."""
-    from homekb.api.vocab import short_iri
-
     a, m, u = result.analysis, result.assessment, result.update
     chosen = result.sense.synset if result.sense else None
     return _Report(
@@ -267,41 +254,33 @@ def format_result(result, show_dialog: bool = True) -> str:
 
 
 def _add(args: argparse.Namespace) -> int:
-    from homekb.learning.captions import FolderRegistry
-    from homekb.learning.learner import default_source, learning_dir
-
-    data = _data_dir(args)
+    data = data_dir(args)
     folder, count = FolderRegistry(learning_dir(data)).add(args.folder)
     total = len(default_source(data))  # rebuilds the index with the new folder
     print(f"added {folder}: {count} image(s); {total} images in all")
-    return 0
+    return EXIT_OK
 
 
 def _search(args: argparse.Namespace) -> int:
-    from homekb.learning.learner import default_source
-
-    r = default_source(_data_dir(args)).search(args.query, max(1, args.n))
+    r = default_source(data_dir(args)).search(args.query, max(1, args.n))
     if args.json:
         print(json.dumps([h.to_json() for h in r.hits], indent=2, ensure_ascii=False))
-        return 0
+        return EXIT_OK
     print(f"{len(r.hits)} image(s) for '{args.query}'")
     for h in r.hits:
         print(f"  {h.path}  ({h.source}: {h.caption[:60]})")
-    return 0
+    return EXIT_OK
 
 
 def _info(args: argparse.Namespace) -> int:
-    from homekb.learning.captions import FolderRegistry
-    from homekb.learning.learner import default_source, learning_dir
-
-    data = _data_dir(args)
+    data = data_dir(args)
     counts = default_source(data).counts()
     folders = [str(p) for p in FolderRegistry(learning_dir(data)).folders()]
     if args.json:
         print(json.dumps({"corpora": counts, "folders": folders}, indent=2))
-        return 0
+        return EXIT_OK
     for name, n in counts.items():
         print(f"  {name}: {n} images")
     if not counts:
         print("  (no corpora installed: run scripts/setup.sh)")
-    return 0
+    return EXIT_OK

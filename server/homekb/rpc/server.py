@@ -8,7 +8,9 @@ token, and should have TLS. SIGTERM (or Ctrl-C) stops it gracefully: health goes
 NOT_SERVING, open dialogs and learns end UNAVAILABLE, calls in flight get ``--grace``
 seconds, then the KB is closed (every acknowledged write is already journaled).
 
-grpc is imported only when serving, so that the other commands start fast.
+grpc and the services are imported only when a server starts (``HomekbServer``): the
+``homekb`` CLI imports this module for every command (``homekb serve``'s defaults), and
+the other commands start faster without them. The options are parsed in ``homekb.cli.serve``.
 """
 
 from __future__ import annotations
@@ -16,14 +18,21 @@ from __future__ import annotations
 import argparse
 import gc
 import ipaddress
+import logging
 import os
 import re
 import signal
 import socket
 import sys
 import threading
+from concurrent import futures
 from dataclasses import dataclass
 from pathlib import Path
+
+from homekb.kb.answer_cache import CachingEngine, ResponseMemo
+from homekb.kb.engine import get_engine
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.paths import default_data_dir
 
 DEFAULT_LISTEN = "127.0.0.1:50051"
 TOKEN_ENV = "HOMEKB_TOKEN"
@@ -31,31 +40,6 @@ TOKEN_ENV = "HOMEKB_TOKEN"
 
 class ServeError(ValueError):
     """Options that cannot work together, said before anything starts."""
-
-
-def add_arguments(p: argparse.ArgumentParser) -> None:
-    """The options of ``homekb serve`` (the CLI adds --data-dir and --world)."""
-    p.add_argument("--listen", default=DEFAULT_LISTEN, metavar="HOST:PORT",
-                   help=f"address to listen on (default {DEFAULT_LISTEN}; port 0 picks a free one "
-                        "and prints it)")
-    p.add_argument("--allow-remote", action="store_true",
-                   help="allow an address other than loopback (needs a token; use TLS)")
-    p.add_argument("--tls-cert", type=Path, metavar="PEM", help="TLS certificate chain")
-    p.add_argument("--tls-key", type=Path, metavar="PEM", help="TLS private key")
-    p.add_argument("--token-file", type=Path, metavar="FILE",
-                   help=f"require 'authorization: Bearer <token>' with the token in FILE "
-                        f"(or set ${TOKEN_ENV})")
-    p.add_argument("--max-dialogs", type=int, default=32, metavar="N",
-                   help="dialogs open at once; more are refused RESOURCE_EXHAUSTED (default 32)")
-    p.add_argument("--answer-timeout", type=float, default=300.0, metavar="SECONDS",
-                   help="how long a dialog waits for the client's next message (default 300)")
-    p.add_argument("--workers", type=int, default=16, metavar="N",
-                   help="threads for calls other than dialogs (default 16)")
-    p.add_argument("--grace", type=float, default=5.0, metavar="SECONDS",
-                   help="on SIGTERM, how long calls in flight may take to finish (default 5)")
-    p.add_argument("--no-answer-cache", action="store_true",
-                   help="ask the reasoner every time (by default answers to identical reads are "
-                        "kept until the next write)")
 
 
 @dataclass(frozen=True)
@@ -165,16 +149,15 @@ def data_dir_holder(data_dir: Path) -> int | None:
 class HomekbServer:
     """A started gRPC server over an open KnowledgeBase; ``stop()`` shuts it down gracefully."""
 
-    def __init__(self, kb, options: ServeOptions, answer_cache=None) -> None:
+    def __init__(self, kb: KnowledgeBase, options: ServeOptions,
+                 answer_cache: CachingEngine | None = None) -> None:
         """``answer_cache``: the CachingEngine that ``kb`` was opened with, if any; repeated
         reads are then answered from a ResponseMemo tied to it."""
-        from concurrent import futures
-
+        # Here, not at the top: see the module's docstring (grpc only when serving).
         import grpc
         from grpc_health.v1 import health, health_pb2, health_pb2_grpc
         from grpc_reflection.v1alpha import reflection
 
-        from homekb.kb.answer_cache import ResponseMemo
         from homekb.rpc.auth import BearerTokenInterceptor
         from homekb.rpc.handlers import Limits, generic_handler
         from homekb.rpc.service_command import CommandService
@@ -240,11 +223,6 @@ class HomekbServer:
 
 def serve(args: argparse.Namespace) -> int:
     """Run the server until SIGTERM or SIGINT; exit status 0 after a graceful stop."""
-    import logging
-
-    from homekb.kb.knowledge import KnowledgeBase
-    from homekb.paths import default_data_dir
-
     try:
         options = options_from(args)
     except ServeError as exc:
@@ -260,9 +238,6 @@ def serve(args: argparse.Namespace) -> int:
         return 1
     engine = None
     if options.answer_cache:
-        from homekb.kb.answer_cache import CachingEngine
-        from homekb.kb.engine import get_engine
-
         engine = CachingEngine(get_engine())
     kb = KnowledgeBase(data_dir, world=args.world, engine=engine).open()
     gc.freeze()  # what startup made (grammars, the KB's tables) is never collected: no long pauses

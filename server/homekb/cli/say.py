@@ -1,0 +1,105 @@
+"""``homekb say`` and ``homekb parse``: commands to the robot, interpreted, locally or by a server.
+
+``say`` runs the whole dialog (the robot's questions on the terminal or from --answer,
+then the plan and the steps by kind); ``parse`` shows the grounded goals before any
+question is asked.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from homekb.api.goals import Interpretation
+from homekb.api.vocab import short_iri
+from homekb.cli.common import (EXIT_FAIL, EXIT_OK, Subparsers, add_common, add_remote, open_client, open_kb,
+                               user_for)
+from homekb.dialog.interpret import Interpreter, parse_goals
+
+
+def add_say(sub: Subparsers) -> None:
+    say = sub.add_parser("say", help="give the robot a command; it asks when it must, then plans",
+                         description='Interpret a command such as "Bring me the book": the robot '
+                                     "asks its questions on the terminal (or takes --answer in "
+                                     "order), then prints the plan and the steps by kind.")
+    say.add_argument("text", metavar="COMMAND", help='what you say, e.g. "Bring me the book"')
+    say.add_argument("--answer", action="append", default=[], metavar="TEXT",
+                     help="an answer to the robot's next question (repeat for several); "
+                          "with --answer no terminal is used")
+    say.add_argument("--policy", choices=("best", "fixed"), default="best",
+                     help="question policy: best split (default) or the thesis's fixed order")
+    say.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    add_common(say)
+    add_remote(say)
+    say.set_defaults(handler=_say)
+
+
+def add_parse(sub: Subparsers) -> None:
+    parse = sub.add_parser("parse", help="show the goals of a command, grounded, before refinement")
+    parse.add_argument("text", metavar="COMMAND")
+    parse.add_argument("--json", action="store_true", help="print the goals as JSON")
+    add_common(parse)
+    add_remote(parse)
+    parse.set_defaults(handler=_parse)
+
+
+def _say(args: argparse.Namespace) -> int:
+    interactive = not args.answer
+    user = user_for(args.answer, args.json)
+    if args.server:
+        with open_client(args) as client:
+            result = client.say(args.text, user=user, policy=args.policy)
+    else:
+        with open_kb(args) as kb:
+            result = Interpreter(kb, policy=args.policy).run(args.text, user)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
+    else:
+        print(format_interpretation(result, show_dialog=not interactive))
+    return EXIT_OK if result.ok else EXIT_FAIL
+
+
+def format_interpretation(result: Interpretation, show_dialog: bool = True) -> str:
+    """The dialog, the plan and the steps table, for a terminal."""
+    lines = []
+    if show_dialog and result.record.transcript:
+        lines.append("Dialog:")
+        for ex in result.record.transcript:
+            lines.append(f"  robot: {ex.question}")
+            lines.append(f"  you:   {ex.answer if ex.answer is not None else '(no answer)'}")
+    if not result.ok:
+        lines.append(f"robot: {result.message}")
+    if result.plan:
+        lines.append("Plan:")
+        for i, sub in enumerate(result.plan, 1):
+            xy = f"  (x={sub.x:.2f}, y={sub.y:.2f})" if sub.x is not None else ""
+            lines.append(f"  {i}. {sub.describe()}{xy}")
+    lines.append("Steps:")
+    for i, st in enumerate(result.record.steps, 1):
+        lines.append(f"  {i:2d}  {st.kind:<6} {st.description}")
+    counts = result.record.counts()
+    lines.append("  " + ", ".join(f"{k} {v}" for k, v in counts.items())
+                 + f", total {sum(counts.values())}")
+    return "\n".join(lines)
+
+
+def _parse(args: argparse.Namespace) -> int:
+    if args.server:
+        with open_client(args) as client:
+            goals = client.parse(args.text)
+    else:
+        with open_kb(args) as kb:
+            goals = parse_goals(kb, args.text)
+    if args.json:
+        print(json.dumps([g.to_json() for g in goals], indent=2, ensure_ascii=False))
+        return EXIT_OK
+    for i, g in enumerate(goals, 1):
+        parts = [f"{i}. {g.action} ({g.verb})"]
+        for slot in ("object", "source", "destination"):
+            kw = getattr(g, slot)
+            if kw is not None:
+                r = kw.referent
+                parts.append(f"{slot}: '{kw.said}' -> {r.kind} {short_iri(r.entity.iri)}"
+                             + (f" [{', '.join(m.label for m in r.members)}]" if r.kind == "class" else ""))
+        print("\n   ".join(parts))
+    return EXIT_OK
