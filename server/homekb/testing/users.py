@@ -2,13 +2,15 @@
 
 The core never imports this: episodes, benchmarks and tests do, to answer the robot's
 questions from the world file's ground truth without scripting each run's questions.
+How each kind of question is answered is the question type's own
+(``homekb.api.questions.<label>.truthful``); this user only says what it knows.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from homekb.api.questions import Question
+from homekb.api.questions import Question, Truth, truthful_answer
 
 
 @dataclass
@@ -23,25 +25,13 @@ class TruthfulUser:
 
     def answer(self, question: Question) -> str | None:
         self.asked.append(question)
+        return truthful_answer(question, self.truth())
+
+    def truth(self) -> Truth:
+        """What this user knows about the object they want, from the world file."""
         obj = self.world.get(self.target)
         place = self.world.ground_truth()[self.target]
-        room = self.world.get(place.room).label
-        where = self.world.get(place.target).label
-        if question.label == "class":
-            namesakes = [o for o in self.world.objects if o.label == obj.label and o.id != obj.id]
-            if namesakes and obj.colour:
-                return f"the {obj.colour} one"
-            return f"the {obj.label}"
-        if question.label == "aspect":
-            return obj.colour or "I don't know"
-        if question.label == "options_pos" and not place.target_is_room \
-                and any(o in (f"the {where}", f"the {where} in the {room}") for o in question.options):
-            return f"{place.relation} the {where}"     # the true place is offered: name it
-        if question.label in ("general_pos", "where_else", "options_pos") and question.expects != "furniture":
-            if question.label == "options_pos" and not any(room in o for o in question.options) \
-                    and not place.target_is_room:
-                return f"{place.relation} the {where}"
-            return f"in the {room}"
-        if place.target_is_room:
-            return "I don't know"
-        return f"{place.relation} the {where}"
+        namesakes = any(o.label == obj.label and o.id != obj.id for o in self.world.objects)
+        return Truth(label=obj.label, colour=obj.colour, namesakes=namesakes,
+                     relation=place.relation, place=self.world.get(place.target).label,
+                     room=self.world.get(place.room).label, in_room=place.target_is_room)
