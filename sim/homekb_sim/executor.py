@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 from homekb.api.questions import User, ask_where_else, join_or
@@ -75,7 +75,11 @@ class Execution:
 
 
 class Executor:
-    """Executes plans in one simulation, talking to one reasoner and one user."""
+    """Executes plans in one simulation, talking to one reasoner and one user.
+
+    Each kind of subtask (``homekb.api.plan.SUBTASKS``) is run by the method ``_<kind>``
+    below: it acts in the simulation, records its act steps, writes what it saw back as
+    observations, and returns what happened in words (or raises ActionFailed)."""
 
     def __init__(self, sim: Simulation, reasoner: Reasoner, user: User, record: Record,
                  on_event: Callable[[Event], None] | None = None) -> None:
@@ -277,7 +281,7 @@ class Executor:
         """Say what was not seen, ask the user where else, and understand the answer."""
         said = f"I do not see {about} {where}."
         self.emit("said", said)
-        question = replace(ask_where_else(about), text=f"{said} Do you know where I can find it?")
+        question = ask_where_else(about, said)
         self.emit("asked", question.text)
         answer = self.user.answer(question)
         self.record.transcript.append(Exchange(question.label, question.text, answer))

@@ -12,7 +12,18 @@ from dataclasses import asdict, dataclass
 
 from homekb.api.types import Entity
 
-ACTIONS = ("move_to", "find", "grasp", "place", "hand_over")
+SUBTASKS = {
+    "move_to": "Move to {where}",
+    "find": "Find {what} at {where}",
+    "grasp": "Grasp {what}",
+    "place": "Place {what} on {where}",
+    "hand_over": "Hand {what} over to the person",
+}
+"""Every kind of subtask and how it is said (``{where}``: the target, and its room when
+that is another; ``{what}``: the object). The simulation's executor runs each kind with
+its method ``_<kind>`` (sim/homekb_sim/executor.py)."""
+
+ACTIONS = tuple(SUBTASKS)
 
 
 @dataclass(frozen=True)
@@ -32,13 +43,7 @@ class Subtask:
         if self.room and self.target and self.room.iri != self.target.iri:
             where += f" in the {self.room.label}"
         what = f"the {self.obj.label}" if self.obj else ""
-        return {
-            "move_to": f"Move to {where}",
-            "find": f"Find {what} at {where}",
-            "grasp": f"Grasp {what}",
-            "place": f"Place {what} on {where}",
-            "hand_over": f"Hand {what} over to the person",
-        }[self.action]
+        return SUBTASKS[self.action].format(where=where, what=what)
 
     def to_json(self) -> dict:
         d = asdict(self)

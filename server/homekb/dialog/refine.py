@@ -1,12 +1,13 @@
 """Command refinement: from goals with unclear objects and places to one object, one place.
 
-One algorithm per action class (thesis Algorithm 5 for bring, and its siblings),
-all built on one search: which object is meant and where it is. The KB is asked
-first (check: stated and observed facts; infer: default places from class
-axioms), the user only when the KB cannot decide. The cases after Algorithm 5 are
-covered: a unique object and place; several objects (one or several places); no
-object matching the whole description, then an alternative place from the KB;
-several alternative places.
+The searches every action class's refinement (``homekb.dialog.actions``) is built on:
+which object is meant and where it is (``locate``, thesis Algorithm 5 lines 1-24), and
+which place a destination is (``choose_place``). The KB is asked first (check: stated
+and observed facts; infer: default places from class axioms), the user only when the
+KB cannot decide. The cases after Algorithm 5 are covered: a unique object and place;
+several objects (one or several places); no object matching the whole description,
+then an alternative place from the KB; several alternative places. The questions
+come from their types' modules (``homekb.api.questions``).
 
 Which question to ask is a policy. ``fixed`` follows the thesis's order (class,
 then general_pos / options_pos / specific_pos). ``best`` asks the question that
@@ -17,11 +18,11 @@ before open ones, so it needs fewer questions on average (bench/bench_dialog.py)
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
-from homekb.api import questions as dialog
+from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, options_pos, restate,
+                                  specific_pos)
 from homekb.lang.answers import Answer, AnswerSyntaxError, parse_answer
-from homekb.api.questions import Question, User
 from homekb.lang.grounding import Grounder, GroundingError
 from homekb.api.goals import Referent
 from homekb.api.types import Entity
@@ -185,30 +186,30 @@ class Refiner:
         options: list[tuple[float, int, Question]] = []
         n = len(hyps)
         if len(objs) > 1:
-            q = dialog.ask_class(ref.words if ref.kind == "class" else ref.entity.label)
+            q = class_.ask(ref.words if ref.kind == "class" else ref.entity.label)
             # A name splits only what the user can tell apart by name.
             options.append((_split(hyps, lambda h: h.obj.label.lower()), 0, q))
             colours = {o.iri: self._colour(o) for o in objs}
             if len({c for c in colours.values()}) > 1 and all(colours.values()):
-                q = dialog.ask_aspect("colour", about)
+                q = aspect.ask("colour", about)
                 options.append((_split(hyps, lambda h: colours[h.obj.iri]), 1, q))
         if placed and len(placed) == n:
             places = _unique_places(hyps)
             if 1 < len(places) <= 4:
-                q = dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
+                q = options_pos.ask([(p.label, self._room_label(p)) for p in places], about)
                 options.append((_split(hyps, lambda h: h.place.iri), 2, q))
             elif len(places) > 4:
-                options.append((1.5, 4, dialog.ask_general_pos(about)))
+                options.append((1.5, 4, general_pos.ask(about)))
         elif not placed:
             rooms = {h.room.iri for h in hyps if h.room is not None}
             if len(rooms) == 1 and all(h.room is not None for h in hyps):
                 room = hyps[0].room
-                q = dialog.ask_specific_pos(about, room.label)
+                q = specific_pos.ask(about, room.label)
                 options.append((1.2, 3, q))
             else:
-                options.append((1.5, 4, dialog.ask_general_pos(about)))
+                options.append((1.5, 4, general_pos.ask(about)))
         else:  # some placed, some not
-            options.append((1.5, 4, dialog.ask_general_pos(about)))
+            options.append((1.5, 4, general_pos.ask(about)))
         if self.policy == "fixed":
             return self._thesis_order(hyps, ref, about, options)
         options.sort(key=lambda o: (o[0], o[1]))
@@ -219,15 +220,15 @@ class Refiner:
         when several places remain (Algorithm 5 line 13), specific_pos within a room."""
         objs = _unique_objs(hyps)
         if len(objs) > 1:
-            return dialog.ask_class(ref.words if ref.kind == "class" else ref.entity.label)
+            return class_.ask(ref.words if ref.kind == "class" else ref.entity.label)
         rooms = {h.room.iri for h in hyps if h.room is not None}
         if all(h.place is None for h in hyps) and len(rooms) == 1 and all(h.room for h in hyps):
-            return dialog.ask_specific_pos(about, hyps[0].room.label)
+            return specific_pos.ask(about, hyps[0].room.label)
         places = _unique_places(hyps)
         if len(places) == 2 and len({p.label for p in places}) == 1 and ref.kind == "class" \
                 and not any(h.how == "known" for h in hyps):
-            return dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
-        return dialog.ask_general_pos(about)
+            return options_pos.ask([(p.label, self._room_label(p)) for p in places], about)
+        return general_pos.ask(about)
 
     def _ask_and_apply(self, question: Question, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
         current = question
@@ -329,17 +330,16 @@ class Refiner:
     def _restructure(self, q: Question, hyps: list[Hyp], about: str) -> Question:
         """The question again, with the options spelled out."""
         if q.label == "class":
-            return dialog.ask_class(q.about, [o.label for o in _unique_objs(hyps)])
+            return class_.ask(q.about, [o.label for o in _unique_objs(hyps)])
         if q.label == "aspect":
-            return dialog.ask_aspect("colour", about, sorted({c for h in hyps for c in self._colour(h.obj)}))
+            return aspect.ask("colour", about, sorted({c for h in hyps for c in self._colour(h.obj)}))
         room = next((h.room for h in hyps if h.room is not None and h.place is None), None)
         if room is not None:
-            return dialog.ask_specific_pos(about, room.label, [f.label for f in self.furniture_in(room)])
+            return specific_pos.ask(about, room.label, [f.label for f in self.furniture_in(room)])
         places = _unique_places(hyps)
         if places:
-            return dialog.ask_options_pos([(p.label, self._room_label(p)) for p in places], about)
-        return dialog.Question(q.label, q.text[:-1] + "? Please tell me a room or a piece of furniture.",
-                               q.expects, q.options, q.about)
+            return options_pos.ask([(p.label, self._room_label(p)) for p in places], about)
+        return restate(q)
 
     # ------------------------------------------------------------------ places
 
@@ -359,12 +359,9 @@ class Refiner:
     def _disambiguate_places(self, hyps: list[Hyp], ref: Referent, what: str) -> Entity:
         rooms = [h.room for h in hyps]
         if len({r.iri for r in rooms if r}) == len(hyps):
-            q = Question("options_pos", f"Which {ref.words} do you mean: "
-                         + dialog.join_or([f"the one in the {r.label}" for r in rooms]) + "?",
-                         "place", tuple(f"the {ref.words} in the {r.label}" for r in rooms), ref.describe())
+            q = options_pos.ask_which_place(ref.words, [r.label for r in rooms], ref.describe())
         else:
-            q = dialog.ask_class(ref.words, [h.obj.label for h in hyps])
-            q = replace(q, text=q.text.replace("do you want", "do you mean"), expects="place")
+            q = class_.ask_which_place(ref.words, [h.obj.label for h in hyps])
         kept = self._ask_and_apply(q, hyps, ref, ref.describe())
         kept = _dedupe(kept)
         if len(kept) != 1:
@@ -434,7 +431,7 @@ def _unique_places(hyps: list[Hyp]) -> list[Entity]:
 
 
 def _labels(entities) -> str:
-    return dialog.join_or([f"the {e.label}" for e in entities]).replace(" or ", " and ")
+    return join_or([f"the {e.label}" for e in entities]).replace(" or ", " and ")
 
 
 def _places(hyps: list[Hyp]) -> str:
@@ -444,7 +441,7 @@ def _places(hyps: list[Hyp]) -> str:
             continue
         room = f" in the {h.room.label}" if h.room and h.room.iri != h.place.iri else ""
         parts.append(f"the {h.place.label}{room}")
-    return dialog.join_or(list(dict.fromkeys(parts))).replace(" or ", " and ") or "nowhere"
+    return join_or(list(dict.fromkeys(parts))).replace(" or ", " and ") or "nowhere"
 
 
 def _plural(words: str) -> str:

@@ -1,0 +1,27 @@
+"""bring: fetch the object and hand it to the person (thesis Algorithm 5: "Bring me the
+soap").
+
+Verbs and grammar: ``grammar/actions/bring.lark`` (bring, give me, get me). The robot's
+hand is empty afterwards.
+"""
+
+from __future__ import annotations
+
+from homekb.api.goals import Goal
+from homekb.api.plan import Subtask
+from homekb.api.types import Entity
+from homekb.dialog.actions.base import Action, Planner
+
+ROLES = {"object": "object", "source": "location"}
+
+
+def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
+    hyp = p.go_and_find(goal)
+    p.grasp(hyp)
+    person = p.person()
+    p.add(p.move(person))
+    p.add(Subtask("hand_over", target=person, obj=hyp.obj))
+    return None
+
+
+ACTION = Action("bring", ROLES, refine)
