@@ -12,7 +12,7 @@ from lark import Lark, logger as lark_logger
 from lark.exceptions import UnexpectedInput
 
 from homekb.lang import commands
-from homekb.lang.commands import (ACTIONS, ACTIONS_DIR, MAX_COMMAND_LENGTH, RESERVED_WORDS, Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, _parser, _ToCommand, command_grammar, parse_command, resolve_pronouns)
+from homekb.lang.commands import (ACTIONS, ACTIONS_DIR, MAX_COMMAND_LENGTH, RESERVED_WORDS, Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, _ToCommand, command_grammar, parse_command, resolve_pronouns)
 from homekb.lang.lalr import lalr_parser_of
 from homekb.lang.verbs import VERBS, Verb
 from homekb.paths import GRAMMAR_DIR
