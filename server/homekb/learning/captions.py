@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from homekb.api import errors
+from homekb.lang.wordnet import wordnet
 from homekb.learning.images import IMAGE_SUFFIXES, SVG_SUFFIXES
 from homekb.learning.senses import hyponym_lemmas, is_dominant
 from homekb.learning.sources import ImageHit, ImageQuery, SearchResult, as_query
@@ -61,8 +62,6 @@ class CaptionEntry:
 
 @functools.lru_cache(maxsize=65536)
 def _lemma(token: str) -> str:
-    from homekb.lang.wordnet import wordnet
-
     return wordnet().morphy(token, "n") or token
 
 

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.api.questions import Question, User
+from homekb.learning.captions import _lemma, _query_term
 from homekb.learning.scoring import SenseScore
 from homekb.learning.senses import Sense
 
@@ -153,8 +154,6 @@ def confirm_question(s: Sense) -> Question:
 
 
 def _tokens(text: str) -> set[str]:
-    from homekb.learning.captions import _lemma
-
     return {_lemma(t) for t in re.findall(r"[a-z]+", text.lower()) if t not in _STOP and len(t) > 1}
 
 
@@ -185,8 +184,6 @@ def match_description(text: str, senses: Sequence[Sense]) -> Sense | None:
 
 def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
     """The one sense that ``words`` name by a synonym or its first hypernym ("a spanner")."""
-    from homekb.learning.captions import _query_term
-
     key = _query_term(words)
     if not key:
         return None

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from homekb.api import errors
+from homekb.lang.wordnet import wordnet
 from homekb.learning.images import IMAGE_SUFFIXES
 from homekb.learning.sources import ImageHit, ImageQuery, SearchResult, as_query
 
@@ -28,8 +29,6 @@ _FILE = re.compile(r"(n\d{8})[_-]")
 
 def wnid_synset(wnid: str) -> str:
     """NLTK's name of the synset with this WordNet ID ("n03481172" -> "hammer.n.02")."""
-    from homekb.lang.wordnet import wordnet
-
     m = _WNID.match(wnid)
     if not m:
         raise errors.InvalidArgument(f"not a WordNet noun ID: {wnid!r}")
@@ -40,8 +39,6 @@ def wnid_synset(wnid: str) -> str:
 
 
 def synset_wnid(synset: str) -> str:
-    from homekb.lang.wordnet import wordnet
-
     return "n%08d" % wordnet().synset(synset).offset()
 
 
@@ -55,8 +52,6 @@ class WnidImage:
 
 @functools.lru_cache(maxsize=8192)
 def _ancestors(synset: str) -> frozenset[str]:
-    from homekb.lang.wordnet import wordnet
-
     s = wordnet().synset(synset)
     return frozenset(x.name() for x in s.closure(lambda x: x.hypernyms() + x.instance_hypernyms()))
 
@@ -64,8 +59,6 @@ def _ancestors(synset: str) -> frozenset[str]:
 @functools.lru_cache(maxsize=8192)
 def _depth_below(general: str, specific: str) -> int:
     """Hypernym steps from ``specific`` up to ``general`` (0 when equal)."""
-    from homekb.lang.wordnet import wordnet
-
     if general == specific:
         return 0
     s = wordnet().synset(specific)

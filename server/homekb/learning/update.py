@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from homekb.api import errors
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.lang.grounding import Grounder, GroundingError
 from homekb.api.types import Entity, LiteralValue
 from homekb.api.vocab import HOME_NS, HW_NS, KNOWROB_NS
 from homekb.kb.knowledge import KnowledgeBase
@@ -163,8 +164,6 @@ def _free(base: str, taken: set[str]) -> str:
 def parse_where(kb: KnowledgeBase, text: str) -> Placement | None:
     """Where the user says the object is ("on the sideboard", "in the bedroom"), grounded
     to one place; None for "I don't know". Raises InvalidArgument / NotFound."""
-    from homekb.lang.grounding import Grounder, GroundingError
-
     try:
         ans = parse_answer(text, "place")
     except AnswerSyntaxError as exc:

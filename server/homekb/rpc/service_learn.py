@@ -28,6 +28,9 @@ import grpc
 from homekb.api.questions import Question
 from homekb.api.types import Entity
 from homekb.kb.knowledge import KnowledgeBase
+from homekb.learning.features import EfficientNetLite2
+from homekb.learning.images import IMAGE_SUFFIXES, ImageError
+from homekb.learning.learner import Learner, default_source
 from homekb.rpc.protoconv import entity_pb, question_pb
 from homekb.rpc.errors import invalid
 from homekb.rpc.handlers import Limits, checked_text
@@ -123,8 +126,6 @@ class LearnSession(StreamSession):
         self._outbox.put(lp.LearnEvent(learned=learned_pb(result)))
 
     def _run(self, teach: lp.Teach):
-        from homekb.learning.images import IMAGE_SUFFIXES, ImageError
-
         lim = self._limits
         name = checked_text(teach.name, "the name", lim.max_name_chars)
         where = (checked_text(teach.where, "where", lim.max_command_chars, required=False) or None
@@ -207,9 +208,6 @@ class LearnService:
 
     def learner(self, images, ask: str):
         """A Learner over the server's KB, with the shared backbone and image source."""
-        from homekb.learning.features import EfficientNetLite2
-        from homekb.learning.learner import Learner, default_source
-
         with self._lock:
             if self._backbone is None:
                 self._backbone = _LockedBackbone(EfficientNetLite2())
