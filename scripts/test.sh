@@ -1,12 +1,28 @@
 #!/usr/bin/env bash
-# Sets everything up (scripts/setup.sh), then runs all tests: the pytest suites under tests/,
-# which also run every prolog/*.plt plunit suite (tests/test_plunit.py).
+# Sets everything up (scripts/setup.sh), checks the layer contracts (lint-imports, the
+# [tool.importlinter] contracts in pyproject.toml) and the lint rules (ruff check,
+# [tool.ruff]), then runs all tests: the pytest suites under tests/, which also run every
+# prolog/*.plt plunit suite (tests/test_plunit.py).
 # Extra arguments go to pytest:  bash scripts/test.sh -q -k wordnet
-# Exits non-zero when a test fails, and when no test was collected (pytest status 5).
+# Exits non-zero when a contract or a lint rule is broken (before any test runs), when a
+# test fails, and when no test was collected (pytest status 5).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 bash scripts/setup.sh
+
+# Both checks run, so that one run shows everything to fix; either failing stops here.
+lint_failed=()
+echo "homekb test: .venv/bin/lint-imports (layer contracts)"
+.venv/bin/lint-imports --no-logo </dev/null || lint_failed+=("lint-imports: an import crosses a layer boundary (see above; the layers are in docs/architecture.md)")
+echo "homekb test: .venv/bin/ruff check"
+.venv/bin/ruff check </dev/null || lint_failed+=("ruff check: lint errors (see above)")
+if ((${#lint_failed[@]})); then
+    for why in "${lint_failed[@]}"; do
+        echo "homekb test: FAILED: $why" >&2
+    done
+    exit 1
+fi
 
 echo "homekb test: .venv/bin/python -m pytest $*"
 rc=0
