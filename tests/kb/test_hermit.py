@@ -1,6 +1,6 @@
 """Our OWL inferences against HermiT's, on the home ontology plus the thesis house.
 
-KnowRob's users report inferences it misses that Protégé (HermiT) makes (DESIGN.md §7),
+KnowRob's users report inferences it misses that Protégé (HermiT) makes,
 so we compare ours with HermiT on the whole home knowledge:
 
 * class memberships: every named individual × every named class, both ways through

@@ -1,4 +1,4 @@
-"""Loading the real KnowRob ontology beside ours (DESIGN.md §4), and DL queries over it.
+"""Loading the real KnowRob ontology beside ours, and DL queries over it.
 
 ``knowrob-2016-11-24.owl`` (RDF/XML, about 5,000 triples, 951 classes) lives outside the
 checkout, in ``../shared/ontologies/``; without it these tests skip. The classes the
