@@ -7,14 +7,11 @@ and asserts the kinds and labels of the questions and what the robot settled on.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from homekb.api.questions import ScriptedUser
 from homekb.dialog.interpret import Interpreter, parse_goals
 from homekb.api.types import LiteralValue
-from homekb.kb.knowledge import KnowledgeBase
 from homekb.paths import DEFAULT_WORLD
 
 
