@@ -19,6 +19,8 @@ from homekb.api.protocol import KnowledgeAPI, declared_methods
 from homekb.api.types import Place
 from homekb.api.vocab import HOME_NS, HW_NS
 from homekb.kb.knowledge import KnowledgeBase
+from homekb.lang.answers import parse_answer
+from homekb.lang.grounding import Grounder
 from homekb.rpc.client import HomekbClient
 from homekb_server import start_server
 
@@ -213,3 +215,14 @@ def test_facts_and_names_for_grounding(impl):
     assert senses and all(".n." in sense.value for _, sense in senses)  # WordNet synsets, e.g. mug.n.04
     position = impl.position("kitchen")
     assert set(position) == {"x", "y"} and impl.position("mug") == {}
+
+
+@pytest.mark.parametrize("text,expects,role", [("on the shelf in the bedroom", "place", "location"),
+                                               ("a drink", "thing", "object"),
+                                               ("the books", "thing", "object")])
+def test_grounding_runs_over_either_and_finds_the_same(facade, client, text, expects, role):
+    """Grounding takes any KnowledgeAPI: over the client it finds what it finds in-process."""
+    phrase = parse_answer(text, expects=expects).phrase
+    local = Grounder(facade).ground(phrase, role)
+    assert local.members
+    assert Grounder(client).ground(phrase, role) == local

@@ -10,11 +10,10 @@ import pytest
 
 from homekb.api import errors
 from homekb.api.types import Entity, LiteralValue
-from homekb.lang.manchester import DLSyntaxError
-
-HOME = "https://w3id.org/homekb/ontology#"
-HW = "https://w3id.org/homekb/world#"
-KNOWROB = "http://knowrob.org/kb/knowrob.owl#"
+from homekb.api.errors import DLSyntaxError
+from homekb.api.vocab import HOME_NS as HOME
+from homekb.api.vocab import HW_NS as HW
+from homekb.api.vocab import KNOWROB_NS as KNOWROB
 
 
 def names(entities) -> set[str]:

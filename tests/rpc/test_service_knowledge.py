@@ -22,6 +22,7 @@ from google.protobuf import empty_pb2
 from homekb.api import errors
 from homekb.rpc.client import HomekbClient
 from homekb.api.types import LiteralValue
+from homekb.api.vocab import HOME_NS, HW_NS
 from homekb.rpc.errors import ERROR_KEY, ServiceError
 from homekb.v1 import knowledge_pb2 as kn
 from homekb.v1 import knowledge_pb2_grpc, types_pb2
@@ -177,7 +178,7 @@ def test_every_knowledge_rpc_answers(remote, stub):
     assert (known.place.name, known.property.name) == ("dining_table", "isOn")
     assert call("RoomOf", ind(individual="bottle of water")).entity.name == "living_room"
     assert not call("RoomOf", ind(individual="hammer")).HasField("entity")
-    (mug,) = call("Facts", kn.IrisRequest(iris=["https://w3id.org/homekb/world#mug"])).facts
+    (mug,) = call("Facts", kn.IrisRequest(iris=[HW_NS + "mug"])).facts
     assert mug.entity.name == "mug" and mug.is_graspable and not mug.is_room and mug.defaults
     at = call("Position", ind(individual="kitchen"))
     assert at.HasField("x") and at.HasField("y")
@@ -185,7 +186,7 @@ def test_every_knowledge_rpc_answers(remote, stub):
     assert {e.name for e in call("Candidates", kn.ResolveRequest(name="sofa")).entities} == {"sofa", "Sofa"}
     assert any(e.key == "salad bowl" for e in call("Lexicon", empty_pb2.Empty()).entries)
     senses = call("AnnotationValues", kn.PropertyRequest(
-        property="https://w3id.org/homekb/ontology#wordnetSense")).annotations
+        property=HOME_NS + "wordnetSense")).annotations
     assert any(a.subject.name == "Mug" for a in senses)
     (shelf,) = call("ResolvePlace", kn.PlaceTextRequest(text="on the shelf in the bedroom")).places
     assert (shelf.label, shelf.is_room, shelf.room_label) == ("shelf", False, "bedroom")
@@ -224,8 +225,8 @@ def test_export_is_turtle_that_rdflib_reads(remote, tmp_path):
     n = remote.export(target)
     g = rdflib.Graph().parse(target, format="turtle")
     assert len(g) == n == remote.stats().triples
-    mug = rdflib.URIRef("https://w3id.org/homekb/world#mug")
-    assert (mug, rdflib.RDF.type, rdflib.URIRef("https://w3id.org/homekb/ontology#Mug")) in g
+    mug = rdflib.URIRef(HW_NS + "mug")
+    assert (mug, rdflib.RDF.type, rdflib.URIRef(HOME_NS + "Mug")) in g
 
 
 def test_export_of_a_big_kb_comes_in_chunks(writes_remote):
@@ -237,7 +238,7 @@ def test_export_of_a_big_kb_comes_in_chunks(writes_remote):
     assert len(text.encode()) > 2 * 256 * 1024
     g = rdflib.Graph().parse(data=text, format="turtle")
     assert len(g) == n
-    assert (rdflib.URIRef("https://w3id.org/homekb/world#thing_7"), rdflib.RDFS.label,
+    assert (rdflib.URIRef(HW_NS + "thing_7"), rdflib.RDFS.label,
             rdflib.Literal("ding 7 – ünïcödé " + "x" * 2000, lang="de")) in g
     assert writes_remote.retract_facts(facts, graph="bulk").accepted
 
@@ -462,8 +463,8 @@ def test_writes_on_an_inconsistent_kb_report_its_violations(tmp_path):
 
     data = tmp_path / "data"
     bad = tmp_path / "bad.ttl"
-    bad.write_text("@prefix home: <https://w3id.org/homekb/ontology#> .\n"
-                   "@prefix hw: <https://w3id.org/homekb/world#> .\n"
+    bad.write_text(f"@prefix home: <{HOME_NS}> .\n"
+                   f"@prefix hw: <{HW_NS}> .\n"
                    "hw:mug a home:Sofa .\n")
     assert run_homekb("kb", "import", str(bad), data_dir=data).returncode == 0
     srv = start_server(data)
