@@ -19,6 +19,10 @@ WORLDS_DIR = KB_DIR / "worlds"
 DEFAULT_WORLD = WORLDS_DIR / "thesis_house.yaml"
 NLTK_DATA_DIR = ROOT / ".venv" / "nltk_data"
 
+# Captioned pictures from Debian packages (openclipart-svg, tuxpaint-stamps-default)
+OPENCLIPART_DIR = Path("/usr/share/openclipart/svg")
+TUXPAINT_DIR = Path("/usr/share/tuxpaint/stamps")
+
 
 def default_data_dir() -> Path:
     """The KB's data directory when none is given: ``$HOMEKB_DATA`` or ``~/.local/share/homekb``."""

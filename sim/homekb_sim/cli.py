@@ -79,22 +79,27 @@ def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | Non
     server's address to reason with over gRPC (default: a fresh in-process KB per episode)."""
     # The simulator loads here, when episodes run: see the module's docstring.
     from homekb_sim.report import format_episode, steps_table, write_report
+    from homekb_sim.reasoner import Reasoner
     from homekb_sim.runner import run_episode
 
-    reasoner = None
+    client = None
     if server is not None:
-        from homekb_sim.reasoner_grpc import GrpcReasoner
+        # The composition root for --server: the one place the sim names the gRPC client.
+        from homekb.client import HomekbClient
 
-        reasoner = GrpcReasoner.connect(server)
+        client = HomekbClient(server)
     runs = []
-    for ep in episodes:
-        if reasoner is not None:
-            reasoner.policy = ep.policy
-        result = run_episode(ep, reasoner, gui=gui)
-        runs.append(result)
-        if not quiet:
-            out.write(format_episode(result) + "\n\n")
-            out.flush()
+    try:
+        for ep in episodes:
+            reasoner = Reasoner(client, ep.policy) if client is not None else None
+            result = run_episode(ep, reasoner, gui=gui)
+            runs.append(result)
+            if not quiet:
+                out.write(format_episode(result) + "\n\n")
+                out.flush()
+    finally:
+        if client is not None:
+            client.close()
     out.write(steps_table(runs) + "\n")
     if report is not None:
         write_report(runs, report)

@@ -21,6 +21,7 @@ import yaml
 
 from homekb.api import errors
 from homekb.api.questions import LABELS
+from homekb import paths
 from homekb.paths import DEFAULT_WORLD
 from homekb.world import ID_PATTERN, Placement, World, WorldError, WorldObject, load_strict_yaml, load_world
 
@@ -268,8 +269,6 @@ class _Checker:
         if not isinstance(value, list) or not value:
             self.err("learn", "expected a non-empty list of {name, image, where, answers, truth}")
             return ()
-        from homekb.learning import captions
-
         out, added = [], []
         for i, item in enumerate(value):
             path = f"learn[{i}]"
@@ -291,7 +290,7 @@ class _Checker:
             else:
                 for prefix, const in IMAGE_ROOTS.items():
                     if image.startswith(prefix):
-                        file = getattr(captions, const) / image[len(prefix):]
+                        file = getattr(paths, const) / image[len(prefix):]
                         break
                 else:
                     file = (self.dir / image).resolve()
@@ -344,14 +343,13 @@ class _Checker:
 
     def sense(self, path: str, name: Any, value: Any) -> str | None:
         """A noun sense of the learned word, as WordNet names it ("durian.n.02")."""
-        from homekb.learning.senses import senses_of
-        from homekb.testing.senses import TruthfulSenseUser
+        from homekb.testing.senses import TruthfulSenseUser  # WordNet loads only for learn steps
 
         if not isinstance(value, str) or not re.fullmatch(r"[a-z_.'-]+\.n\.\d\d", value):
             self.err(path, f"expected a WordNet noun sense such as durian.n.02, got {value!r}")
             return None
         try:
-            TruthfulSenseUser(value, senses_of(str(name)))   # the user the runner will make
+            TruthfulSenseUser.of_word(value, str(name))   # the user the runner will make
         except errors.KBError as exc:
             self.err(path, str(exc))
             return None

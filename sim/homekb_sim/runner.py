@@ -25,7 +25,7 @@ from homekb.world import Placement
 
 from homekb_sim.episode import Command, Episode, Expectation, LearnStep, UserSpec
 from homekb_sim.executor import Event, Execution, Executor
-from homekb_sim.reasoner import InProcessReasoner, Learned, Reasoner
+from homekb_sim.reasoner import Learned, Reasoner
 from homekb_sim.simulation import Simulation
 
 HW = str(_HW)
@@ -146,14 +146,14 @@ def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool
     start = time.perf_counter()
     if reasoner is not None:
         return _run(episode, reasoner, gui, on_event, start)
-    from homekb.kb.knowledge import KnowledgeBase
+    # The composition root: only an episode run without a reasoner opens a KB in this process.
+    from homekb.brain import open_brain
     from homekb.paths import default_data_dir
 
     cache = str(learning_data) if learning_data is not None else str(default_data_dir())
     with tempfile.TemporaryDirectory(prefix="homekb-episode-") as data:
-        with KnowledgeBase(data, world=episode.world_path) as kb:
-            return _run(episode, InProcessReasoner(kb, episode.policy, learning_data=cache),
-                        gui, on_event, start)
+        with open_brain(data, world=episode.world_path, learning_data=cache) as brain:
+            return _run(episode, Reasoner(brain, episode.policy), gui, on_event, start)
 
 
 def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], dict[str, Placement]]:
@@ -162,11 +162,10 @@ def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], d
     furniture = {f.id for f in episode.world.furniture}
     rooms = {r.id for r in episode.world.rooms}
     if episode.learn:
-        from homekb.learning.senses import senses_of
-        from homekb.testing.senses import TruthfulSenseUser
+        from homekb.testing.senses import TruthfulSenseUser  # WordNet loads only for learn steps
     for step in episode.learn:
         t0 = time.perf_counter()
-        user = _Recording(TruthfulSenseUser(step.sense, senses_of(step.name)) if step.sense
+        user = _Recording(TruthfulSenseUser.of_word(step.sense, step.name) if step.sense
                           else ScriptedUser(list(step.answers)))
         learned = reasoner.learn(step.name, str(step.image), step.where, user, step.images, step.ask)
         if learned.instance != HW + step.object:

@@ -5,14 +5,16 @@ from __future__ import annotations
 
 from conftest import REPO, run_homekb
 from homekb_sim.episode import load_episode
-from homekb_sim.reasoner_grpc import GrpcReasoner
+from homekb.client import HomekbClient
+from homekb_sim.reasoner import Reasoner
 from homekb_sim.runner import run_episode
 
 EPISODES = REPO / "episodes" / "table_2_4"
 
 
 def test_find_the_makeup_over_grpc(server):
-    reasoner = GrpcReasoner.connect(server.address)
+    client = HomekbClient(server.address)
+    reasoner = Reasoner(client)
     try:
         run = run_episode(load_episode(EPISODES / "05_find_the_makeup.yaml"), reasoner)
         assert run.ok, [c.message for c in run.commands] + [c.detail for c in run.checks]
@@ -26,7 +28,7 @@ def test_find_the_makeup_over_grpc(server):
         assert reasoner.resolve_place("on the shelf in the bedroom")[0].iri.endswith("bedroom_shelf")
         assert reasoner.resolve_place("in the kitchen")[0].is_room
     finally:
-        reasoner.close()
+        client.close()
 
 
 def test_cli_episode_run_with_server(server):

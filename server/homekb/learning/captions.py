@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from homekb.api import errors
+from homekb.paths import OPENCLIPART_DIR, TUXPAINT_DIR
 from homekb.lang.wordnet import wordnet
 from homekb.learning.images import IMAGE_SUFFIXES, SVG_SUFFIXES
 from homekb.learning.senses import hyponym_lemmas, is_dominant
@@ -35,8 +36,6 @@ from homekb.learning.sources import ImageHit, ImageQuery, SearchResult, as_query
 __all__ = ["Corpus", "CaptionEntry", "CaptionIndex", "OPENCLIPART_DIR", "TUXPAINT_DIR",
            "default_corpora", "user_corpus", "caption_terms", "caption_head_terms", "FolderRegistry"]
 
-OPENCLIPART_DIR = Path("/usr/share/openclipart/svg")
-TUXPAINT_DIR = Path("/usr/share/tuxpaint/stamps")
 INDEX_VERSION = 2
 KIND_DEPTH = 4          # how far below a hypernym the kind tier looks
 

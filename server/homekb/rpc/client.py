@@ -35,7 +35,8 @@ from google.protobuf import empty_pb2
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation
 from homekb.api.protocol import Declared, Text, declared_methods
-from homekb.api.questions import Question, ScriptedUser, User
+from homekb.api.learned import relation_of
+from homekb.api.robot import Answerer, as_user
 from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
 from homekb.api.vocab import OBSERVATIONS_GRAPH
 from homekb.rpc import protoconv as pc
@@ -49,9 +50,6 @@ from homekb.v1 import learn_pb2_grpc
 
 SERVER_ENV = "HOMEKB_SERVER"
 TOKEN_ENV = "HOMEKB_TOKEN"
-
-Answerer = User | Callable[[Question], "str | None"]
-
 
 @dataclass(frozen=True)
 class WriteOutcome:
@@ -69,22 +67,6 @@ class WriteOutcome:
 class DialogStatus:
     active_dialogs: int
     max_dialogs: int
-
-
-class _CallbackUser:
-    def __init__(self, fn: Callable[[Question], str | None]) -> None:
-        self._fn = fn
-
-    def answer(self, question: Question) -> str | None:
-        return self._fn(question)
-
-
-def _as_user(user: Answerer | None, answers: Sequence[str] | None) -> User:
-    if user is not None and answers is not None:
-        raise TypeError("give answers or user, not both")
-    if user is None:
-        return ScriptedUser(list(answers or []))
-    return user if hasattr(user, "answer") else _CallbackUser(user)  # type: ignore[arg-type]
 
 
 class Conversation:
@@ -106,14 +88,16 @@ class Conversation:
             yield message
 
     def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
-            policy: str = "best",
+            policy: str = "best", plan_acts: bool = True,
             on_progress: Callable[[cmd.ExecutionProgress], None] | None = None) -> Interpretation:
         """Give a command; answer each question with ``user`` (anything with
-        ``answer(question)``, or a function) or from ``answers`` in order."""
+        ``answer(question)``, or a function) or from ``answers`` in order. ``plan_acts`` False:
+        the plan's subtasks are not counted as act steps (the caller executes them)."""
         if policy not in pc.POLICIES:
             raise errors.InvalidArgument(f"policy must be one of {', '.join(pc.POLICIES)}, not {policy!r}")
-        answerer = _as_user(user, answers)
-        self._outgoing.put(cmd.ClientTurn(say=cmd.Say(text=text, policy=pc.POLICIES[policy])))
+        answerer = as_user(user, answers)
+        self._outgoing.put(cmd.ClientTurn(say=cmd.Say(text=text, policy=pc.POLICIES[policy],
+                                                       plan_acts=plan_acts)))
         plan = cmd.Plan()
         try:
             for turn in self._responses:
@@ -177,6 +161,27 @@ class LearnOutcome:
     @property
     def message(self) -> str:
         return self.learned.message
+
+    @property
+    def instance(self) -> str | None:
+        """The new individual's IRI (None when nothing was learned)."""
+        return self.learned.update.instance.iri or None
+
+    @property
+    def place(self) -> str | None:
+        """Where the KB now believes the new object is (None: unknown)."""
+        update = self.learned.update
+        return update.place.iri if update.HasField("place") and update.place.iri else None
+
+    @property
+    def relation(self) -> str:
+        """How it is at its place: "on", "in" or "room"."""
+        return relation_of(self.learned.update.location_property)
+
+    @property
+    def questions(self) -> int:
+        """How many questions the robot asked."""
+        return len(self.learned.dialog)
 
     def to_json(self) -> dict:
         from google.protobuf.json_format import MessageToDict
@@ -337,11 +342,11 @@ class HomekbClient:
         return Conversation(self, timeout)
 
     def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
-            policy: str = "best", timeout: float | None = None) -> Interpretation:
+            policy: str = "best", plan_acts: bool = True, timeout: float | None = None) -> Interpretation:
         """Give the robot a command, as ``homekb say``: answers from ``answers`` in order or
         from ``user`` (an object with ``answer(question)``, or a function of the question)."""
         with self.conversation(timeout) as conv:
-            return conv.say(text, answers=answers, user=user, policy=policy)
+            return conv.say(text, answers=answers, user=user, policy=policy, plan_acts=plan_acts)
 
     def parse(self, text: str) -> list[Goal]:
         """The goals of a command, grounded, before refinement (as ``homekb parse``)."""
@@ -372,7 +377,7 @@ class HomekbClient:
         ``answers``; ``on_progress`` and ``on_senses`` see the turns as they come."""
         if ask not in _ASK:
             raise errors.InvalidArgument(f"ask must be one of {', '.join(_ASK)}, not {ask!r}")
-        answerer = _as_user(user, answers)
+        answerer = as_user(user, answers)
         if isinstance(image, bytes):
             data, image_name = image, ""
         else:

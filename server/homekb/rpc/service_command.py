@@ -45,7 +45,9 @@ class DialogSession(StreamSession):
             if policy is None:
                 raise invalid(f"unknown policy {message.say.policy}; use one of "
                               + ", ".join(cmd.Policy.Name(v) for v in pc.POLICY_NAMES))
-            result = Interpreter(self._service.kb, policy=policy).run(text, StreamUser(self))
+            plan_acts = message.say.plan_acts if message.say.HasField("plan_acts") else True
+            result = Interpreter(self._service.kb, policy=policy, plan_acts=plan_acts).run(
+                text, StreamUser(self))
             self._outbox.put(cmd.RobotTurn(plan=pc.plan_pb(result)))
             self._outbox.put(cmd.RobotTurn(result=pc.result_pb(result)))
 

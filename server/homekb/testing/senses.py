@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from homekb.api import errors
 from homekb.api.questions import Question
 from homekb.learning.choose import with_article
-from homekb.learning.senses import Sense
+from homekb.learning.senses import Sense, senses_of
 
 __all__ = ["TruthfulSenseUser"]
 
@@ -36,6 +36,11 @@ class TruthfulSenseUser:
                                          f" (its senses: {offered})")
         self.truth = found[0]
         self.asked: list[Question] = []
+
+    @classmethod
+    def of_word(cls, truth: str, word: str) -> TruthfulSenseUser:
+        """The user for ``word``'s noun senses in WordNet (the senses learning will offer)."""
+        return cls(truth, senses_of(word))
 
     def answer(self, q: Question) -> str:
         self.asked.append(q)

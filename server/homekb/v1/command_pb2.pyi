@@ -19,12 +19,14 @@ POLICY_BEST: Policy
 POLICY_FIXED: Policy
 
 class Say(_message.Message):
-    __slots__ = ("text", "policy")
+    __slots__ = ("text", "policy", "plan_acts")
     TEXT_FIELD_NUMBER: _ClassVar[int]
     POLICY_FIELD_NUMBER: _ClassVar[int]
+    PLAN_ACTS_FIELD_NUMBER: _ClassVar[int]
     text: str
     policy: Policy
-    def __init__(self, text: _Optional[str] = ..., policy: _Optional[_Union[Policy, str]] = ...) -> None: ...
+    plan_acts: bool
+    def __init__(self, text: _Optional[str] = ..., policy: _Optional[_Union[Policy, str]] = ..., plan_acts: _Optional[bool] = ...) -> None: ...
 
 class Answer(_message.Message):
     __slots__ = ("text",)
