@@ -110,11 +110,11 @@ def queries_for(room: str, obj: str, knowrob: bool) -> list[dict[str, Any]]:
 def thesis_abox(workdir: Path) -> Path:
     sys.path.insert(0, str(REPO / "server"))
     from homekb.paths import DEFAULT_WORLD
-    from homekb.world import default_class_resolver, load_world
+    from homekb.world import default_class_resolver, load_world, world_turtle
 
     path = workdir / "thesis_house.ttl"
     if not path.exists():
-        path.write_text(load_world(DEFAULT_WORLD, default_class_resolver()).to_turtle(), encoding="utf-8")
+        path.write_text(world_turtle(load_world(DEFAULT_WORLD, default_class_resolver())), encoding="utf-8")
     return path
 
 
@@ -213,7 +213,7 @@ def build_dataset(name: str, workdir: Path, knowrob_path: Path) -> dict[str, Any
         if not knowrob_path.is_file():
             return None
         abox = thesis_abox(workdir)
-        return {"name": "knowrob", "title": f"knowrob.owl + home ontology + thesis house",
+        return {"name": "knowrob", "title": "knowrob.owl + home ontology + thesis house",
                 "files": [[str(ONTOLOGY), "turtle"], [str(abox), "turtle"], [str(knowrob_path), "xml"]],
                 "abox_triples": None, "queries": queries_for(HW + "kitchen", HW + "mug", knowrob=True)}
     size = parse_size(name)

@@ -57,12 +57,12 @@ def short(iri: str) -> str:
 
 def home_graph() -> rdflib.Graph:
     """The home ontology and the thesis house, as the KB loads them by default."""
-    from homekb.world import default_class_resolver, load_world
+    from homekb.world import default_class_resolver, load_world, world_turtle
 
     g = rdflib.Graph()
     for path in sorted(ONTOLOGY_DIR.glob("*.ttl")):
         g.parse(path, format="turtle")
-    g.parse(data=load_world(DEFAULT_WORLD, default_class_resolver()).to_turtle(), format="turtle")
+    g.parse(data=world_turtle(load_world(DEFAULT_WORLD, default_class_resolver())), format="turtle")
     return g
 
 

@@ -13,7 +13,7 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import OWL, RDF, RDFS, SKOS
 from rdflib.namespace import XSD as _XSD
 
-from homekb.world import (HOME, HW, KNOWROB, World, WorldError, class_resolver_from_turtle, load_world, parse_world)
+from homekb.world import (HOME, HW, KNOWROB, World, WorldError, class_resolver_from_turtle, load_world, parse_world, world_turtle)
 
 XSD_BOOLEAN, XSD_STRING, XSD_DOUBLE = _XSD.boolean, _XSD.string, _XSD.double
 del _XSD  # a DefinedNamespace warns when pytest probes module attributes
@@ -46,7 +46,7 @@ def house(resolver) -> World:
 @pytest.fixture(scope="module")
 def abox(house) -> rdflib.Graph:
     g = rdflib.Graph()
-    g.parse(data=house.to_turtle(), format="turtle")
+    g.parse(data=world_turtle(house), format="turtle")
     return g
 
 
@@ -479,7 +479,7 @@ def test_hostile_labels_stay_plain_literals(tmp_path, resolver):
     data["objects"][0]["colour"] = "red\"> ; a owl:Thing"
     world = load_world(write(tmp_path, data), resolver)
     g = rdflib.Graph()
-    g.parse(data=world.to_turtle(), format="turtle")
+    g.parse(data=world_turtle(world), format="turtle")
     assert (HW.mug, RDFS.label, Literal(HOSTILE)) in g
     assert set(g.objects(HW.mug, SKOS.altLabel)) == {Literal('say "hi" @prefix x: <y> .'), Literal("ok")}
     assert (HW.mug, HOME.colour, Literal("red\"> ; a owl:Thing")) in g

@@ -144,14 +144,14 @@ class KnowledgeBase:
             self._write_sources(sources)
         if self.world_path is None:
             return
-        from homekb.world import load_world
+        from homekb.world import load_world, world_turtle  # rdflib loads only when a world is (re)read
 
         world_key = hashlib.sha256(str(self.world_path.resolve()).encode()
                                    + _file_digest(self.world_path).encode()).hexdigest() \
             if self.world_path.exists() else None
         self.world = load_world(self.world_path, self._class_iri)
         if sources.get(WORLD_GRAPH, {}).get("digest") != world_key or WORLD_GRAPH not in present:
-            self._call("load_text", text=self.world.to_turtle(), format="turtle", graph=WORLD_GRAPH)
+            self._call("load_text", text=world_turtle(self.world), format="turtle", graph=WORLD_GRAPH)
             sources[WORLD_GRAPH] = {"file": str(self.world_path), "digest": world_key}
             self._write_sources(sources)
 

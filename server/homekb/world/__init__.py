@@ -2,7 +2,7 @@
 
 A world file is what a user writes to describe a home. Two consumers are built from
 the same file: the knowledge base, which gets the ABox triples of
-:meth:`World.to_turtle` (what the KB is meant to *know*), and the pybullet
+``world_turtle(world)`` (what the KB is meant to *know*), and the pybullet
 simulation, which gets the geometry and the *ground truth* of where every object
 really is (:meth:`World.ground_truth`), the objects whose location the KB is not told
 (``location_known: false``) included. Functions in, frozen dataclasses out; no state.

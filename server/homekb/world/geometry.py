@@ -10,10 +10,25 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import Protocol
 
-if TYPE_CHECKING:  # model.py uses rectangle(); these are only argument types here
-    from homekb.world.model import Doorway, Room
+
+class Room(Protocol):
+    """What the wall functions read of a room (``model.Room`` has it; model.py imports this module)."""
+
+    @property
+    def extent(self) -> tuple[float, float, float, float]: ...
+
+
+class Doorway(Protocol):
+    """What ``door_zone`` reads of a doorway (``model.Doorway`` has it)."""
+
+    @property
+    def at(self) -> tuple[float, float]: ...
+    @property
+    def normal(self) -> tuple[float, float]: ...
+    @property
+    def width(self) -> float: ...
 
 #: How far (m) a doorway's ``at`` may be off the wall line, and rooms' walls apart.
 WALL_TOLERANCE = 0.05

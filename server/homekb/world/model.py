@@ -14,15 +14,11 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from rdflib import Namespace
 
 from homekb.api.vocab import HOME_NS, HW_NS, KNOWROB_NS
 from homekb.world import geometry
-
-if TYPE_CHECKING:
-    from rdflib import Graph
 
 KNOWROB = Namespace(KNOWROB_NS)
 HOME = Namespace(HOME_NS)
@@ -234,17 +230,3 @@ class World:
     def iri(entity_id: str) -> str:
         """The IRI of an individual of the world: ``hw:<id>``."""
         return str(HW[entity_id])
-
-    # -- RDF ----------------------------------------------------------------------
-
-    def to_graph(self) -> Graph:
-        """The ABox of this world as an rdflib graph (labels are plain literals)."""
-        from homekb.world.rdf import world_graph  # rdf.py builds on this module
-
-        return world_graph(self)
-
-    def to_turtle(self) -> str:
-        """The ABox of this world as Turtle text."""
-        from homekb.world.rdf import world_turtle
-
-        return world_turtle(self)
