@@ -14,7 +14,7 @@ bash scripts/setup.sh
 # Both checks run, so that one run shows everything to fix; either failing stops here.
 lint_failed=()
 echo "homekb test: .venv/bin/lint-imports (layer contracts)"
-.venv/bin/lint-imports --no-logo </dev/null || lint_failed+=("lint-imports: an import crosses a layer boundary (see above; the layers are in docs/architecture.md)")
+.venv/bin/lint-imports --no-logo </dev/null || lint_failed+=("lint-imports: an import breaks a layer contract (see above; docs/architecture.md says what may import what)")
 echo "homekb test: .venv/bin/ruff check"
 .venv/bin/ruff check </dev/null || lint_failed+=("ruff check: lint errors (see above)")
 if ((${#lint_failed[@]})); then
