@@ -65,8 +65,8 @@ def open_kb(args: argparse.Namespace) -> KnowledgeBase:
 
 def open_client(args: argparse.Namespace) -> HomekbClient:
     """A client of the server that --server names, with --tls-ca and --token-file read."""
-    # gRPC and the wire messages load only for --server: every local command starts
-    # without them (they are a fifth of its start-up time).
+    # gRPC and the wire messages load only for --server: local commands start without
+    # them, about 0.2 s sooner (of under a second).
     from homekb.rpc.client import HomekbClient
 
     try:
