@@ -22,6 +22,7 @@ from homekb.api import errors
 from homekb.paths import ROOT
 
 from homekb_sim.episode import Episode, EpisodeError, load_episode
+from homekb_sim.reasoner import Reasoner
 
 EPISODES_DIR = ROOT / "episodes"
 #: The thesis's chapter 2 experiment: Table 2.4, then the dialog examples.
@@ -79,7 +80,6 @@ def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | Non
     server's address to reason with over gRPC (default: a fresh in-process KB per episode)."""
     # The simulator loads here, when episodes run: see the module's docstring.
     from homekb_sim.report import format_episode, steps_table, write_report
-    from homekb_sim.reasoner import Reasoner
     from homekb_sim.runner import run_episode
 
     client = None
