@@ -105,7 +105,7 @@ def run_episodes(episodes: Sequence[Episode], out: TextIO, *, report: Path | Non
         write_report(runs, report)
         out.write(f"report: {report}\n")
     if map_path is not None:
-        from homekb_sim.mapdraw import write_map
+        from homekb_sim.mapdraw import write_map  # the map (and its runs) only when asked for
 
         write_map(runs, map_path)
         out.write(f"map: {map_path}\n")

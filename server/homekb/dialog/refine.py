@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, options_pos, restate,
                                   specific_pos)
 from homekb.lang.answers import Answer, AnswerSyntaxError, parse_answer
-from homekb.lang.grounding import Grounder, GroundingError
+from homekb.lang.grounding import Grounder, GroundingError, plural
 from homekb.api.goals import Referent
 from homekb.api.types import Entity
 from homekb.kb.knowledge import KnowledgeBase
@@ -74,7 +74,7 @@ class Refiner:
         if not ref.members:
             raise TaskFailed(f"I cannot complete the task: there is no {ref.words} in this house.")
         if ref.kind == "class":
-            self.record.add("check", f"Check which objects are {_plural(ref.words)}: "
+            self.record.add("check", f"Check which objects are {plural(ref.words)}: "
                             + _labels(ref.members))
         else:
             self.record.add("check", f"Check that the {ref.words} is in the KB: {ref.entity.label}")
@@ -351,7 +351,7 @@ class Refiner:
             self.record.add("check", f"Check {what}: the {ref.members[0].label}"
                             + self._in_room(ref.members[0]))
             return ref.members[0]
-        self.record.add("check", f"Check which are {_plural(ref.words)}: " + _labels(ref.members))
+        self.record.add("check", f"Check which are {plural(ref.words)}: " + _labels(ref.members))
         self.grounder.facts.prefetch(ref.members)
         hyps = [Hyp(m, m, self._room(m), "known") for m in ref.members]
         return self._disambiguate_places(hyps, ref, what)
@@ -443,11 +443,6 @@ def _places(hyps: list[Hyp]) -> str:
         parts.append(f"the {h.place.label}{room}")
     return join_or(list(dict.fromkeys(parts))).replace(" or ", " and ") or "nowhere"
 
-
-def _plural(words: str) -> str:
-    from homekb.lang.grounding import _plural as plural
-
-    return plural(words)
 
 
 def _prep(is_room: bool) -> str:

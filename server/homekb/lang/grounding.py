@@ -124,7 +124,7 @@ class Grounder:
                     return Referent(words, "class", cls, members, role, located, definite)
         thing = (individuals or classes)[0]
         raise WrongType(f"the {words} is not {what}" if individuals
-                        else f"{_plural(words)} are not {what}", details=thing)
+                        else f"{plural(words)} are not {what}", details=thing)
 
     # ------------------------------------------------------------------ helpers
 
@@ -133,7 +133,7 @@ class Grounder:
         found = self._candidates(words)
         if found:
             return found, None
-        from homekb.lang.wordnet import lemma
+        from homekb.lang.wordnet import lemma  # WordNet loads only when a word is not found as said
 
         parts = words.split()
         singular = " ".join(parts[:-1] + [lemma(parts[-1])]) if parts else words
@@ -182,7 +182,7 @@ class Grounder:
         return tuple(kept)
 
 
-def _plural(words: str) -> str:
+def plural(words: str) -> str:
     if words.endswith(("s", "x", "ch", "sh")):
         return words + "es"
     if words.endswith("y") and words[-2:-1] not in "aeiou":

@@ -17,6 +17,7 @@ from pathlib import Path
 from rdflib import Graph, Literal, URIRef
 from rdflib.namespace import OWL, RDF, RDFS, SKOS, XSD
 
+from homekb.paths import ONTOLOGY_DIR
 from homekb.world.model import HOME, HW, KNOWROB, OUTSIDE, World
 
 #: What the checker calls to turn a class name from a world file into an IRI (None: unknown).
@@ -186,8 +187,6 @@ def class_resolver_from_turtle(paths: Iterable[str | Path] | str | Path) -> Clas
 
 def default_class_resolver() -> ClassResolver:
     """A resolver over the project's ontology files (``kb/ontology/*.ttl``)."""
-    from homekb.paths import ONTOLOGY_DIR
-
     return class_resolver_from_turtle(sorted(ONTOLOGY_DIR.glob("*.ttl")))
 
 
