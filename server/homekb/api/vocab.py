@@ -1,4 +1,5 @@
-"""The vocabulary every layer shares: the namespaces, their prefixes, the KB's graph names.
+"""The vocabulary every layer shares: the namespaces, their prefixes, the KB's graph names,
+the environment variables the client, the server and the CLI read.
 
 Spelled once here; the Prolog side gets the same prefixes from ``prolog/kb_store.pl``,
 and a test checks the two agree.
@@ -24,6 +25,9 @@ PREFIXES = {
 ONTOLOGY_GRAPH = "ontology"          # kb/ontology/*.ttl
 WORLD_GRAPH = "world"                # the house world file
 OBSERVATIONS_GRAPH = "observations"  # what the robot saw and was told
+
+SERVER_ENV = "HOMEKB_SERVER"  # the server a client talks to (HOST:PORT)
+TOKEN_ENV = "HOMEKB_TOKEN"    # the bearer token a client sends and a remote server requires
 
 
 def short_iri(iri: str) -> str:

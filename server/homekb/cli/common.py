@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 from homekb.api import errors
 from homekb.api.questions import ScriptedUser, TerminalUser, User
 from homekb.api.types import Entity
-from homekb.api.vocab import short_iri
+from homekb.api.vocab import SERVER_ENV, short_iri
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.paths import DEFAULT_WORLD, default_data_dir
 
@@ -42,7 +42,7 @@ def add_common(p: argparse.ArgumentParser) -> None:
 
 def add_remote(p: argparse.ArgumentParser) -> None:
     """--server: run the command against a homekb server instead of a local KB."""
-    p.add_argument("--server", default=os.environ.get("HOMEKB_SERVER") or None, metavar="HOST:PORT",
+    p.add_argument("--server", default=os.environ.get(SERVER_ENV) or None, metavar="HOST:PORT",
                    help="ask a running homekb server (default: $HOMEKB_SERVER; none: a local KB)")
     p.add_argument("--tls-ca", type=Path, default=None, metavar="PEM",
                    help="with --server: use TLS, trusting the certificates in PEM")

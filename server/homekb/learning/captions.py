@@ -60,7 +60,8 @@ class CaptionEntry:
 
 
 @functools.lru_cache(maxsize=65536)
-def _lemma(token: str) -> str:
+def caption_lemma(token: str) -> str:
+    """A caption's or a query's word as the index keeps it: its WordNet noun lemma."""
     return wordnet().morphy(token, "n") or token
 
 
@@ -79,7 +80,7 @@ def caption_head_terms(text: str) -> tuple[tuple[str, ...], int]:
 
 
 def _segment_terms(text: str, seen: set[str]) -> tuple[str, ...]:
-    words = [_lemma(t) for t in _TOKEN.findall(text.lower().replace("’", "'"))]
+    words = [caption_lemma(t) for t in _TOKEN.findall(text.lower().replace("’", "'"))]
     terms: list[str] = []
 
     def add(t: str) -> None:
@@ -99,9 +100,9 @@ def _segment_terms(text: str, seen: set[str]) -> tuple[str, ...]:
     return tuple(terms)
 
 
-def _query_term(words: str) -> str:
+def query_term(words: str) -> str:
     """A word or phrase as one index term ("hand tool" -> "hand_tool", "wrenches" -> "wrench")."""
-    return "_".join(_lemma(t) for t in _TOKEN.findall(words.lower()))
+    return "_".join(caption_lemma(t) for t in _TOKEN.findall(words.lower()))
 
 
 # ------------------------------------------------------------------ corpora
@@ -349,18 +350,18 @@ class CaptionIndex:
                 result.hits.append(ImageHit(e.path, e.caption, e.source, tier))
                 result.tiers[tier] = result.tiers.get(tier, 0) + 1
 
-        word = _query_term(q.word)
+        word = query_term(q.word)
         if not q.term:  # plain words: captions with all of them
-            parts = [_query_term(w) for w in q.word.split()]
+            parts = [query_term(w) for w in q.word.split()]
             sets = [set(self._with(p)) for p in parts if p]
             both = set.intersection(*sets) if sets else set()
             ids = [i for i in self._with(parts[0]) if i in both] if parts else []
             take(ids, "exact")
             return result
-        term = _query_term(q.term)
+        term = query_term(q.term)
         with_term = set(self._with(term))
         take([i for i in self._with(word) if i in with_term], "exact")
-        lemmas = [_query_term(lem) for lem in (q.lemmas or (q.term,))]
+        lemmas = [query_term(lem) for lem in (q.lemmas or (q.term,))]
         if term not in lemmas:
             lemmas.insert(0, term)
         take(_round_robin([self._with(t) for t in lemmas if t != word]), "hypernym")
@@ -369,7 +370,7 @@ class CaptionIndex:
             # then the rest ("hand truck" for a caption "truck" only at the end).
             levels: dict[tuple[bool, int], list[list[int]]] = {}
             for lem, depth, kind in _kinds(q.synset):
-                t = _query_term(lem)
+                t = query_term(lem)
                 if t == word or t in lemmas:
                     continue
                 ids = self._with(t)

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.api.questions import Question, User
-from homekb.learning.captions import _lemma, _query_term
+from homekb.learning.captions import caption_lemma, query_term
 from homekb.learning.scoring import SenseScore
 from homekb.learning.senses import Sense
 
@@ -154,7 +154,7 @@ def confirm_question(s: Sense) -> Question:
 
 
 def _tokens(text: str) -> set[str]:
-    return {_lemma(t) for t in re.findall(r"[a-z]+", text.lower()) if t not in _STOP and len(t) > 1}
+    return {caption_lemma(t) for t in re.findall(r"[a-z]+", text.lower()) if t not in _STOP and len(t) > 1}
 
 
 def _sense_words(s: Sense) -> set[str]:
@@ -184,15 +184,15 @@ def match_description(text: str, senses: Sequence[Sense]) -> Sense | None:
 
 def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
     """The one sense that ``words`` name by a synonym or its first hypernym ("a spanner")."""
-    key = _query_term(words)
+    key = query_term(words)
     if not key:
         return None
     found = []
     for s in senses:
-        names = {_query_term(lem) for lem in s.synonyms}
-        names.add(_query_term(s.short_name))
+        names = {query_term(lem) for lem in s.synonyms}
+        names.add(query_term(s.short_name))
         if s.chain:
-            names |= {_query_term(lem) for lem in s.chain[0].lemmas}
+            names |= {query_term(lem) for lem in s.chain[0].lemmas}
         if key in names:
             found.append(s)
     return found[0] if len(found) == 1 else None

@@ -38,7 +38,7 @@ from homekb.api.protocol import Declared, Text, declared_methods
 from homekb.api.learned import relation_of
 from homekb.api.robot import Answerer, as_user
 from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
-from homekb.api.vocab import OBSERVATIONS_GRAPH
+from homekb.api.vocab import OBSERVATIONS_GRAPH, SERVER_ENV, TOKEN_ENV
 from homekb.rpc import protoconv as pc
 from homekb.rpc.errors import ServiceError, error_from_rpc
 from homekb.v1 import command_pb2 as cmd
@@ -48,8 +48,6 @@ from homekb.v1 import knowledge_pb2_grpc
 from homekb.v1 import learn_pb2 as lp
 from homekb.v1 import learn_pb2_grpc
 
-SERVER_ENV = "HOMEKB_SERVER"
-TOKEN_ENV = "HOMEKB_TOKEN"
 
 @dataclass(frozen=True)
 class WriteOutcome:

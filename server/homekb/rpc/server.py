@@ -29,13 +29,13 @@ from concurrent import futures
 from dataclasses import dataclass
 from pathlib import Path
 
+from homekb.api.vocab import TOKEN_ENV
 from homekb.kb.answer_cache import CachingEngine, ResponseMemo
 from homekb.kb.engine import get_engine
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.paths import default_data_dir
 
 DEFAULT_LISTEN = "127.0.0.1:50051"
-TOKEN_ENV = "HOMEKB_TOKEN"
 
 
 class ServeError(ValueError):
