@@ -17,7 +17,7 @@ from collections.abc import Iterable, Mapping
 import pytest
 
 from homekb.api.protocol import (CLIENT_ONLY, ENGINE_METHODS, EXTRA_RPCS, FACADE_ONLY, Declared, KnowledgeAPI,
-                                 declared, declared_methods)
+                                 declared, declared_methods, fill_uniform)
 from homekb.api.types import Entity
 from homekb.kb import answer_cache
 from homekb.kb.engine import get_engine
@@ -170,16 +170,16 @@ def test_a_custom_method_must_be_written_by_hand_and_a_uniform_one_must_not():
         pass
 
     with pytest.raises(TypeError, match="must write Query by hand"):
-        service_knowledge._drive(Bare)  # type: ignore[arg-type]
+        fill_uniform(Bare, service_knowledge._uniform, by_rpc=True)
     with pytest.raises(TypeError, match="must write ask by hand"):
-        client._drive(Bare)  # type: ignore[arg-type]
+        fill_uniform(Bare, client._uniform)
 
     custom = {d.name: getattr(HomekbClient, d.name) for d in declared_methods() if d.custom}
     doubled = type("Doubled", (), {**custom, "room_of": lambda self, thing: None})
     with pytest.raises(TypeError, match="Doubled.room_of is written by hand but declared uniform"):
-        client._drive(doubled)
+        fill_uniform(doubled, client._uniform)
     driven = type("Driven", (), custom)
-    client._drive(driven)
+    fill_uniform(driven, client._uniform)
     assert inspect.signature(driven.room_of, eval_str=True) == declared("room_of").signature
 
 

@@ -484,6 +484,22 @@ def declared(name: str) -> Declared:
     raise KeyError(name)
 
 
+def fill_uniform(cls: type, build: Callable[[Declared], Callable[..., Any]], *, by_rpc: bool = False) -> None:
+    """Give ``cls`` a member ``build(d)`` for each uniform declared method ``d``, named as the
+    method (the client) or as its RPC (``by_rpc``: the servicer). A custom method must already
+    be written in ``cls`` by hand, and a uniform one must not be: either mistake is a TypeError
+    when the module defining ``cls`` is imported."""
+    for d in declared_methods():
+        name = d.rpc if by_rpc else d.name
+        written = name in vars(cls)
+        if d.custom and not written:
+            raise TypeError(f"{cls.__name__} must write {name} by hand (declared custom)")
+        if not d.custom:
+            if written:
+                raise TypeError(f"{cls.__name__}.{name} is written by hand but declared uniform")
+            setattr(cls, name, build(d))
+
+
 def read_only_prolog_methods() -> frozenset[str]:
     """The Prolog methods whose answers may be cached: declared reads and the engine's own."""
     return frozenset({d.prolog for d in declared_methods() if d.read_only and d.prolog}
@@ -496,4 +512,4 @@ def read_only_rpcs() -> frozenset[str]:
 
 
 __all__ = ["CLIENT_ONLY", "ENGINE_METHODS", "EXTRA_RPCS", "FACADE_ONLY", "Declared", "KnowledgeAPI", "Text",
-           "api", "declared", "declared_methods", "read_only_prolog_methods", "read_only_rpcs"]
+           "api", "declared", "declared_methods", "fill_uniform", "read_only_prolog_methods", "read_only_rpcs"]

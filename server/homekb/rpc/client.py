@@ -34,7 +34,7 @@ from google.protobuf import empty_pb2
 
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation
-from homekb.api.protocol import Declared, Text, declared_methods
+from homekb.api.protocol import Declared, Text, fill_uniform
 from homekb.api.learned import relation_of
 from homekb.api.robot import Answerer, as_user
 from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
@@ -451,19 +451,7 @@ def _uniform(d: Declared) -> Callable[..., Any]:
     return method
 
 
-def _drive(cls: type[HomekbClient]) -> None:
-    """Add a method for each uniform declared one; the custom ones must be written above."""
-    for d in declared_methods():
-        written = d.name in vars(cls)
-        if d.custom and not written:
-            raise TypeError(f"{cls.__name__} must write {d.name} by hand (declared custom)")
-        if not d.custom:
-            if written:
-                raise TypeError(f"{cls.__name__}.{d.name} is written by hand but declared uniform")
-            setattr(cls, d.name, _uniform(d))
-
-
-_drive(HomekbClient)
+fill_uniform(HomekbClient, _uniform)
 
 
 __all__ = ["Conversation", "DialogStatus", "HomekbClient", "LearnOutcome", "ServiceError", "WriteOutcome"]

@@ -22,7 +22,7 @@ import grpc
 from google.protobuf.message import Message
 
 from homekb.api import errors
-from homekb.api.protocol import Declared, Text, declared_methods, read_only_rpcs
+from homekb.api.protocol import Declared, Text, fill_uniform, read_only_rpcs
 from homekb.api.types import LiteralValue, Violation
 from homekb.api.vocab import OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
 from homekb.kb.knowledge import KnowledgeBase
@@ -210,16 +210,4 @@ def _uniform(d: Declared) -> Callable[[KnowledgeService, Message, grpc.ServicerC
     return handler
 
 
-def _drive(cls: type[KnowledgeService]) -> None:
-    """Add a handler for each uniform declared method; the custom ones must be written above."""
-    for d in declared_methods():
-        written = d.rpc in vars(cls)
-        if d.custom and not written:
-            raise TypeError(f"{cls.__name__} must write {d.rpc} by hand (declared custom)")
-        if not d.custom:
-            if written:
-                raise TypeError(f"{cls.__name__}.{d.rpc} is written by hand but declared uniform")
-            setattr(cls, d.rpc, _uniform(d))
-
-
-_drive(KnowledgeService)
+fill_uniform(KnowledgeService, _uniform, by_rpc=True)
