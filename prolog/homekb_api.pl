@@ -1,6 +1,7 @@
 :- module(homekb_api,
           [ api/2,                  % +RequestJSON, -ResponseJSON
-            api_call/3              % +Method, +ArgsDict, -Result
+            api_call/3,             % +Method, +ArgsDict, -Result
+            checked_assert/3        % +Triples, +Graph, -Count
           ]).
 /** <module> The one door from Python into the knowledge base
 
@@ -26,6 +27,7 @@ homekb.lang.manchester produces.
 :- use_module(kb_methods).
 :- use_module(consistency).
 :- use_module(home_knowledge).
+:- use_module(kb_query).
 
 %!  api(+Request, -Response) is det.
 api(Request, Response) :-
@@ -57,7 +59,7 @@ api_call(M, Args, Result) :-
 method(M) :- clause(call_method(M, _, _), _), atom(M), !.
 
 error_dict(homekb_error(Code, Detail), _{error: _{code: Code, message: Msg}}) :- !,
-    error_message(Detail, Msg).
+    (   kb_query_error_message(Detail, Msg0) -> Msg = Msg0 ; error_message(Detail, Msg) ).
 error_dict(error(type_error(T, V), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
     format(string(Msg), "expected ~w, got ~q", [T, V]).
 error_dict(error(existence_error(key, K, _), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
@@ -235,13 +237,27 @@ call_method(check, _, R) :-
     kb_violations(Vs), maplist(violation_dict, Vs, R).
 call_method(assert_triples, A, R) :-
     triples_arg(A, Ts), text_arg(A, graph, G),
-    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G))),
-    length(Ts, N), R = _{asserted: N}.
+    checked_assert(Ts, G, N), R = _{asserted: N}.
 call_method(retract_triples, A, R) :-
     triples_arg(A, Ts),
     (   get_dict(graph, A, G0) -> atom_string(G, G0) ; true ),
     guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G))),
     length(Ts, N), R = _{retracted: N}.
+call_method(query, A, R) :-
+    query_goals_arg(A, goals, Gs),
+    (   get_dict(limit, A, L) -> true ; L = 1000 ),
+    (   integer(L), between(0, 100000, L) -> true
+    ;   throw(homekb_error(invalid_argument, query_limit(L)))
+    ),
+    kb_query(Gs, L, Vars, Rows, Truncated),
+    maplist([Row, Vs]>>maplist(query_value, Row, Vs), Rows, RowsJ),
+    R = _{vars: Vars, rows: RowsJ, truncated: Truncated}.
+call_method(tell, A, R) :-
+    query_goals_arg(A, statements, Gs),
+    kb_tell_triples(Gs, Ts),
+    (   get_dict(graph, A, G0) -> atom_string(G, G0) ; G = observations ),
+    checked_assert(Ts, G, N),
+    R = _{asserted: N}.
 call_method(sync, _, true).
 call_method(methods, _, R) :-
     % The methods reachable through api/2: Python checks them against its declaration
@@ -252,6 +268,14 @@ call_method(open, A, R) :-
     text_arg(A, dir, D), kb_open(D), R = true.
 call_method(close, _, true) :-
     kb_close.
+
+%!  checked_assert(+Triples, +Graph, -Count) is det.
+%
+%   Add the t(S, P, O) Triples to Graph as one journaled, validated,
+%   all-or-nothing change (assert_triples, tell, and the REPL's tell/1).
+checked_assert(Ts, G, N) :-
+    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G))),
+    length(Ts, N).
 
 %   A write that keeps the KB consistent: if the change adds violations,
 %   it is rolled back and the error names them.
@@ -401,6 +425,47 @@ datatype_iri(S, DT) :-
         sub_atom(A, _, After, 0, Local)
     ->  rdf_global_id(P:Local, DT)
     ;   DT = A
+    ).
+
+%   query_goals_arg(+Args, +Key, -Goals): Args.Key, a list of
+%   {"pred", "args"} dicts, as kb_query.pl's g(Pred, Args) data. The
+%   predicate name is looked up there, never called; a query of more than
+%   64 goals or 16 arguments a goal is refused.
+query_goals_arg(A, K, Gs) :-
+    (   get_dict(K, A, L) -> true ; throw(error(existence_error(key, K, A), _)) ),
+    (   is_list(L) -> true ; throw(error(type_error(list, L), K)) ),
+    length(L, N),
+    (   N =< 64 -> true ; throw(homekb_error(invalid_argument, query_too_big(goals, N, 64))) ),
+    maplist(json_goal, L, Gs).
+
+json_goal(J, g(P, Args)) :-
+    (   is_dict(J), get_dict(pred, J, P0), text(P0), get_dict(args, J, As), is_list(As)
+    ->  true
+    ;   throw(error(type_error(goal, J), _))
+    ),
+    atom_string(P, P0),
+    length(As, NA),
+    (   NA =< 16 -> true ; throw(homekb_error(invalid_argument, query_too_big(arguments, NA, 16))) ),
+    maplist(json_term, As, Args).
+text(X) :- ( string(X) ; atom(X) ), !.
+
+json_term(J, T) :-
+    (   is_dict(J), dict_pairs(J, _, Ps), json_term_(Ps, T0)
+    ->  T = T0
+    ;   throw(error(type_error(query_term, J), _))
+    ).
+
+json_term_([var-V], var(A)) :- text(V), atom_string(A, V).
+json_term_([name-V], name(A)) :- text(V), atom_string(A, V).
+json_term_([iri-V], iri(A)) :- text(V), atom_string(A, V).
+json_term_([literal-V], literal(L)) :- is_dict(V), get_dict(value, V, X), text(X), json_literal(V, L).
+json_term_([local-L, prefix-P], prefixed(PA, LA)) :- text(P), text(L), atom_string(PA, P), atom_string(LA, L).
+
+query_value(V, J) :-
+    (   V = literal(L)
+    ->  literal_dict(L, D),
+        J = _{literal: _{value: D.literal, datatype: D.datatype, lang: D.lang}}
+    ;   entity(V, J)
     ).
 
 triples_arg(A, Ts) :-

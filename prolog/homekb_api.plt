@@ -248,4 +248,92 @@ test(api_call_with_dict, Is == Exp) :-
     iris(Es, Is),
     g([t:milk], Exp).
 
+
+		 /*******************************
+		 *     QUERY AND TELL (JSON)    *
+		 *******************************/
+
+% The rows of a query, each row's values by IRI (entities) or value (literals).
+row_values(Res, Vars, Rows) :-
+    get_dict(vars, Res, Vars),
+    get_dict(rows, Res, Rows0),
+    maplist(maplist(row_value), Rows0, Rows1),
+    msort(Rows1, Rows).
+
+row_value(V, I) :- get_dict(iri, V, S), !, atom_string(I, S).
+row_value(V, lit(X)) :- get_dict(literal, V, L), get_dict(value, L, X).
+
+test(query_conjunction, [Vars, Rows] == [["X", "C"], [[M, D], [M, Mk]]]) :-
+    g(t:milk, M), g(t:'Drink', D), g(t:'Milk', Mk),
+    req(query, _{goals: [_{pred: "instance_of", args: [_{var: "X"}, _{name: "beverage"}]},
+                         _{pred: "subclass_of", args: [_{var: "C"}, _{prefix: "t", local: "Object"}]},
+                         _{pred: "has_type", args: [_{var: "X"}, _{var: "_T"}]},
+                         _{pred: "subclass_of", args: [_{var: "_T"}, _{var: "C"}]},
+                         _{pred: "subclass_of", args: [_{var: "C"}, _{name: "drink"}]}]}, R),
+    ok(R, Res), row_values(Res, Vars, Rows).
+
+test(query_literal_and_truncation, [Rows, T] == [[[lit("red")]], false]) :-
+    req(query, _{goals: [_{pred: "triple", args: [_{name: "mug"}, _{name: "colour"}, _{var: "V"}]}],
+                 limit: 5}, R),
+    ok(R, Res), row_values(Res, _, Rows), get_dict(truncated, Res, T).
+
+test(query_limit, [N, T] == [1, true]) :-
+    req(query, _{goals: [_{pred: "instance_of", args: [_{var: "X"}, _{name: "object"}]}], limit: 1}, R),
+    ok(R, Res), get_dict(rows, Res, Rows), length(Rows, N), get_dict(truncated, Res, T).
+
+test(query_method_predicate, Rows == [[lit("true")]]) :-
+    req(query, _{goals: [_{pred: "individual_belongs_to_class",
+                           args: [_{name: "milk"}, _{name: "drink"}, _{var: "B"}]}]}, R),
+    ok(R, Res), row_values(Res, _, Rows).
+
+test(query_unknown_name, [Code, Msg] == [not_found, "goal 1, has_type/2: argument 1: unknown individual 'unicorn'"]) :-
+    req(query, _{goals: [_{pred: "has_type", args: [_{name: "unicorn"}, _{var: "C"}]}]}, R),
+    error_code(R, Code), error_message(R, Msg).
+
+test(query_var_where_name_needed, Code == invalid_argument) :-
+    req(query, _{goals: [_{pred: "default_location", args: [_{var: "X"}, _{var: "P"}]}]}, R),
+    error_code(R, Code).
+
+% Hostile goals: nothing outside the table can be reached, whatever its name.
+test(query_hostile_predicates, Codes == [invalid_argument, invalid_argument, invalid_argument,
+                                         invalid_argument, invalid_argument, invalid_argument]) :-
+    maplist([P-Args, C]>>( req(query, _{goals: [_{pred: P, args: Args}]}, R), error_code(R, C) ),
+            [ "shell"-[_{name: "rm -rf /"}], "halt"-[], "assert"-[_{name: "x"}],
+              ":-"-[_{name: "a"}, _{name: "b"}], "call"-[_{var: "G"}], "consult"-[_{name: "/etc/passwd"}] ],
+            Codes).
+
+test(query_hostile_terms, Codes == [invalid_argument, invalid_argument, invalid_argument]) :-
+    numlist(1, 65, Ns),
+    findall(_{pred: "label", args: [_{name: "milk"}, _{var: "L"}]}, member(_, Ns), Many),
+    maplist([Goals, C]>>( req(query, _{goals: Goals}, R), error_code(R, C) ),
+            [ Many,
+              [_{pred: "label", args: [_{name: _{nested: "term"}}, _{var: "L"}]}],
+              [_{pred: "label", args: [_{name: "milk", var: "L"}, _{var: "L"}]}] ],
+            Codes).
+
+test(query_raw_json_operator, Code == invalid_argument) :-
+    json('{"m": "query", "a": {"goals": [{"pred": "halt", "args": []}]}}', R),
+    error_code(R, Code).
+
+test(tell_writes_through_the_check, [N, Belongs, After] == [1, true, Before]) :-
+    triple_count(Before),
+    req(tell, _{graph: "test_tell", statements: [_{pred: "has_type", args: [_{name: "thing1"}, _{name: "cup"}]}]}, R),
+    ok(R, Res), get_dict(asserted, Res, N),
+    req(individual_belongs_to_class, _{individual: "thing1", class: "cup"}, R2),
+    ok(R2, Belongs),
+    kb_drop_graph(test_tell), kb_sync,
+    triple_count(After).
+
+test(tell_inconsistent_is_refused_and_nothing_written, [Code, After] == [failed_precondition, Before]) :-
+    triple_count(Before),
+    req(tell, _{graph: "test_tell",
+                statements: [_{pred: "has_type", args: [_{prefix: "t", local: "new_one"}, _{name: "cup"}]},
+                             _{pred: "has_type", args: [_{name: "milk"}, _{name: "table"}]}]}, R),
+    error_code(R, Code),
+    triple_count(After).
+
+test(tell_refuses_a_query_predicate, Code == invalid_argument) :-
+    req(tell, _{statements: [_{pred: "instance_of", args: [_{name: "milk"}, _{name: "drink"}]}]}, R),
+    error_code(R, Code).
+
 :- end_tests(homekb_api).
