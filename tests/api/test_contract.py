@@ -31,6 +31,8 @@ READS: dict[str, list[tuple[tuple[Any, ...], dict[str, Any]]]] = {
     "ask": [(("Drink and (hasDefaultLocation some Table)",), {}), (("Mug", "superclasses", True), {}),
             (("Drink",), {"kind": "subclasses"}), (("Mug",), {"kind": "equivalent"}),
             (("Table",), {"direct": True})],
+    "query": [(('instance_of(X, "drink"), is_at(X, P)',), {}), (('has_type("salad bowl", C)',), {}),
+              (("get_classes_name(N)",), {"limit": 3}), (("triple(hw:mug, P, O)",), {})],
     "get_all_classes_of_individual": [(("mug",), {})],
     "get_data_prop_values_of_indiv": [(("milk", "graspable"), {}), (("hammer", "home:poseX"), {})],
     "get_equivalent_classes_of_class_expression": [(("Mug",), {}), (("Mug",), {"direct": True})],
@@ -101,6 +103,11 @@ ERRORS: list[tuple[str, tuple[Any, ...], type[Exception]]] = [
     ("resolve_place", ("the mug",), errors.PlaceNotUnderstood),
     ("furniture_in", ("durian",), errors.NotFound),
     ("known_places", ("durian",), errors.NotFound),
+    ("query", ("has_type(durian, C)",), errors.NotFound),
+    ("query", ("resolve(sofa, any, E)",), errors.Ambiguous),
+    ("query", ("shell('rm -rf /')",), errors.InvalidArgument),
+    ("query", ("label(X, L); halt",), errors.InvalidArgument),
+    ("tell", ("has_type(X, home:Mug)",), errors.InvalidArgument),
 ]
 
 

@@ -43,7 +43,7 @@ from types import MappingProxyType
 from typing import Any, Protocol, TypeVar, runtime_checkable
 
 from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate,
-                              Stats, Value, Violation)
+                              QueryAnswer, Stats, Value, Violation)
 from homekb.api.vocab import OBSERVATIONS_GRAPH
 
 _F = TypeVar("_F", bound=Callable[..., Any])
@@ -53,7 +53,7 @@ class Text(enum.Enum):
     """What a string argument is, for the checks a server makes before asking the KB."""
 
     NAME = "name"              # a label, local name, prefixed name or <IRI>: stripped, required, short
-    EXPRESSION = "expression"  # Manchester syntax, passed as sent: the parser names its limits and columns
+    EXPRESSION = "expression"  # Manchester syntax or a query: passed as sent, the parser names its limits and columns
     LEXICAL = "lexical"        # a literal's lexical form: passed exactly as sent, size checked only
     UTTERANCE = "utterance"    # what a person said: passed as sent, may be empty (the grammar says why)
 
@@ -126,6 +126,26 @@ class KnowledgeAPI(Protocol):
         """Answer a Manchester-syntax DL query: its instances, subclasses, superclasses or
         equivalent classes (``kind``); ``direct``: the most specific instances, the nearest
         classes, the stated equivalences. Raises DLSyntaxError, NotFound, InvalidArgument."""
+        ...
+
+    # ------------------------------------------------------------------ the KnowRob-style query language
+
+    @api(rpc="Ask", prolog="query", read_only=True, fields={"text": "query"}, text={"text": Text.EXPRESSION})
+    def query(self, text: str, limit: int = 1000) -> QueryAnswer:
+        """Answer a conjunction of goals such as ``triple(X, rdf:type, home:'Mug'), has_type(X, C)``
+        (the predicates of ``homekb.lang.query.PREDICATES``): the bindings of its variables, at
+        most ``limit`` rows, sorted by their values. Parsed in Python into goal data, never run as Prolog text. Raises
+        InvalidArgument (syntax, an unknown predicate, a wrong arity, a variable where a name is
+        needed, with the column or the goal), NotFound, Ambiguous."""
+        ...
+
+    @api(rpc="Tell", prolog="tell", read_only=False, fields={"text": "statements"},
+         text={"text": Text.EXPRESSION}, custom=True)
+    def tell(self, text: str) -> int:
+        """Write ground statements (``triple/3``, ``has_type/2``, ``is_at/2``) as one
+        all-or-nothing, journaled change, through the same checks as ``assert_triples``;
+        returns how many triples. Refused (Inconsistent, nothing written) if it would break
+        consistency."""
         ...
 
     # ------------------------------------------------------------------ Table 2.1

@@ -116,6 +116,40 @@ class DLAnswer:
 
 
 @dataclass(frozen=True)
+class QueryAnswer:
+    """The answer to a query of the KnowRob-style language: its variables (first appearance
+    order, ``_``-prefixed left out), one row of values per solution in that order, and
+    whether rows were left out past the limit."""
+
+    vars: tuple[str, ...]
+    rows: tuple[tuple[Value, ...], ...]
+    truncated: bool = False
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> QueryAnswer:
+        return cls(vars=tuple(str(v) for v in d["vars"]),
+                   rows=tuple(tuple(_query_value(v) for v in row) for row in d["rows"]),
+                   truncated=bool(d.get("truncated", False)))
+
+    def bindings(self) -> list[dict[str, Value]]:
+        """The rows as ``{variable: value}``, one per solution."""
+        return [dict(zip(self.vars, row)) for row in self.rows]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"vars": list(self.vars), "truncated": self.truncated,
+                "rows": [[{"literal": asdict(v)} if isinstance(v, LiteralValue) else asdict(v) for v in row]
+                         for row in self.rows]}
+
+
+def _query_value(d: dict[str, Any]) -> Value:
+    """A query answer's value: an entity, or ``{"literal": {"value", "datatype", "lang"}}``."""
+    lit = d.get("literal")
+    if isinstance(lit, dict):
+        return LiteralValue(value=str(lit["value"]), datatype=lit.get("datatype"), lang=lit.get("lang"))
+    return value_from_json(d)
+
+
+@dataclass(frozen=True)
 class PlaceCandidate:
     """A place where an object usually is, the room it is in, and the class axiom's filler."""
 

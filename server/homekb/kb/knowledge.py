@@ -21,11 +21,12 @@ from pathlib import Path
 from typing import Any
 
 from homekb.api import errors
-from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate, Stats,
-                              Value, Violation, value_from_json)
+from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate,
+                              QueryAnswer, Stats, Value, Violation, value_from_json)
 from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
 from homekb.kb.engine import PrologEngine, get_engine
 from homekb.lang import manchester
+from homekb.lang import query as query_language
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.grounding import Grounder, GroundingError
 from homekb.paths import DEFAULT_WORLD, ONTOLOGY_DIR, default_data_dir
@@ -194,6 +195,38 @@ class KnowledgeBase:
 
     def _expr(self, expr: str) -> dict[str, Any]:
         return manchester.parse(expr).to_json()
+
+    # ------------------------------------------------------------------ the KnowRob-style query language
+
+    def query(self, text: str, limit: int = query_language.DEFAULT_ROWS) -> QueryAnswer:
+        """Answer a conjunction of goals such as ``triple(X, rdf:type, home:'Mug'), has_type(X, C)``:
+        parsed here into goal data (never Prolog text), evaluated by the reasoner's ``query``;
+        the rows sorted by their values (entities by IRI, then literals)."""
+        if isinstance(limit, bool) or not isinstance(limit, int) or not 1 <= limit <= query_language.MAX_ROWS:
+            raise errors.InvalidArgument(f"limit must be a whole number from 1 to {query_language.MAX_ROWS}, "
+                                         f"not {limit!r}")
+        goals = self._query_data(query_language.parse, text)
+        answer = QueryAnswer.from_json(self._call("query", goals=goals, limit=limit))
+        # The reasoner's order of solutions depends on its process's history (atom hashes), so
+        # the rows are sorted: the same query gives the same answer in every process.
+        rows = sorted(answer.rows, key=lambda row: tuple(
+            (0, v.iri) if isinstance(v, Entity) else (1, v.value, v.datatype or "", v.lang or "") for v in row))
+        return QueryAnswer(answer.vars, tuple(rows), answer.truncated)
+
+    def tell(self, text: str) -> int:
+        """Write ground statements (``triple/3``, ``has_type/2``, ``is_at/2``) through the reasoner's
+        ``tell``: the validated, journaled, all-or-nothing write of ``assert_triples``."""
+        statements = self._query_data(query_language.parse_statements, text)
+        return int(self._call("tell", statements=statements)["asserted"])
+
+    @staticmethod
+    def _query_data(parse: Any, text: str) -> list[dict[str, Any]]:
+        """The goal data of a query's text. A refusal is raised as a plain InvalidArgument with the
+        same message (its column in ``details``), as the server's client raises it."""
+        try:
+            return parse(text).to_json()
+        except query_language.QuerySyntaxError as exc:
+            raise errors.InvalidArgument(str(exc), details={"column": exc.column, "found": exc.found}) from None
 
     # ------------------------------------------------------------------ Table 2.1
 

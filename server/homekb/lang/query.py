@@ -25,14 +25,14 @@ from types import MappingProxyType
 from typing import Any, Union
 
 from lark import Lark, Token, Transformer
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
+from lark.exceptions import UnexpectedInput, VisitError
 
 from homekb.api.errors import InvalidArgument
 from homekb.lang.lalr import lalr_parser
 from homekb.lang.phrases import analyse, join, shown
 
 __all__ = [
-    "MAX_QUERY_CHARS", "MAX_GOALS", "MAX_TERM_CHARS", "PREDICATES", "TELL_PREDICATES",
+    "CORE", "MAX_QUERY_CHARS", "MAX_GOALS", "MAX_TERM_CHARS", "DEFAULT_ROWS", "MAX_ROWS", "PREDICATES", "TELL_PREDICATES",
     "QuerySyntaxError", "Var", "Name", "Prefixed", "Iri", "Lit", "Term", "Goal", "Query",
     "parse", "parse_statements",
 ]
@@ -46,10 +46,18 @@ MAX_GOALS = 32
 MAX_TERM_CHARS = 1_000
 """Longest single term (a label, an IRI, a literal's lexical form)."""
 
+DEFAULT_ROWS = 1_000
+"""Rows an answer holds unless the caller asks for fewer or more."""
+
+MAX_ROWS = 100_000
+"""Most rows one answer may hold: the reply of one call, not a dump of the store."""
+
 #: The query language's predicates, by name, with their arity: nothing else can be asked.
 #: The first group is the KnowRob-style core; the rest are the read-only knowledge methods
-#: that take names (Tables 2.1 and 2.2, home knowledge), with their arguments in declaration
-#: order and the answer as the last argument. prolog/kb_query.pl holds the same table.
+#: that take names or flags (Tables 2.1 and 2.2, home knowledge, names), with their arguments
+#: in declaration order (``direct`` and ``kind`` included) and the answer as the last argument.
+#: prolog/kb_query.pl holds the same table (kb_query_predicate/3, kb_query_method/3), and
+#: tests/api/test_query.py checks the two agree.
 PREDICATES: Mapping[str, int] = MappingProxyType({
     "triple": 3,
     "instance_of": 2,
@@ -61,6 +69,8 @@ PREDICATES: Mapping[str, int] = MappingProxyType({
     # Table 2.1
     "get_all_classes_of_individual": 2,
     "get_data_prop_values_of_indiv": 3,
+    "get_first_type_of_individual": 3,
+    "get_individuals_of_class": 3,
     "get_object_property_of_individual": 3,
     "get_prop_values_of_indiv": 3,
     "individual_belongs_to_class": 3,
@@ -72,8 +82,10 @@ PREDICATES: Mapping[str, int] = MappingProxyType({
     "contains_an_individual": 2,
     "contains_an_object_property": 2,
     "entity_exists": 2,
+    "get_classes_name": 1,
     "get_first_instance_of_class": 2,
     "get_immediate_super_class_of": 2,
+    "get_individuals_name": 1,
     "get_name_of_class_as_ontology": 2,
     "get_one_class": 2,
     "get_one_data_property": 2,
@@ -82,10 +94,11 @@ PREDICATES: Mapping[str, int] = MappingProxyType({
     "get_one_object_property": 2,
     "get_owl_datatype": 2,
     "get_range_of_data_property": 2,
-    # home knowledge
-    "default_locations": 2,
+    "get_super_classes_of_class": 3,
+    # home knowledge and names
     "room_of": 2,
-    "known_locations": 2,
+    "resolve": 3,
+    "candidates": 3,
 })
 
 #: the KnowRob-style predicates, as a refusal names them

@@ -253,6 +253,12 @@ class HomekbClient:
                             query=query)
         return pc.dl_answer(answer)
 
+    # ------------------------------------------------------------------ the query language
+
+    def tell(self, text: str) -> int:
+        """As ``KnowledgeBase.tell``: the triples written, or errors.Inconsistent when refused."""
+        return self._call("Tell", kn.TellRequest(statements=text)).asserted
+
     # ------------------------------------------------------------------ the store
 
     @staticmethod

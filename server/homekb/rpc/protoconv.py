@@ -21,8 +21,8 @@ from homekb.api.plan import Subtask
 from homekb.api.protocol import Declared
 from homekb.api.questions import Question
 from homekb.api.steps import Exchange, Record, Step
-from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, Triple, Value,
-                              Violation)
+from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, QueryAnswer,
+                              Triple, Value, Violation)
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import knowledge_pb2 as kn
 from homekb.v1 import types_pb2 as ty
@@ -98,6 +98,16 @@ def dl_answer_pb(a: DLAnswer) -> kn.DLAnswer:
 def dl_answer(m: kn.DLAnswer) -> DLAnswer:
     return DLAnswer(query=m.query, kind=DL_KIND_NAMES[m.kind], direct=m.direct,
                     results=tuple(entity(e) for e in m.results))
+
+
+def query_answer_pb(a: QueryAnswer) -> kn.QueryAnswer:
+    return kn.QueryAnswer(vars=list(a.vars), truncated=a.truncated,
+                          rows=[kn.QueryRow(values=[value_pb(v) for v in row]) for row in a.rows])
+
+
+def query_answer(m: kn.QueryAnswer) -> QueryAnswer:
+    return QueryAnswer(vars=tuple(m.vars), truncated=m.truncated,
+                       rows=tuple(tuple(value(v) for v in row.values) for row in m.rows))
 
 
 def place_pb(p: PlaceCandidate) -> kn.Place:
@@ -210,6 +220,7 @@ REPLIES: Mapping[Any, Codec] = {
         lambda m: [(entity(a.subject), literal(a.value)) for a in m.annotations]),
     list[Place]: Codec(kn.PlaceInfos, lambda v: kn.PlaceInfos(places=[place_info_pb(p) for p in v]),
                        lambda m: [place_info(p) for p in m.places]),
+    QueryAnswer: Codec(kn.QueryAnswer, query_answer_pb, query_answer),
     list[GraphInfo]: Codec(kn.GraphList,
                            lambda v: kn.GraphList(graphs=[kn.GraphInfo(graph=g.graph, triples=g.triples) for g in v]),
                            lambda m: [GraphInfo(graph=g.graph, triples=g.triples) for g in m.graphs]),

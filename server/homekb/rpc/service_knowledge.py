@@ -106,6 +106,21 @@ class KnowledgeService:
                           + ", ".join(kn.DLKind.Name(v) for v in pc.DL_KIND_NAMES))
         return pc.dl_answer_pb(self.kb.ask(self._expr(req.query, "the query"), kind=kind, direct=req.direct))
 
+    # ------------------------------------------------------------------ the query language
+
+    def Tell(self, req: kn.TellRequest, ctx: grpc.ServicerContext) -> kn.TellResult:
+        """A refused tell is an error (FAILED_PRECONDITION), as ``KnowledgeBase.tell`` raises it;
+        an accepted one may have ended a violation, so the kept report is dropped."""
+        text = self._expr(req.statements, "the statements")
+        try:
+            count = self.kb.tell(text)
+        except errors.EngineError as exc:
+            raise _unknown_subject_prefix(exc) or exc
+        with self._report_lock:
+            if self._violations:
+                self._violations = None
+        return kn.TellResult(asserted=count)
+
     # ------------------------------------------------------------------ the store
 
     def _facts(self, facts) -> list[tuple[str, str, str | LiteralValue]]:

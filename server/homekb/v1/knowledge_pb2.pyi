@@ -44,6 +44,42 @@ class DLAnswer(_message.Message):
     results: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
     def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ..., results: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
 
+class AskRequest(_message.Message):
+    __slots__ = ("query", "limit")
+    QUERY_FIELD_NUMBER: _ClassVar[int]
+    LIMIT_FIELD_NUMBER: _ClassVar[int]
+    query: str
+    limit: int
+    def __init__(self, query: _Optional[str] = ..., limit: _Optional[int] = ...) -> None: ...
+
+class QueryRow(_message.Message):
+    __slots__ = ("values",)
+    VALUES_FIELD_NUMBER: _ClassVar[int]
+    values: _containers.RepeatedCompositeFieldContainer[_types_pb2.Value]
+    def __init__(self, values: _Optional[_Iterable[_Union[_types_pb2.Value, _Mapping]]] = ...) -> None: ...
+
+class QueryAnswer(_message.Message):
+    __slots__ = ("vars", "rows", "truncated")
+    VARS_FIELD_NUMBER: _ClassVar[int]
+    ROWS_FIELD_NUMBER: _ClassVar[int]
+    TRUNCATED_FIELD_NUMBER: _ClassVar[int]
+    vars: _containers.RepeatedScalarFieldContainer[str]
+    rows: _containers.RepeatedCompositeFieldContainer[QueryRow]
+    truncated: bool
+    def __init__(self, vars: _Optional[_Iterable[str]] = ..., rows: _Optional[_Iterable[_Union[QueryRow, _Mapping]]] = ..., truncated: _Optional[bool] = ...) -> None: ...
+
+class TellRequest(_message.Message):
+    __slots__ = ("statements",)
+    STATEMENTS_FIELD_NUMBER: _ClassVar[int]
+    statements: str
+    def __init__(self, statements: _Optional[str] = ...) -> None: ...
+
+class TellResult(_message.Message):
+    __slots__ = ("asserted",)
+    ASSERTED_FIELD_NUMBER: _ClassVar[int]
+    asserted: int
+    def __init__(self, asserted: _Optional[int] = ...) -> None: ...
+
 class NameRequest(_message.Message):
     __slots__ = ("name",)
     NAME_FIELD_NUMBER: _ClassVar[int]

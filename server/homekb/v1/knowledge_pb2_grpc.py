@@ -42,6 +42,16 @@ class KnowledgeStub:
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.DLQuery.SerializeToString,
                 response_deserializer=homekb_dot_v1_dot_knowledge__pb2.DLAnswer.FromString,
                 _registered_method=True)
+        self.Ask = channel.unary_unary(
+                '/homekb.v1.Knowledge/Ask',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.AskRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.QueryAnswer.FromString,
+                _registered_method=True)
+        self.Tell = channel.unary_unary(
+                '/homekb.v1.Knowledge/Tell',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.TellRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.TellResult.FromString,
+                _registered_method=True)
         self.GetAllClassesOfIndividual = channel.unary_unary(
                 '/homekb.v1.Knowledge/GetAllClassesOfIndividual',
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
@@ -300,6 +310,26 @@ class KnowledgeServicer:
 
     def Query(self, request, context):
         """The instances, subclasses, superclasses or equivalent classes of a class expression.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Ask(self, request, context):
+        """---- the KnowRob-style query language -------------------------------------------------
+
+        The bindings of a conjunction of goals, e.g. "triple(X, rdf:type, home:'Mug'), has_type(X, C)":
+        only the listed predicates, checked by name and arity; the text is parsed by the server into
+        data, never run as Prolog. A refused query is INVALID_ARGUMENT with what and where.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Tell(self, request, context):
+        """Write ground statements (triple/3, has_type/2, is_at/2) as one all-or-nothing, journaled
+        change, checked as AssertFacts is; a change that would make the KB inconsistent is
+        FAILED_PRECONDITION and nothing is written.
         """
         context.set_code(grpc.StatusCode.UNIMPLEMENTED)
         context.set_details('Method not implemented!')
@@ -664,6 +694,16 @@ def add_KnowledgeServicer_to_server(servicer, server):
                     request_deserializer=homekb_dot_v1_dot_knowledge__pb2.DLQuery.FromString,
                     response_serializer=homekb_dot_v1_dot_knowledge__pb2.DLAnswer.SerializeToString,
             ),
+            'Ask': grpc.unary_unary_rpc_method_handler(
+                    servicer.Ask,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.AskRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.QueryAnswer.SerializeToString,
+            ),
+            'Tell': grpc.unary_unary_rpc_method_handler(
+                    servicer.Tell,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.TellRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.TellResult.SerializeToString,
+            ),
             'GetAllClassesOfIndividual': grpc.unary_unary_rpc_method_handler(
                     servicer.GetAllClassesOfIndividual,
                     request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
@@ -943,6 +983,60 @@ class Knowledge:
             '/homekb.v1.Knowledge/Query',
             homekb_dot_v1_dot_knowledge__pb2.DLQuery.SerializeToString,
             homekb_dot_v1_dot_knowledge__pb2.DLAnswer.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Ask(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Ask',
+            homekb_dot_v1_dot_knowledge__pb2.AskRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.QueryAnswer.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Tell(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Tell',
+            homekb_dot_v1_dot_knowledge__pb2.TellRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.TellResult.FromString,
             options,
             channel_credentials,
             insecure,
