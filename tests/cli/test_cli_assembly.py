@@ -64,7 +64,7 @@ def test_an_entry_point_that_cannot_load_is_left_out_with_a_warning(monkeypatch,
     err = capsys.readouterr().err
     assert err.startswith("homekb: the 'broken' command is unavailable: No module named 'homekb_no_such_module'")
     choices = parser._subparsers._group_actions[0].choices
-    assert list(choices) == ["ask", "kb", "say", "parse", "repl", "demo", "episode", "learn", "images",
+    assert list(choices) == ["ask", "query", "tell", "kb", "say", "parse", "repl", "demo", "episode", "learn", "images",
                              "serve"]
 
 

@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from importlib.metadata import entry_points
 
 from homekb.api import errors
-from homekb.cli import kb, learn, say, serve
+from homekb.cli import kb, learn, query, say, serve
 from homekb.cli.common import EXIT_FAIL, EXIT_USAGE, Subparsers
 from homekb.lang.manchester import DLSyntaxError
 
@@ -46,6 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "with SWI-Prolog reasoning.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     kb.add_ask(sub)
+    query.add_query(sub)
+    query.add_tell(sub)
     kb.add_kb(sub)
     say.add_say(sub)
     say.add_parse(sub)
