@@ -207,6 +207,10 @@ def test_every_knowledge_rpc_answers(remote, stub):
     removed = call("RetractFacts", kn.RetractRequest(facts=[fact]))
     assert removed.accepted and removed.count == 1
     assert not call("KnownLocations", ind(individual="hammer")).locations
+    asked = call("Ask", kn.AskRequest(query='has_type("salad bowl", C)'))
+    assert list(asked.vars) == ["C"] and asked.rows[0].values[0].entity.name == "SaladBowl"
+    assert call("Tell", kn.TellRequest(statements="is_at(hw:hammer, hw:lobby_table)")).asserted == 1
+    assert call("RetractFacts", kn.RetractRequest(facts=[fact])).count == 1
     service = kn.DESCRIPTOR.services_by_name["Knowledge"]
     assert called == {m.name for m in service.methods}
 
