@@ -3,6 +3,7 @@
             kb_tell_triples/2,      % +Statements, -Triples
             kb_query_predicate/3,   % ?Name, ?Modes, ?Answer
             kb_query_method/3,      % ?Name, ?ArgRoles, ?Answer
+            kb_query_resolve/3,     % +Role, +Ref, -Value
             kb_query_error_message/2 % +Detail, -Message
           ]).
 /** <module> A KnowRob-style query language over the reasoner, given as data
@@ -192,6 +193,14 @@ text_atom(T, A) :- ( atom(T) -> A = T ; string(T) -> atom_string(A, T) ; throw(h
 		 /*******************************
 		 *            NAMES             *
 		 *******************************/
+
+%!  kb_query_resolve(+Role, +Ref, -Value) is det.
+%
+%   A name, prefixed name, IRI or literal as the value a position of Role
+%   takes (individual, class, property, any, subject, object, text), by the
+%   ambiguity rule above: the REPL's short predicates resolve names with it.
+kb_query_resolve(Role, Ref, V) :-
+    resolve_arg(Role, none, Ref, V).
 
 %   resolve_arg(+Role, +Pred, +Arg, -Value): a constant argument as the
 %   IRI or literal the position takes.
@@ -472,7 +481,7 @@ tell_object(_, Ref, O) :- arg_in(3, resolve_arg(object, tell, Ref, O)).
 		 *           MESSAGES           *
 		 *******************************/
 
-%!  kb_query_error_message(+Detail, -Message) is semidet.
+%!  kb_query_error_message(+Detail, -Message) is det.
 %
 %   The one-line sentence for a query error: which goal, which predicate,
 %   what is wrong ("goal 2, has_type/2: 'salad bowl' is ambiguous: the
@@ -491,6 +500,8 @@ kb_query_error_message(query_too_big(What, N, Max), Msg) :- !,
     format(string(Msg), "too many ~w: ~w (at most ~w)", [What, N, Max]).
 kb_query_error_message(bad_variable(V), Msg) :- !,
     format(string(Msg), "a variable name must be text, not ~q", [V]).
+kb_query_error_message(D, Msg) :-
+    what_text(D, Msg).
 
 what_text(unknown_predicate, S) :- !,
     findall(P/A, ( spec(P, Ms), length(Ms, A) ), PAs0), sort(PAs0, PAs),
