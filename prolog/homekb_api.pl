@@ -455,11 +455,14 @@ json_term(J, T) :-
     ;   throw(error(type_error(query_term, J), _))
     ).
 
-json_term_([var-V], var(A)) :- text(V), atom_string(A, V).
-json_term_([name-V], name(A)) :- text(V), atom_string(A, V).
-json_term_([iri-V], iri(A)) :- text(V), atom_string(A, V).
-json_term_([literal-V], literal(L)) :- is_dict(V), get_dict(value, V, X), text(X), json_literal(V, L).
-json_term_([local-L, prefix-P], prefixed(PA, LA)) :- text(P), text(L), atom_string(PA, P), atom_string(LA, L).
+json_term_([var-V], var(A)) :- short(V), atom_string(A, V).
+json_term_([name-V], name(A)) :- short(V), atom_string(A, V).
+json_term_([iri-V], iri(A)) :- short(V), atom_string(A, V).
+json_term_([literal-V], literal(L)) :- is_dict(V), get_dict(value, V, X), short(X), json_literal(V, L).
+json_term_([local-L, prefix-P], prefixed(PA, LA)) :- short(P), short(L), atom_string(PA, P), atom_string(LA, L).
+
+% A term's text: a string of at most 4096 characters (a name, an IRI, a lexical form).
+short(X) :- text(X), string_length(X, N), N =< 4096.
 
 query_value(V, J) :-
     (   V = literal(L)

@@ -302,13 +302,15 @@ test(query_hostile_predicates, Codes == [invalid_argument, invalid_argument, inv
               ":-"-[_{name: "a"}, _{name: "b"}], "call"-[_{var: "G"}], "consult"-[_{name: "/etc/passwd"}] ],
             Codes).
 
-test(query_hostile_terms, Codes == [invalid_argument, invalid_argument, invalid_argument]) :-
+test(query_hostile_terms, Codes == [invalid_argument, invalid_argument, invalid_argument, invalid_argument]) :-
     numlist(1, 65, Ns),
+    length(Cs, 5000), maplist(=(0'a), Cs), string_codes(Long, Cs),
     findall(_{pred: "label", args: [_{name: "milk"}, _{var: "L"}]}, member(_, Ns), Many),
     maplist([Goals, C]>>( req(query, _{goals: Goals}, R), error_code(R, C) ),
             [ Many,
               [_{pred: "label", args: [_{name: _{nested: "term"}}, _{var: "L"}]}],
-              [_{pred: "label", args: [_{name: "milk", var: "L"}, _{var: "L"}]}] ],
+              [_{pred: "label", args: [_{name: "milk", var: "L"}, _{var: "L"}]}],
+              [_{pred: "label", args: [_{name: Long}, _{var: "L"}]}] ],
             Codes).
 
 test(query_raw_json_operator, Code == invalid_argument) :-
