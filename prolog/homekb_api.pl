@@ -224,8 +224,10 @@ call_method(load_text, A, R) :-
     kb_load_text(T, Fmt, G, N), R = _{graph: G, triples: N}.
 call_method(drop_graph, A, R) :-
     text_arg(A, graph, G), kb_drop_graph(G), R = true.
-call_method(graphs, _, R) :-
-    findall(_{graph: G, triples: N}, kb_graph_triples(G, N), R).
+call_method(graphs, _, R) :-            % by name: the store's own order is its hash table's
+    findall(G-N, kb_graph_triples(G, N), Pairs0),
+    msort(Pairs0, Pairs),
+    findall(_{graph: G, triples: N}, member(G-N, Pairs), R).
 call_method(stats, _, R) :-
     rdf_statistics(triples(N)),
     findall(G, rdf_graph(G), Gs), length(Gs, NG),

@@ -200,3 +200,11 @@ def test_bad_kind_is_invalid_argument(house_kb):
 
 def test_house_is_consistent(house_kb):
     assert house_kb.check() == []
+
+
+def test_graphs_are_listed_by_name(house_kb):
+    """The same KB lists its graphs in the same order in every process (the store's own
+    order follows its hash table, so a server and a local KB disagreed)."""
+    names = [g.graph for g in house_kb.graphs()]
+    assert {"ontology", "world"} <= set(names)
+    assert names == sorted(names)
