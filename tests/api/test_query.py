@@ -140,6 +140,7 @@ def test_tell_is_journaled_over_grpc_and_survives_a_restart(serve, tmp_path):
     data = tmp_path / "data"
     first = serve(data_dir=data)
     with first.client() as kb:
+        assert (HW + "lobby_table",) not in rows(kb.query("is_at(hammer, P)"))  # asked, so kept by the server
         assert kb.tell("is_at(hw:hammer, hw:lobby_table), has_type(hw:cup7, home:Mug)") == 2
         assert (HW + "lobby_table",) in rows(kb.query("is_at(hammer, P)"))
     assert first.terminate() == 0, first.output()
