@@ -292,12 +292,11 @@ answer_value(_, Ref, I) :- phrase_ref(Ref, I).
 
 %   run(+Pred, +Values): one goal over IRIs and literals. Values bound by
 %   earlier goals may be literals where an IRI is needed: the goal fails.
-run(triple, [S, P, O]) :-
+run(triple, [S, P, O]) :-               % a bound object must match, IRI or literal
     (   nonvar(O), O = literal(W)
-    ->  rdf(S, P, literal(L)), literal_matches(L, W), O1 = literal(L)
-    ;   rdf(S, P, O1)
-    ),
-    (   var(O) -> O = O1 ; true ).
+    ->  rdf(S, P, literal(L)), literal_matches(L, W)
+    ;   rdf(S, P, O)
+    ).
 run(instance_of, [I, C]) :-
     iri_or_var(I), iri_or_var(C),
     (   var(I), var(C)
@@ -326,8 +325,9 @@ run(is_at, [O, P]) :-
 run(default_location, [O, P]) :-
     atom(O), iri_or_var(P),
     default_location(O, P, _).
-run(label, [X, L]) :-
+run(label, [X, L0]) :-
     atom(X),
+    as_label(L0, L),
     label_of(X, T0), text_atom(T0, T),
     value_eq(literal(T), L).
 run(Pred, Vs) :-
@@ -339,6 +339,11 @@ run(Pred, Vs) :-
     value_eq(V, Out).
 
 iri_or_var(X) :- ( var(X) -> true ; atom(X) ).
+
+% as_label(+Given, -Label): a label given as text ("mug", as the text role resolves it)
+% is the literal it must equal.
+as_label(L, L) :- ( var(L) ; L = literal(_) ), !.
+as_label(T, literal(A)) :- text_atom(T, A).
 
 input_ok(Role, V) :-
     (   memberchk(Role, [text, kind, bool]) -> atomic(V) ; atom(V) ).

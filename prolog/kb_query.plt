@@ -72,6 +72,16 @@ test(default_location, Rows == [[C]]) :-
 test(label, Rows == [[literal('salad bowl')]]) :-
     rows([g(label, [prefixed(hw, salad_bowl), var('L')])], ['L'], Rows).
 
+test(label_given_as_text, Rows == [[]]) :-
+    rows([g(label, [prefixed(hw, salad_bowl), name("salad bowl")])], _, Rows).
+
+test(label_given_as_text_that_differs, Rows == []) :-
+    rows([g(label, [prefixed(hw, salad_bowl), name("kitchen")])], _, Rows).
+
+test(bound_iri_object_must_match, Rows == [[B]]) :-
+    g(hw:salad_bowl, B),
+    rows([g(triple, [var('X'), prefixed(rdf, type), prefixed(home, 'SaladBowl')])], ['X'], Rows).
+
 test(literal_object, Rows == [[B]]) :-
     g(hw:salad_bowl, B),
     rows([g(triple, [var('S'), prefixed(home, colour), literal(green)])], ['S'], Rows).

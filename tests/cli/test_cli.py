@@ -94,13 +94,18 @@ def test_import_check_and_info(tmp_path):
 
 
 def test_repl_answers_queries(tmp_path):
-    session = "help.\ninstances(knowrob:'Drink', Is).\nplaces(hw:mug, P).\nnamed(\"couch\", I).\nhalt.\n"
+    session = ("help.\ninstances(knowrob:'Drink', Is).\nplaces(hw:mug, P).\nnamed(\"couch\", I).\n"
+               "named(\"cup\", I).\nhalt.\n")
     out = run_homekb("repl", data_dir=tmp_path, stdin=session)
     assert out.returncode == 0, out.stderr
     assert "instances(+E, -Is)" in out.stdout
     assert "hw:bottle_of_water" in out.stdout
     assert "hw:kitchen_cabinet-hw:kitchen" in out.stdout
-    assert "ambiguous" in out.stdout + out.stderr
+    # an object phrase means the individual when there is one (the sofa, called a couch) ...
+    assert "I = hw:sofa." in out.stdout
+    # ... and two individuals of one name are a named choice, in one line
+    assert ("ERROR: named/2: 'cup' is ambiguous: the individual hw:blue_cup or the individual hw:red_cup"
+            in out.stdout + out.stderr)
 
 
 def test_demo_runs_the_thesis_experiment_and_writes_report_and_map(tmp_path):
