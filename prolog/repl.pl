@@ -53,7 +53,55 @@ repl_start :-
         format("homekb: ~D triples from ~w. Type help. for the predicates.~n", [N, Dir])
     ;   format("homekb: no data directory given; the store is empty. Type help.~n")
     ),
-    at_halt(kb_close).
+    at_halt(kb_close),
+    (   stream_property(user_input, tty(true))
+    ->  true
+    ;   repl_batch,
+        halt
+    ).
+
+		 /*******************************
+		 *     A SESSION FROM A PIPE    *
+		 *******************************/
+
+%!  repl_batch is det.
+%
+%   Answers the queries read from a pipe or a file (``homekb repl < session.pl``),
+%   each in full, then stops at ``halt.`` or the end of the input. The toplevel
+%   would read the next query's characters as its answers to "more?" (a ``t``
+%   there turns the tracer on), so a piped session is answered here instead:
+%   every solution (at most 100) with its bindings as the toplevel words them,
+%   ``true.`` or ``false.``, and each mistake as one ``ERROR:`` line.
+repl_batch :-
+    repeat,
+    catch(read_term(user_input, Goal, [variable_names(Names)]), E,
+          ( print_message(error, unhandled_exception(E)), Goal = error, Names = [] )),
+    (   ( Goal == end_of_file ; Goal == halt )
+    ->  !
+    ;   Goal == error
+    ->  fail
+    ;   batch_answer(Goal, Names),
+        fail
+    ).
+
+batch_answer(Goal, Names0) :-
+    exclude([N=_]>>sub_atom(N, 0, 1, _, '_'), Names0, Names),
+    catch(findall(Names, limit(100, user:Goal), Solutions), E,
+          ( print_message(error, unhandled_exception(E)), Solutions = error )),
+    (   Solutions == error
+    ->  true
+    ;   Solutions == []
+    ->  format("false.~n~n")
+    ;   batch_solutions(Solutions)
+    ).
+
+batch_solutions([S]) :- !, batch_bindings(S), format(".~n~n").
+batch_solutions([S|Ss]) :- batch_bindings(S), format(" ;~n"), batch_solutions(Ss).
+
+batch_bindings([]) :- !, format("true").
+batch_bindings(Bindings) :-
+    current_prolog_flag(answer_write_options, Options),
+    foldl([N=V, Sep0, ",\n"]>>format("~w~w = ~W", [Sep0, N, V, Options]), Bindings, "", _).
 
 		 /*******************************
 		 *             HELP             *
@@ -243,6 +291,8 @@ repl_goal(Map, G, g(P, Args)) :-
 
 repl_arg(Map, V, var(N)) :- var(V), !, member(N-V1, Map), V1 == V, !.
 repl_arg(_, P:L, prefixed(P, L)) :- atomic(P), atomic(L), !.
+repl_arg(_, P:L, _) :- atomic(P), var(L), !,   % home:Mug: Mug is a Prolog variable
+    throw(homekb_error(invalid_argument, capital_local(P))).
 repl_arg(_, S, name(S)) :- string(S), !.
 repl_arg(_, A, iri(A)) :- atom(A), ( sub_atom(A, 0, _, _, 'http://') ; sub_atom(A, 0, _, _, 'https://') ), !.
 repl_arg(_, A, name(A)) :- atom(A), !.
@@ -426,6 +476,8 @@ repl_detail(needs_name(K), Line) :- !,
     format(string(Line), "argument ~w: a variable where a name is needed", [K]).
 repl_detail(not_an_expression(X), Line) :- !,
     format(string(Line), "~q is not a class expression (see help.)", [X]).
+repl_detail(capital_local(P), Line) :- !,
+    format(string(Line), "~w:Name with a capital is a variable in Prolog: quote it, as in ~w:'Mug'", [P, P]).
 repl_detail(raw_write(PI), Line) :- !,
     format(string(Line), "~w would write past the consistency check: use tell/1, \c
                           e.g. tell(has_type(hw:spare_mug, home:'Mug'))", [PI]).

@@ -210,3 +210,37 @@ def test_more_answers_on_request(repl: Repl):
     assert_clean(out, "all drinks")
     found = set(re.findall(r"X = hw:(\w+)", out))
     assert {"juice", "milk", "soda", "bottle_of_water", "bottle_of_wine"} <= found, out
+
+
+def test_a_session_piped_in_gets_every_answer(repl_dir: Path, tmp_path: Path):
+    """``homekb repl < session``: with no terminal, each query is answered in full (every
+    solution, then the next query), not read as keystrokes: the "t" of the next line used
+    to turn the tracer on at the toplevel's "more?"."""
+    session = "\n".join([
+        "ask(is_at(O, hw:kitchen_counter)).",
+        "tell(is_at(hw:apple, hw:desk)).",             # a line starting with "t"
+        "ask(is_at(hw:apple, P)).",
+        "ask(instance_of(X, home:Mug)).",              # Mug is a Prolog variable here
+        "ask(label(hw:mug, \"mug\")).",
+        "ask(instance_of(hw:mug, home:'Furniture')).",
+        "X = .",                                       # a syntax error, then on
+        "named(\"couch\", I).",
+        "halt.", "ask(never_read(X)).", ""])
+    env = dict(os.environ, HOMEKB_DATA=str(repl_dir))
+    exe = [str(HOMEKB)] if HOMEKB.exists() else ["python", "-m", "homekb.cli"]
+    done = subprocess.run(exe + ["repl"], input=session, capture_output=True, text=True, cwd=tmp_path,
+                          env=env, timeout=120)
+    out = done.stdout + done.stderr
+    assert done.returncode == 0, out
+    for bad in NOISE:
+        assert bad not in out, f"printed {bad!r}:\n{out}"
+    assert "Trace commands" not in out and "Exit:" not in out
+    counter = re.findall(r"^O = (hw:\w+)", done.stdout, re.M)
+    assert len(counter) >= 2 and "hw:bottle_of_wine" in counter      # every solution, not the first
+    assert "told: 1 triple(s) written" in done.stdout
+    assert re.search(r"P = hw:desk\b", done.stdout)
+    assert "ERROR: home:Name with a capital is a variable in Prolog: quote it, as in home:'Mug'" in done.stderr
+    assert done.stdout.count("true.") == 2 and done.stdout.count("false.") == 1   # tell, label; Furniture
+    assert "Syntax error" in done.stderr
+    assert "I = hw:sofa." in done.stdout
+    assert "never_read" not in out
