@@ -1,8 +1,11 @@
 """homekb: the knowledge brain of a home service robot.
 
-The reasoning lives in SWI-Prolog (``prolog/``); this package is the Python side:
-the one thread that owns the Prolog engine, the typed knowledge facade over it,
-language, dialog, planning, learning, the gRPC service and the ``homekb`` CLI.
+The reasoning lives in SWI-Prolog (``prolog/``); this package is the Python side, one
+subpackage per layer, imports pointing down only (``docs/architecture.md``): ``api`` (the
+types and the declared API), ``world``, ``lang``, ``kb`` (the one Prolog thread and the
+facade), ``dialog`` and ``learning``, ``brain``, ``rpc``, ``cli``; ``testing`` holds the
+simulated users. The public doors: ``homekb.knowledge.KnowledgeBase``,
+``homekb.client.HomekbClient``, ``homekb.brain.Brain``.
 """
 
 __version__ = "0.1.0"
