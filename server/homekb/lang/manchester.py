@@ -28,6 +28,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 
 from homekb.api.errors import DLSyntaxError  # defined with the other errors, so rpc and the client need no lang
 from homekb.lang.lalr import lalr_parser
+from homekb.lang.phrases import join
 
 __all__ = [
     "MAX_QUERY_LENGTH",
@@ -455,12 +456,7 @@ END = "end of query"
 
 def _join_expected(items: list[str]) -> str:
     # words ("a class name") read best first, then tokens, then "end of query"
-    ordered = sorted(items, key=lambda s: (s == END, s.startswith("'"), s))
-    if not ordered:
-        return "nothing"
-    if len(ordered) == 1:
-        return ordered[0]
-    return ", ".join(ordered[:-1]) + " or " + ordered[-1]
+    return join(sorted(items, key=lambda s: (s == END, s.startswith("'"), s)))
 
 
 def _quote_found(found: str) -> str:

@@ -18,6 +18,8 @@ from typing import Any
 from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
+from homekb.api.questions.base import join_or
+
 __all__ = [
     "NounPhrase",
     "Located",
@@ -76,11 +78,7 @@ def shown(text: str, width: int = 80) -> str:
 
 def join(items: list[str]) -> str:
     """ "nothing", "a", "a or b", "a, b or c": what was expected, in words."""
-    if not items:
-        return "nothing"
-    if len(items) == 1:
-        return items[0]
-    return ", ".join(items[:-1]) + " or " + items[-1]
+    return join_or(items) or "nothing"
 
 
 def word(tok: Token) -> str:
