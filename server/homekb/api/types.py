@@ -42,6 +42,20 @@ class LiteralValue:
     def from_json(cls, d: dict[str, Any]) -> LiteralValue:
         return cls(value=str(d["literal"]), datatype=d.get("datatype"), lang=d.get("lang"))
 
+    @classmethod
+    def of(cls, value: object) -> LiteralValue | None:
+        """The literal a write's object stands for: a LiteralValue as it is, a Python bool,
+        int or float as its xsd value; None for anything else (a name, written as an entity)."""
+        if isinstance(value, LiteralValue):
+            return value
+        if isinstance(value, bool):
+            return cls("true" if value else "false", "xsd:boolean")
+        if isinstance(value, int):
+            return cls(str(value), "xsd:integer")
+        if isinstance(value, float):
+            return cls(repr(value), "xsd:double")
+        return None
+
     def to_python(self) -> bool | int | float | str:
         """The value as a Python bool, int, float or str, by its datatype."""
         dt = (self.datatype or "").removeprefix(XSD)

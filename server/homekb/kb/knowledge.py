@@ -532,16 +532,9 @@ class KnowledgeBase:
     @staticmethod
     def _triple_json(t: FactTriple) -> dict[str, Any]:
         s, p, o = t
-        if isinstance(o, LiteralValue):
-            obj: dict[str, Any] = {"literal": {"value": o.value, "datatype": o.datatype, "lang": o.lang}}
-        elif isinstance(o, bool):
-            obj = {"literal": {"value": "true" if o else "false", "datatype": "xsd:boolean", "lang": None}}
-        elif isinstance(o, int):
-            obj = {"literal": {"value": str(o), "datatype": "xsd:integer", "lang": None}}
-        elif isinstance(o, float):
-            obj = {"literal": {"value": repr(o), "datatype": "xsd:double", "lang": None}}
-        else:
-            obj = ref(str(o))
+        lit = LiteralValue.of(o)
+        obj: dict[str, Any] = (ref(str(o)) if lit is None else
+                               {"literal": {"value": lit.value, "datatype": lit.datatype, "lang": lit.lang}})
         return {"s": ref(s), "p": ref(p), "o": obj}
 
     # ------------------------------------------------------------------ helpers

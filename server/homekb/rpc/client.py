@@ -266,16 +266,11 @@ class HomekbClient:
         out = []
         for s, p, o in triples:
             f = kn.Fact(subject=s, predicate=p)
-            if isinstance(o, LiteralValue):
-                f.literal.CopyFrom(pc.literal_pb(o))
-            elif isinstance(o, bool):
-                f.literal.CopyFrom(pc.literal_pb(LiteralValue("true" if o else "false", "xsd:boolean")))
-            elif isinstance(o, int):
-                f.literal.CopyFrom(pc.literal_pb(LiteralValue(str(o), "xsd:integer")))
-            elif isinstance(o, float):
-                f.literal.CopyFrom(pc.literal_pb(LiteralValue(repr(o), "xsd:double")))
-            else:
+            lit = LiteralValue.of(o)
+            if lit is None:
                 f.entity = str(o)
+            else:
+                f.literal.CopyFrom(pc.literal_pb(lit))
             out.append(f)
         return out
 
