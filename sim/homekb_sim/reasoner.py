@@ -115,8 +115,9 @@ class Reasoner:
         """Write what the robot saw; old beliefs that differ are retracted first."""
         if not observations:
             return []
-        return write_observations(self.api, observations,
-                                  lambda obj: [p.iri for p in self.api.known_places(f"<{obj}>")])
+        facts = self.api.facts([o.object for o in observations])   # one call for all of them
+        return write_observations(
+            self.api, observations, lambda obj: [k.iri for k in facts[obj].known] if obj in facts else [])
 
     def learn(self, name: str, image: str, where: str | None, user: User, images: int = 3,
               ask: str = "close") -> LearnReport:
