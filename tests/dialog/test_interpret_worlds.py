@@ -54,3 +54,14 @@ def test_soaps_in_one_place_ask_the_kind_only(tmp_path):
     assert best.plan[0].target.name == "washing_machine"
 
 
+
+
+def test_bring_in_a_house_with_no_person_fails_with_a_message(tmp_path):
+    # person: is optional in a world file; "bring" then has nobody to hand it to.
+    world = _world_variant(tmp_path, "person:\n  room: living_room\n  at: [7.0, 4.5]\n", "")
+    with KnowledgeBase(tmp_path / "d", world=world) as kb:
+        brought, _, _ = run(kb, "Bring me the book", "in the bedroom")
+        found, _, _ = run(kb, "Find the book", "in the bedroom")
+    assert not brought.ok
+    assert brought.message == "I don't know where you are: this house has no person (the world file's 'person:')"
+    assert found.ok, found.message

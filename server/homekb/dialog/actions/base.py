@@ -12,10 +12,11 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation
 from homekb.api.plan import Subtask
 from homekb.api.types import Entity
-from homekb.dialog.refine import Hyp, Refiner
+from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang.factcache import FactCache
 
@@ -94,7 +95,13 @@ class Planner:
         return self.facts.of(e).is_room
 
     def person(self) -> Entity:
-        return self.kb.get_one_individual("hw:person")
+        """The person to hand things to; a house whose world file has no ``person:`` makes
+        "bring" fail with a message, not with the KB's NotFound."""
+        try:
+            return self.kb.get_one_individual("hw:person")
+        except errors.NotFound:
+            raise TaskFailed("I don't know where you are: this house has no person "
+                             "(the world file's 'person:')") from None
 
 
 Refine = Callable[[Goal, Planner, "Entity | None"], "Entity | None"]
