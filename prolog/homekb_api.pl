@@ -276,8 +276,42 @@ call_method(close, _, true) :-
 %   Add the t(S, P, O) Triples to Graph as one journaled, validated,
 %   all-or-nothing change (assert_triples, tell, and the REPL's tell/1).
 checked_assert(Ts, G, N) :-
+    forall(member(t(_, P, O), Ts), resource_object(P, O)),
     guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G))),
     length(Ts, N).
+
+%   resource_object(+P, +O): a literal where P takes a class, property or
+%   individual (rdf:type, rdfs:subClassOf, an object property, ...) would leave
+%   a store the reasoner cannot read (every query then fails on the literal), so
+%   it is refused before anything is written.
+resource_object(P, literal(_)) :-
+    (   takes_resource(P) ; rdf(P, rdf:type, owl:'ObjectProperty') ),
+    !,
+    rdf_global_id(Q, P),
+    format(string(M), "~w takes a class, property or individual, not a literal", [Q]),
+    throw(homekb_error(invalid_argument, M)).
+resource_object(_, _).
+
+:- rdf_meta takes_resource(r).
+takes_resource(rdf:type).
+takes_resource(rdfs:subClassOf).
+takes_resource(rdfs:subPropertyOf).
+takes_resource(rdfs:domain).
+takes_resource(rdfs:range).
+takes_resource(owl:equivalentClass).
+takes_resource(owl:equivalentProperty).
+takes_resource(owl:inverseOf).
+takes_resource(owl:disjointWith).
+takes_resource(owl:propertyDisjointWith).
+takes_resource(owl:sameAs).
+takes_resource(owl:differentFrom).
+takes_resource(owl:onProperty).
+takes_resource(owl:onClass).
+takes_resource(owl:someValuesFrom).
+takes_resource(owl:allValuesFrom).
+takes_resource(owl:intersectionOf).
+takes_resource(owl:unionOf).
+takes_resource(owl:complementOf).
 
 %   A write that keeps the KB consistent: if the change adds violations,
 %   it is rolled back and the error names them.

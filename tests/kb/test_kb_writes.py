@@ -55,3 +55,23 @@ def test_functional_property_violation_names_the_triples(fresh_kb):
     with pytest.raises(errors.Inconsistent, match="functional"):
         kb.assert_triples([("hw:milk", "home:graspable", False)])
     assert kb.check() == []
+
+
+@pytest.mark.parametrize("predicate", ["rdfs:subClassOf", "rdf:type", "owl:disjointWith", "home:isOn"])
+def test_a_literal_where_a_resource_goes_is_refused_and_the_kb_still_answers(fresh_kb, predicate):
+    """A literal object of a schema predicate or an object property used to be stored, and
+    every query after it failed ("expected atomic, got literal(...)"), restart included."""
+    before = fresh_kb.stats().triples
+    with pytest.raises(errors.InvalidArgument, match="takes a class, property or individual, not a literal"):
+        fresh_kb.assert_triples([("hw:mug", predicate, LiteralValue("x", "xsd:string"))])
+    with pytest.raises(errors.InvalidArgument, match="not a literal"):
+        fresh_kb.tell(f'triple(hw:mug, {predicate}, "x"^^xsd:string)')
+    assert fresh_kb.stats().triples == before
+    assert "milk" in names(fresh_kb.ask("Drink").results)
+
+
+def test_a_literal_of_an_annotation_or_data_property_is_still_written(fresh_kb):
+    written = fresh_kb.assert_triples([("hw:mug", "rdfs:comment", LiteralValue("a note", "xsd:string")),
+                                       ("hw:mug", "home:colour", LiteralValue("red"))])
+    assert written == 2
+    assert "red" in {v.value for v in fresh_kb.get_data_prop_values_of_indiv("mug", "home:colour")}
