@@ -44,6 +44,7 @@ default_location_(Obj, Place, Filler) :-
     told_superexpr(A, some(P1, Filler)),
     atom(P1),
     subproperty_of(P1, P),
+    \+ set_aside(Obj, A, some(P1, Filler)),
     ce_instance(Place, Filler),
     Place \== Obj.
 default_location_(Obj, Place, Filler) :-
@@ -51,9 +52,21 @@ default_location_(Obj, Place, Filler) :-
     told_superexpr(F, some(P1, X)),
     atom(P1), subproperty_of(P1, SP),
     ce_instance(Obj, X),
+    \+ set_aside(Obj, F, some(P1, X)),
     Filler = class(F),
     instance_of(Place, F),
     Place \== Obj.
+
+%   set_aside(+Obj, +Class, +Expr): the axiom "Class subClassOf Expr" is one of
+%   the ontology graph's, and a world file replaces the default locations of a
+%   class of Obj (home:replacesDefaults): in that home only its own count.
+set_aside(Obj, A, Expr) :-
+    home_iri(replacesDefaults, R),
+    once(( rdf(C, R, _), instance_of(Obj, C) )),
+    once(( rdf(A, rdfs:subClassOf, N, G), ontology_graph(G), rdf_expr(N, Expr) )).
+
+ontology_graph(ontology).
+ontology_graph(ontology:_).
 
 location_property(P) :- home_iri(hasDefaultLocation, P).
 location_property(P) :- rdf_global_id(knowrob:storedAtPlace, P).
