@@ -25,6 +25,7 @@ HOME = HOME_NS
 GRASPABLE = HOME + "GraspableObject"
 FURNITURE = HOME + "Furniture"
 ROOM = HOME + "Room"
+WAYPOINT = HOME + "Waypoint"
 
 #: role -> (class IRIs the denoted things must fall under, how to say it)
 ROLE_TYPES: dict[str, tuple[tuple[str, ...], str]] = {
@@ -32,6 +33,8 @@ ROLE_TYPES: dict[str, tuple[tuple[str, ...], str]] = {
     "furniture": ((FURNITURE,), "a piece of furniture"),
     "room": ((ROOM,), "a room"),
     "location": ((FURNITURE, ROOM), "a room or a piece of furniture"),
+    # where "go" may go: also a waypoint of the world file (the entrance, the dock)
+    "goal": ((FURNITURE, ROOM, WAYPOINT), "a room, a piece of furniture or a waypoint"),
 }
 
 
@@ -149,6 +152,11 @@ class Grounder:
         return any(self._member(e.iri, cls, e) for cls in allowed)
 
     def _member(self, iri: str, cls: str, e: Entity | None = None) -> bool:
+        if cls == WAYPOINT:  # rare: asked of a go's destination only, so no fact flag for it
+            key = (iri, cls)
+            if key not in self._type_cache:
+                self._type_cache[key] = self.kb.individual_belongs_to_class(iri, cls)
+            return self._type_cache[key]
         f = self.facts.of(e or Entity(iri, "", ""))
         return {GRASPABLE: f.is_graspable, FURNITURE: f.is_furniture, ROOM: f.is_room}[cls]
 

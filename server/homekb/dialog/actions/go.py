@@ -10,7 +10,7 @@ from homekb.api.goals import Goal
 from homekb.api.types import Entity
 from homekb.dialog.actions.base import Action, Planner
 
-ROLES = {"destination": "location"}
+ROLES = {"destination": "goal"}  # a room, a piece of furniture or a waypoint
 
 
 def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
