@@ -16,11 +16,14 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from homekb.world import geometry
+from homekb.world import geometry, layout
 from homekb.world.geometry import DOOR_CLEARANCE, WALL_TOLERANCE
-from homekb.world.model import (ID_PATTERN, OUTSIDE, RESERVED_IDS, Doorway, Furniture, Person, Placement, Robot,
-                                Room, World, WorldError, WorldObject)
+from homekb.world.model import (HOME, ID_PATTERN, OUTSIDE, RESERVED_IDS, Doorway, Furniture, Person, Placement, Robot,
+                                Room, Waypoint, World, WorldError, WorldObject)
 from homekb.world.rdf import ClassResolverFn
+from homekb.world.vocabulary import Vocabulary
+
+HOME_WAYPOINT = HOME.Waypoint
 
 DEFAULT_DOOR_WIDTH = 0.9
 DEFAULT_OBJECT_SIZE = (0.1, 0.1, 0.1)
@@ -29,7 +32,12 @@ EXTENT_TOLERANCE = 0.01
 #: Furniture footprints may overlap by at most this area (m^2).
 MAX_FURNITURE_OVERLAP = 0.01
 
-_TOP_KEYS = ("world", "label", "rooms", "doorways", "furniture", "objects", "person", "robot")
+_TOP_KEYS = ("version", "world", "label", "classes", "categories", "defaults", "rooms", "doorways", "furniture",
+             "objects", "waypoints", "person", "robot")
+#: The sections only format version 2 has.
+_V2_KEYS = ("classes", "categories", "defaults", "waypoints")
+VERSIONS = (1, 2)
+_WAYPOINT_KEYS = ("id", "class", "labels", "room", "at")
 _ROOM_KEYS = ("id", "class", "labels", "extent")
 _DOOR_KEYS = ("id", "between", "at", "width")
 _FURNITURE_KEYS = ("id", "class", "labels", "room", "pose", "size", "colour")
@@ -41,7 +49,7 @@ _ROBOT_KEYS = ("room", "at", "yaw")
 class Checker:
     """Validates the parsed YAML, collecting every error with its path."""
 
-    def __init__(self, file: str, lines: dict[str, int], resolve_class: ClassResolverFn) -> None:
+    def __init__(self, file: str, lines: dict[str, tuple[int, int]], resolve_class: ClassResolverFn) -> None:
         self.file = file
         self.lines = lines
         self.resolve_class = resolve_class
@@ -51,16 +59,18 @@ class Checker:
     # -- reporting -------------------------------------------------------------------
 
     def err(self, path: str, message: str) -> None:
-        self.errors.append(WorldError(self.file, path, message, self._line(path)))
+        line, column = self._line(path)
+        self.errors.append(WorldError(self.file, path, message, line, column))
 
-    def _line(self, path: str) -> int | None:
+    def _line(self, path: str) -> tuple[int | None, int | None]:
+        """The line and column of the entry (of the nearest enclosing one written)."""
         probe = path
         while probe:
             if probe in self.lines:
                 return self.lines[probe]
             cut = max(probe.rfind("."), probe.rfind("["))
             probe = probe[:cut] if cut > 0 else ""
-        return None
+        return None, None
 
     # -- generic checks ----------------------------------------------------------------
 
@@ -179,6 +189,21 @@ class Checker:
         if top is None:
             return None
         self.keys("", top, _TOP_KEYS, ("world", "rooms"))
+        version = self.version(top)
+        generated = False
+        if version == 2:
+            with_extent = [isinstance(r, dict) and "extent" in r for r in top.get("rooms") or []
+                           if isinstance(top.get("rooms"), list)]
+            if layout.needs_layout(top):
+                top = layout.generate(top)
+                generated = True
+            elif with_extent and not all(with_extent):
+                missing = [f"rooms[{i}]" for i, has in enumerate(with_extent) if not has]
+                self.err(f"{missing[0]}.extent", "give every room an extent, or none (the plan is then "
+                                                 f"generated); missing in {', '.join(missing)}")
+        vocab = Vocabulary(self)
+        vocab.declare(top)
+        self.resolve_class = vocab.resolver
         name = None
         if "world" in top:
             name = top["world"]
@@ -199,11 +224,49 @@ class Checker:
         objects = self.objects(top.get("objects"), room_table, furniture_table)
         person = self.person(top.get("person"), room_table, furniture) if "person" in top else None
         robot = self.robot(top.get("robot"), room_table, furniture) if "robot" in top else None
+        waypoints = self.waypoints(top.get("waypoints"), room_table, furniture)
+        places = {**{r: "room" for r in room_table}, **{f: "furniture" for f in furniture_table}}
+        others = {**{o.id: "an object" for o in objects}, **{w.id: "a waypoint" for w in waypoints}}
+        for i, entry in enumerate(top.get("objects") or [] if isinstance(top.get("objects"), list) else []):
+            if isinstance(entry, dict) and isinstance(entry.get("id"), str):
+                others.setdefault(entry["id"], "an object")
+        defaults = vocab.defaults(top.get("defaults"), places, others)
         if self.errors or name is None:
             return None
         return World(name=name, label=label, file=self.file, rooms=tuple(rooms),
                      doorways=tuple(doorways), furniture=tuple(furniture),
-                     objects=tuple(objects), person=person, robot=robot)
+                     objects=tuple(objects), person=person, robot=robot, version=version,
+                     classes=tuple(vocab.classes), defaults=tuple(defaults),
+                     waypoints=tuple(waypoints), generated=generated)
+
+    def version(self, top: dict[str, Any]) -> int:
+        """The format version (1 when not given); v2 sections in a v1 file are errors."""
+        version = top.get("version", 1)
+        if version not in VERSIONS or isinstance(version, bool):
+            self.err("version", f"expected one of: {', '.join(map(str, VERSIONS))}, got {_show(version)}")
+            return 2
+        if version == 1:
+            for key in _V2_KEYS:
+                if key in top:
+                    self.err(key, "needs 'version: 2' at the top of the file (format version 2)")
+        return int(version)
+
+    def waypoints(self, value: Any, rooms: dict[str, Room], furniture: list[Furniture]) -> list[Waypoint]:
+        """Spots ``go`` reaches that are no room or furniture (the entrance, the dock)."""
+        out: list[Waypoint] = []
+        for i, raw in enumerate(self.section("waypoints", value, False)):
+            path = f"waypoints[{i}]"
+            item = self.mapping(path, raw, "a waypoint (a mapping with id, room and at)")
+            if item is None:
+                continue
+            self.keys(path, item, _WAYPOINT_KEYS, ("id", "room", "at"))
+            wid = self.new_id(f"{path}.id", item["id"]) if "id" in item else None
+            classes = self.classes(f"{path}.class", item["class"]) if "class" in item else (str(HOME_WAYPOINT),)
+            labels = self.labels(f"{path}.labels", item.get("labels"), wid)
+            found = self.agent_position(path, item, rooms, furniture)
+            if wid and classes and found:
+                out.append(Waypoint(wid, classes, labels, found[0], found[1]))
+        return out
 
     def section(self, key: str, value: Any, required: bool) -> list[Any]:
         if value is None:

@@ -55,7 +55,8 @@ def parse_world(text: str, resolve_class: ClassResolverFn | None = None,
         if exc.context and exc.problem:
             problem = f"{problem} ({exc.context})"
         kind = "YAML error" if isinstance(exc, yaml.constructor.ConstructorError) else "YAML syntax error"
-        raise WorldError(file, where, f"{kind}: {problem}", mark.line + 1 if mark else None) from None
+        raise WorldError(file, where, f"{kind}: {problem}", mark.line + 1 if mark else None,
+                         mark.column + 1 if mark else None) from None
     except yaml.YAMLError as exc:
         raise WorldError(file, "YAML", f"YAML syntax error: {exc}") from None
     checker = Checker(file, _line_index(node), resolve_class)
@@ -106,20 +107,20 @@ def load_strict_yaml(text: str) -> Any:
     return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
 
 
-def _line_index(node: yaml.Node | None) -> dict[str, int]:
-    """Maps entry paths (``rooms[0].extent``) to 1-based line numbers."""
-    index: dict[str, int] = {}
+def _line_index(node: yaml.Node | None) -> dict[str, tuple[int, int]]:
+    """Maps entry paths (``rooms[0].extent``) to 1-based (line, column) of the entry."""
+    index: dict[str, tuple[int, int]] = {}
 
     def walk(n: yaml.Node, path: str) -> None:
         if isinstance(n, yaml.MappingNode):
             for key, value in n.value:
                 sub = f"{path}.{key.value}" if path else str(key.value)
-                index[sub] = key.start_mark.line + 1
+                index[sub] = (key.start_mark.line + 1, key.start_mark.column + 1)
                 walk(value, sub)
         elif isinstance(n, yaml.SequenceNode):
             for i, item in enumerate(n.value):
                 sub = f"{path}[{i}]"
-                index[sub] = item.start_mark.line + 1
+                index[sub] = (item.start_mark.line + 1, item.start_mark.column + 1)
                 walk(item, sub)
 
     if node is not None:

@@ -43,13 +43,23 @@ class WorldError(ValueError):
     problem found, this one first.
     """
 
-    def __init__(self, file: str, path: str, message: str, line: int | None = None) -> None:
+    def __init__(self, file: str, path: str, message: str, line: int | None = None,
+                 column: int | None = None) -> None:
         self.file = str(file)
         self.path = path
         self.message = message
         self.line = line
+        self.column = column
         self.errors: list[WorldError] = [self]
         super().__init__(f"{self.file}: {path}: {message}")
+
+    def located(self) -> str:
+        """``file:line:column: path: message``, as compilers say it (line and column
+        where YAML gave them)."""
+        where = self.file
+        if self.line is not None:
+            where += f":{self.line}" + (f":{self.column}" if self.column is not None else "")
+        return f"{where}: {self.path}: {self.message}"
 
 
 # --------------------------------------------------------------------------- data
@@ -182,8 +192,49 @@ class Robot:
 
 
 @dataclass(frozen=True)
+class WorldClass:
+    """A class the world file declares (format v2): the home has a kind of thing the
+    ontology lacks. ``parents`` are class IRIs; a category (``members`` non-empty) is a
+    class its member classes are declared subclasses of ("cleaning supplies")."""
+
+    name: str  # the local name, as in the IRI
+    iri: str
+    parents: tuple[str, ...]
+    labels: tuple[str, ...]  # the first is rdfs:label, the rest synonyms
+    plural: str | None = None
+    wordnet: str | None = None
+    members: tuple[str, ...] = ()  # class IRIs, for a category
+
+
+@dataclass(frozen=True)
+class DefaultLocation:
+    """Where things of a class usually are in this home (format v2). ``places`` are the
+    ids of the world's rooms and furniture, ``place_classes`` furniture or room classes
+    (IRIs). ``mode``: ``extend`` adds to the ontology's defaults, ``replace`` sets them
+    aside for this class."""
+
+    class_iri: str
+    places: tuple[str, ...]
+    place_classes: tuple[str, ...]
+    mode: str = "extend"
+
+
+@dataclass(frozen=True)
+class Waypoint(_Named):
+    """A spot in a room that ``go`` reaches but that is no room or furniture: an
+    entrance, an exit, the charging dock (format v2)."""
+
+    id: str
+    classes: tuple[str, ...]
+    labels: tuple[str, ...]
+    room: str
+    at: tuple[float, float]
+
+
+@dataclass(frozen=True)
 class World:
-    """A validated world file."""
+    """A validated world file. ``generated`` says its geometry was laid out by
+    ``homekb.world.layout`` because the file gives none."""
 
     name: str
     label: str
@@ -194,12 +245,17 @@ class World:
     objects: tuple[WorldObject, ...]
     person: Person | None = None
     robot: Robot | None = None
+    version: int = 1
+    classes: tuple[WorldClass, ...] = ()
+    defaults: tuple[DefaultLocation, ...] = ()
+    waypoints: tuple[Waypoint, ...] = ()
+    generated: bool = False
 
     # -- look-ups ---------------------------------------------------------------
 
-    def get(self, entity_id: str) -> Room | Doorway | Furniture | WorldObject:
+    def get(self, entity_id: str) -> Room | Doorway | Furniture | WorldObject | Waypoint:
         """The room, doorway, furniture or object with this id (KeyError if none)."""
-        for group in (self.rooms, self.doorways, self.furniture, self.objects):
+        for group in (self.rooms, self.doorways, self.furniture, self.objects, self.waypoints):
             for item in group:
                 if item.id == entity_id:
                     return item
@@ -216,7 +272,7 @@ class World:
         item = self.get(entity_id)
         if isinstance(item, Room):
             return item.id
-        if isinstance(item, Furniture):
+        if isinstance(item, (Furniture, Waypoint)):
             return item.room
         if isinstance(item, WorldObject):
             return item.placement.room if item.placement else None

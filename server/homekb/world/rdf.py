@@ -14,7 +14,8 @@ import re
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
-from rdflib import Graph, Literal, URIRef
+from rdflib import BNode, Graph, Literal, URIRef
+from rdflib.collection import Collection
 from rdflib.namespace import OWL, RDF, RDFS, SKOS, XSD
 
 from homekb.paths import ONTOLOGY_DIR
@@ -107,6 +108,15 @@ def world_graph(world: World) -> Graph:
             elif place.relation == "on":
                 g.add((node, HOME.poseZ, dbl(furniture_by_id[place.target].size[2])))
 
+    for point in world.waypoints:
+        node = individual(point.id, point.classes, point.labels)
+        g.add((node, HOME.graspable, Literal(False)))
+        g.add((node, HOME.inRoom, HW[point.room]))
+        g.add((node, HOME.poseX, dbl(point.at[0])))
+        g.add((node, HOME.poseY, dbl(point.at[1])))
+
+    vocabulary_triples(g, world)
+
     if world.person is not None:
         node = individual("person", [str(KNOWROB.Person)], ["person", "user"])
         g.add((node, HOME.graspable, Literal(False)))
@@ -121,6 +131,49 @@ def world_graph(world: World) -> Graph:
         g.add((node, HOME.poseY, dbl(world.robot.at[1])))
         g.add((node, HOME.yaw, dbl(world.robot.yaw)))
     return g
+
+
+def vocabulary_triples(g: Graph, world: World) -> None:
+    """The file's own classes and categories (TBox), and its default locations as the
+    ontology states them: ``C hasDefaultLocation some F`` for a furniture or room class
+    ``F``, ``some {hw:a, hw:b}`` for the world's own pieces; ``replace`` marks the class
+    ``home:replacesDefaults`` so the ontology's defaults for it are set aside."""
+    for cls in world.classes:
+        node = URIRef(cls.iri)
+        g.add((node, RDF.type, OWL.Class))
+        for parent in cls.parents:
+            g.add((node, RDFS.subClassOf, URIRef(parent)))
+        g.add((node, RDFS.label, Literal(cls.labels[0])))
+        for alt in cls.labels[1:]:
+            g.add((node, SKOS.altLabel, Literal(alt)))
+        if cls.plural:
+            g.add((node, HOME.plural, Literal(cls.plural)))
+        if cls.wordnet:
+            g.add((node, HOME.wordnetSense, Literal(cls.wordnet)))
+        for member in cls.members:
+            g.add((URIRef(member), RDFS.subClassOf, node))
+    for default in world.defaults:
+        node = URIRef(default.class_iri)
+        fillers: list[URIRef | BNode] = [URIRef(c) for c in default.place_classes]
+        if default.places:
+            one_of = BNode()
+            g.add((one_of, RDF.type, OWL.Class))
+            Collection(g, _list_head(g, one_of), [HW[p] for p in default.places])
+            fillers.append(one_of)
+        for filler in fillers:
+            restriction = BNode()
+            g.add((restriction, RDF.type, OWL.Restriction))
+            g.add((restriction, OWL.onProperty, HOME.hasDefaultLocation))
+            g.add((restriction, OWL.someValuesFrom, filler))
+            g.add((node, RDFS.subClassOf, restriction))
+        if default.mode == "replace":
+            g.add((node, HOME.replacesDefaults, Literal(True)))
+
+
+def _list_head(g: Graph, one_of: BNode) -> BNode:
+    head = BNode()
+    g.add((one_of, OWL.oneOf, head))
+    return head
 
 
 def world_turtle(world: World) -> str:
