@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from importlib.metadata import entry_points
 
 from homekb.api import errors
-from homekb.cli import kb, learn, query, say, serve
+from homekb.cli import kb, learn, query, say, serve, world
 from homekb.cli.common import EXIT_FAIL, EXIT_USAGE, Subparsers
 from homekb.lang.manchester import DLSyntaxError
 
@@ -52,6 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
     say.add_say(sub)
     say.add_parse(sub)
     kb.add_repl(sub)
+    world.add_world(sub)
     for register in added_commands():
         register(sub)
     learn.add_parsers(sub)
