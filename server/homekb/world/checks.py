@@ -173,6 +173,10 @@ class Checker:
             self.err(path, f"expected the id of a {what}, got {_show(value)}")
             return None
         if value not in table:
+            owner = self.ids.get(value, "")
+            if (owner.startswith("rooms[") and "room" in what) or \
+                    (owner.startswith("furniture[") and "furniture" in what):
+                return None  # declared, but broken: its own entry has the error
             hint = difflib.get_close_matches(value, list(table), n=1)
             suffix = f" (did you mean '{hint[0]}'?)" if hint else ""
             self.err(path, f"no {what} '{value}'{suffix}")

@@ -22,7 +22,7 @@ from rdflib.namespace import OWL, RDF, RDFS
 
 from homekb.paths import ONTOLOGY_DIR
 from homekb.world.model import HOME, DefaultLocation, WorldClass
-from homekb.world.rdf import ClassResolverFn
+from homekb.world.rdf import ClassResolver, ClassResolverFn, class_resolver_from_turtle
 
 _CLASS_KEYS = ("name", "parent", "labels", "plural", "wordnet")
 _CATEGORY_KEYS = ("name", "parent", "labels", "plural", "wordnet", "members")
@@ -48,7 +48,7 @@ class LocalResolver:
     def __call__(self, name: str) -> str | None:
         if not isinstance(name, str):
             return None
-        return self.local.get(_norm(name)) or self.base(name)
+        return self.local.get(_norm(name)) or shipped_resolver()(name) or self.base(name)
 
     def names(self) -> list[str]:
         more = getattr(self.base, "names", None)
@@ -79,6 +79,18 @@ def _ontology_parents(files: tuple[str, ...]) -> dict[str, frozenset[str]]:
                     if isinstance(member, URIRef):
                         parents.setdefault(str(s), set()).add(str(member))
     return {k: frozenset(v) for k, v in parents.items()}
+
+
+@lru_cache(maxsize=4)
+def _shipped_resolver(files: tuple[tuple[str, float], ...]) -> ClassResolver:
+    return class_resolver_from_turtle([f for f, _ in files])
+
+
+def shipped_resolver() -> ClassResolver:
+    """Class names by the ontology files alone (read again when one changes): a KB's
+    resolver also knows the classes of the world it loaded last, which a new version of
+    the file may have renamed."""
+    return _shipped_resolver(tuple((str(p), p.stat().st_mtime) for p in sorted(ONTOLOGY_DIR.glob("*.ttl"))))
 
 
 def ontology_parents() -> dict[str, frozenset[str]]:
@@ -125,18 +137,16 @@ class Vocabulary:
             labels = self.c.labels(f"{path}.labels", item.get("labels"), None) \
                 if "labels" in item else (default_label,)
             clash = False
-            words = list(dict.fromkeys([local, *labels]))
-            for word in words:
+            words = list({_norm(w): w for w in reversed([local, *labels])}.values())[::-1]
+            for word in words:  # the name and a label of one entry may be one word
                 key = _norm(word)
-                if key in seen_words and seen_words[key] == path:
-                    continue  # the name and a label of one entry may be one word
                 if key in seen_words:
                     self.c.err(f"{path}.name" if word == local else f"{path}.labels",
                                f"duplicate name '{word}' (already declared by {seen_words[key]})")
                     clash = True
                     continue
-                existing = self.c.resolve_class(word)
-                if existing is not None and existing != iri:  # (a KB holds the file's own from its last load)
+                existing = shipped_resolver()(word)
+                if existing is not None:
                     self.c.err(f"{path}.name" if word == local else f"{path}.labels",
                                f"duplicate name '{word}': the ontology already has the class "
                                f"{_short(existing)}; use it as the parent, or pick another name")
