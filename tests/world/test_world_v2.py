@@ -305,3 +305,23 @@ def test_the_kb_answers_the_homes_defaults(tmp_path):
         assert [c.place.name for c in kb.default_locations("banana")] == ["worktop"]
         assert {e.name for e in kb.ask("CleaningSupplies").results} == {"blue_sponge", "rag"}
         assert {e.name for e in kb.ask("Waypoint").results} == {"door_spot", "dock"}
+
+
+def test_the_docs_small_house_is_complete_in_under_30_lines(resolver, tmp_path):
+    from conftest import run_homekb
+
+    readme = (WORLDS / "README.md").read_text()
+    section = readme[readme.index("## Format version 2"):]
+    block = section[section.index("```yaml\n") + 8:]
+    block = block[:block.index("```")]
+    assert len(block.splitlines()) < 30
+    world = parse(block, resolver)
+    assert world.generated and world.classes and world.defaults and world.waypoints
+    path = tmp_path / "small.yaml"
+    path.write_text(block)
+    # a process of its own: the store's caches follow one data directory per process
+    shown = run_homekb("world", "show", str(path), data_dir=tmp_path / "data")
+    assert shown.returncode == 0, shown.stderr
+    objects = shown.stdout[shown.stdout.index("Objects"):].splitlines()[1:]
+    assert {line.split(None, 1)[0]: line.split(None, 1)[1] for line in objects} == {
+        "banana": "usually: the counter", "charger": "on the desk", "milk": "in the fridge"}

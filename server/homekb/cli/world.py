@@ -57,7 +57,7 @@ objects:
   - {id: apple, class: Apple, on: counter, location_known: false}
   - {id: book, class: Book, on: bed}
 waypoints:                       # places "go" reaches that are no room or furniture
-  - {id: front_door_spot, class: EntryPoint, labels: [entrance], room: hall}
+  - {id: front_spot, class: EntryPoint, labels: [entrance], room: hall}
 person: {room: bedroom}
 robot: {room: hall}
 """

@@ -65,8 +65,8 @@ def generate(data: dict[str, Any]) -> dict[str, Any]:
         x += width
 
     if "doorways" not in out:
-        doors: list[dict[str, Any]] = [{"between": [rooms[0]["id"], "outside"], "at": [0.0, depth / 2],
-                                        "id": "front_door"}] if rooms else []
+        doors: list[dict[str, Any]] = [{"between": [rooms[0]["id"], "outside"], "at": [0.0, depth / 2]}] \
+            if rooms else []
         for a, b in zip(rooms, rooms[1:]):
             doors.append({"between": [a["id"], b["id"]], "at": [b["extent"][0], depth / 2]})
         out["doorways"] = doors
