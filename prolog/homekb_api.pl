@@ -1,5 +1,6 @@
 :- module(homekb_api,
           [ api/2,                  % +RequestJSON, -ResponseJSON
+            api/3,                  % +RequestJSON, -ResponseJSON, -SyncFile
             api_call/3,             % +Method, +ArgsDict, -Result
             checked_assert/3        % +Triples, +Graph, -Count
           ]).
@@ -21,6 +22,7 @@ homekb.lang.manchester produces.
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(kb_store).
+:- use_module(kb_journal, [journal_take_appended/1, journal_sync_mode/1, mark_read_only/1]).
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
 :- use_module(kb_names).
@@ -30,7 +32,14 @@ homekb.lang.manchester produces.
 :- use_module(kb_query).
 
 %!  api(+Request, -Response) is det.
+%!  api(+Request, -Response, -Sync) is det.
+%
+%   Sync is `none`, or the journal file this call appended to (sync mode
+%   `caller`): the caller fsyncs it before it tells anyone the write is done.
 api(Request, Response) :-
+    api(Request, Response, _).
+
+api(Request, Response, Sync) :-
     catch(( catch(atom_json_dict(Request, D, [value_string_as(string)]),
                   error(syntax_error(_), _),
                   throw(homekb_error(invalid_argument, "bad request: not valid JSON"))),
@@ -38,10 +47,12 @@ api(Request, Response) :-
             atom_string(M, D.m),
             (   get_dict(a, D, Args) -> true ; Args = _{} ),
             api_call(M, Args, Result),
-            Out = _{ok: Result}
+            Out0 = _{ok: Result}
           ),
           E,
-          error_dict(E, Out)),
+          error_dict(E, Out0)),
+    Out = Out0,
+    (   journal_take_appended(Sync) -> true ; Sync = none ),
     with_output_to(string(S), json_write_dict(current_output, Out, [width(0)])),
     atom_string(Response, S).
 
@@ -243,7 +254,8 @@ call_method(assert_triples, A, R) :-
 call_method(retract_triples, A, R) :-
     triples_arg(A, Ts),
     (   get_dict(graph, A, G0) -> atom_string(G, G0) ; true ),
-    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_retractall(S, P, O, G))),
+    findall(d(S, P, O, G), member(t(S, P, O), Ts), Ops),
+    guarded_write(Ts, Ops),
     length(Ts, N), R = _{retracted: N}.
 call_method(query, A, R) :-
     query_goals_arg(A, goals, Gs),
@@ -267,7 +279,16 @@ call_method(methods, _, R) :-
     findall(M, ( clause(call_method(M, _, _), _), atom(M) ), Ms),
     sort(Ms, R).
 call_method(open, A, R) :-
-    text_arg(A, dir, D), kb_open(D), R = true.
+    text_arg(A, dir, D),
+    (   get_dict(sync, A, "caller") -> journal_sync_mode(caller) ; journal_sync_mode(self) ),
+    kb_open(D, R).
+call_method(repair, _, R) :-
+    kb_repair(R).
+call_method(compact, _, true) :-
+    kb_compact.
+call_method(mark_read_only, A, true) :-
+    text_arg(A, why, W),
+    (   kb_is_open(_) -> mark_read_only(W) ; true ).
 call_method(close, _, true) :-
     kb_close.
 
@@ -277,7 +298,8 @@ call_method(close, _, true) :-
 %   all-or-nothing change (assert_triples, tell, and the REPL's tell/1).
 checked_assert(Ts, G, N) :-
     forall(member(t(_, P, O), Ts), resource_object(P, O)),
-    guarded_write(Ts, forall(member(t(S, P, O), Ts), rdf_assert(S, P, O, G))),
+    findall(a(S, P, O, G), member(t(S, P, O), Ts), Ops),
+    guarded_write(Ts, Ops),
     length(Ts, N).
 
 %   resource_object(+P, +O): a literal where P takes a class, property or
@@ -292,35 +314,16 @@ resource_object(P, literal(_)) :-
     throw(homekb_error(invalid_argument, M)).
 resource_object(_, _).
 
-:- rdf_meta takes_resource(r).
-takes_resource(rdf:type).
-takes_resource(rdfs:subClassOf).
-takes_resource(rdfs:subPropertyOf).
-takes_resource(rdfs:domain).
-takes_resource(rdfs:range).
-takes_resource(owl:equivalentClass).
-takes_resource(owl:equivalentProperty).
-takes_resource(owl:inverseOf).
-takes_resource(owl:disjointWith).
-takes_resource(owl:propertyDisjointWith).
-takes_resource(owl:sameAs).
-takes_resource(owl:differentFrom).
-takes_resource(owl:onProperty).
-takes_resource(owl:onClass).
-takes_resource(owl:someValuesFrom).
-takes_resource(owl:allValuesFrom).
-takes_resource(owl:intersectionOf).
-takes_resource(owl:unionOf).
-takes_resource(owl:complementOf).
-
 %   A write that keeps the KB consistent: if the change adds violations,
-%   it is rolled back and the error names them.
-guarded_write(Ts, Goal) :-
+%   it is rolled back and the error names them. A change to the schema (a
+%   class or property axiom) can make any stored fact wrong, so it is checked
+%   against the whole KB; a change to facts only about the entities it touches.
+guarded_write(Ts, Ops) :-
     focus(Ts, Focus),
-    kb_violations(Focus, Before),
-    catch(kb_write(( Goal,
-                     kb_sync,
-                     kb_violations(Focus, After),
+    violations(Focus, Before),
+    catch(kb_write(Ops,
+                   ( kb_sync,
+                     violations(Focus, After),
                      subtract(After, Before, New),
                      (   New == []
                      ->  true
@@ -331,10 +334,31 @@ guarded_write(Ts, Goal) :-
           ( kb_sync, throw(E) )),
     kb_sync.
 
-% The entities a change touches: only violations about them can be new.
+violations(all, Vs) :- !, kb_violations(Vs).
+violations(Focus, Vs) :- kb_violations(Focus, Vs).
+
+% The entities a change touches: only violations about them can be new,
+% unless it touches the schema (all).
+focus(Ts, all) :-
+    member(t(S, P, O), Ts),
+    schema_triple(S, P, O), !.
 focus(Ts, Focus) :-
     findall(E, ( member(t(S, _, O), Ts), ( E = S ; atom(O), E = O ) ), Es),
     sort(Es, Focus).
+
+:- rdf_meta schema_triple(r, r, o).
+schema_triple(_, P, _) :-
+    takes_resource(P),
+    P \== rdf:type, P \== owl:sameAs, P \== owl:differentFrom, !.
+schema_triple(_, rdf:type, O) :-
+    atom(O),
+    (   rdf_global_id(owl:_, O) ; rdf_global_id(rdfs:_, O) ; rdf_global_id(rdf:_, O) ), !.
+schema_triple(S, _, _) :-
+    atom(S),
+    (   rdf(S, rdf:type, owl:'Class') ; rdf(S, rdf:type, rdfs:'Class')
+    ;   rdf(S, rdf:type, owl:'ObjectProperty') ; rdf(S, rdf:type, owl:'DatatypeProperty')
+    ;   rdf(S, rdf:type, owl:'Restriction') ; rdf_is_bnode(S)
+    ), !.
 
 		 /*******************************
 		 *          ARGUMENTS           *

@@ -298,6 +298,18 @@ error_message(unknown_name(Kind, Text), Msg) :- !,
 error_message(locked(Dir), Msg) :- !,
     format(string(Msg), "the data directory ~w is in use by another homekb process (a server?): \c
                          stop it, or use --server, or another --data-dir", [Dir]).
+error_message(io(File, What), Msg) :- !,
+    format(string(Msg), "could not write ~w: ~w; the write was not made", [File, What]).
+error_message(read_only(Why), Msg) :- !,
+    format(string(Msg), "the store is read-only: ~w", [Why]).
+error_message(not_damaged, Msg) :- !,
+    Msg = "the store is not damaged: nothing to repair".
+error_message(store_format(File), Msg) :- !,
+    format(string(Msg), "~w is not a homekb store file this version can read", [File]).
+error_message(budget(What, Limit), Msg) :- !,
+    format(string(Msg), "the request took more than ~w ~w; it was stopped and nothing changed \c
+                         (narrow the query, or raise the budget: HOMEKB_QUERY_SECONDS, HOMEKB_QUERY_INFERENCES)",
+           [Limit, What]).
 error_message(already_open(Old, Dir), Msg) :- !,
     format(string(Msg), "cannot open ~w: this process has ~w open (close it first)", [Dir, Old]).
 error_message(rdf_syntax(Source, What), Msg) :- !,

@@ -1,24 +1,30 @@
 :- module(kb_store,
           [ kb_register_prefixes/0,
             kb_open/1,              % +DataDir
+            kb_open/2,              % +DataDir, -Report
             kb_close/0,
             kb_is_open/1,           % -DataDir
             kb_load_file/3,         % +File, +Graph, -Triples
             kb_load_text/4,         % +Text, +Format, +Graph, -Triples
             kb_drop_graph/1,        % +Graph
             kb_graph_triples/2,     % ?Graph, -Count
-            kb_write/1,             % :Goal
+            kb_write/1,             % +Ops
+            kb_write/2,             % +Ops, :Check
             kb_export_turtle/2,     % +File, -Triples
             kb_sync/0,
+            kb_repair/1,            % -Report
+            kb_compact/0,
+            takes_resource/1,       % ?Predicate
             kb_prefix/2             % ?Prefix, ?IRI
           ]).
 /** <module> The RDF store: graphs, prefixes, journaled persistence
 
 All knowledge lives in SWI-Prolog's rdf_db, one named graph per source
-(the ontology, a world, imported files, observations). When a data
-directory is open every change is journaled by library(semweb/rdf_persistency),
-which flushes the journal at the end of each transaction, so acknowledged
-writes survive a restart or `kill -9`.
+(the ontology, a world, imported files, observations). Every change is a
+list of operations (kb_journal.pl: a(S,P,O,G), d(S,P,O,G), u(G)) applied in
+one rdf_db transaction and, when a data directory is open, written to its
+journal as one checksummed record before the transaction commits, so a
+write is all or nothing in memory and on disk.
 
 Inference predicates are tabled; kb_sync/0 drops the tables whenever the
 store's generation moved, so answers always reflect the current triples.
@@ -26,12 +32,10 @@ store's generation moved, so answers always reflect the current triples.
 
 :- use_module(library(semweb/rdf_db)).
 :- use_module(library(semweb/turtle)).
-:- use_module(library(semweb/rdf_persistency)).
 :- use_module(library(readutil)).
+:- use_module(kb_journal).
 
-:- meta_predicate kb_write(0).
-
-:- dynamic open_dir/1.
+:- meta_predicate kb_write(+, 0).
 
 %!  kb_prefix(?Prefix, ?IRI) is nondet.
 %
@@ -51,40 +55,123 @@ kb_register_prefixes :-
 :- set_prolog_flag(table_space, 8_000_000_000).
 
 %!  kb_open(+DataDir) is det.
+%!  kb_open(+DataDir, -Report) is det.
 %
-%   Attach the journaled store in DataDir (created if needed). Whatever was
-%   stored there before is restored.
+%   Restore the store in DataDir (created if needed) and journal every
+%   later write there. Report (kb_journal:journal_open/2) says whether it
+%   opened read-only and what a user should be told. The directory's lock
+%   is the caller's (Python holds an flock; see homekb.kb.store_lock).
 kb_open(Dir) :-
-    (   open_dir(Old)
-    ->  (   Old == Dir -> true
+    kb_open(Dir, _).
+
+kb_open(Dir, Report) :-
+    (   journal_is_open(Old)
+    ->  (   Old == Dir -> Report = _{read_only: false, notes: [], damage: null}
         ;   throw(homekb_error(failed_precondition, already_open(Old, Dir)))
         )
-    ;   make_directory_path(Dir),
-        catch(rdf_attach_db(Dir, [silent(true), access(read_write)]), E,
-              locked(Dir, E)),
-        assertz(open_dir(Dir))
+    ;   rdf_reset_db,
+        catch(journal_open(Dir, Report0), E, ( rdf_reset_db, throw(E) )),
+        store_damage(Report0, Report)
     ).
 
-% Another process holds the directory's lock: refuse, rather than open it
-% read-only and lose every change made here.
-locked(Dir, error(permission_error(_, _, _), _)) :- !,
-    throw(homekb_error(failed_precondition, locked(Dir))).
-locked(_, E) :-
-    throw(E).
+%   A store whose triples the reasoner cannot read (a literal where a class,
+%   property or individual belongs, written before such writes were refused)
+%   opens read-only, naming them; kb_repair/1 removes them.
+store_damage(Report0, Report) :-
+    findall(t(S, P, O), undigestible(S, P, O), Bad),
+    (   Bad == []
+    ->  Report = Report0
+    ;   length(Bad, N),
+        Bad = [t(S, P, O)|_],
+        rdf_global_id(PQ, P),
+        format(string(Msg), "~D triple(s) the reasoner cannot read, e.g. ~w ~w ~q (a literal where a resource belongs); opened read-only: `homekb kb repair` removes them",
+               [N, S, PQ, O]),
+        mark_read_only(Msg),
+        Report = Report0.put(_{read_only: true, damage: Msg})
+    ).
+
+:- rdf_meta undigestible(r, r, o).
+undigestible(S, P, literal(L)) :-
+    takes_resource(P),
+    rdf(S, P, literal(L)).
+undigestible(S, P, literal(L)) :-
+    rdf(P, rdf:type, owl:'ObjectProperty'),
+    \+ takes_resource(P),
+    rdf(S, P, literal(L)).
+
+%!  takes_resource(?P) is nondet.
+%
+%   Predicates whose object must be a resource: a literal there is refused
+%   on write (homekb_api.pl) and read-only on open (above).
+:- rdf_meta takes_resource(r).
+takes_resource(rdf:type).
+takes_resource(rdfs:subClassOf).
+takes_resource(rdfs:subPropertyOf).
+takes_resource(rdfs:domain).
+takes_resource(rdfs:range).
+takes_resource(owl:equivalentClass).
+takes_resource(owl:equivalentProperty).
+takes_resource(owl:inverseOf).
+takes_resource(owl:disjointWith).
+takes_resource(owl:propertyDisjointWith).
+takes_resource(owl:sameAs).
+takes_resource(owl:differentFrom).
+takes_resource(owl:onProperty).
+takes_resource(owl:onClass).
+takes_resource(owl:someValuesFrom).
+takes_resource(owl:allValuesFrom).
+takes_resource(owl:intersectionOf).
+takes_resource(owl:unionOf).
+takes_resource(owl:complementOf).
+
+%!  kb_repair(-Report) is det.
+%
+%   Make a read-only store writable again: cut a damaged journal back to its
+%   last whole record, and remove (journaled) the triples the reasoner
+%   cannot read. Report lists what was done.
+kb_repair(Report) :-
+    (   journal_read_only(_)
+    ->  true
+    ;   throw(homekb_error(failed_precondition, not_damaged))
+    ),
+    (   journal_damaged_record
+    ->  journal_truncate_damage(Cut), Notes0 = [Cut]
+    ;   mark_read_write, Notes0 = []
+    ),
+    findall(d(S, P, O, _), undigestible(S, P, O), Ops),
+    length(Ops, N),
+    (   N > 0
+    ->  kb_write(Ops),
+        format(string(Removed), "removed ~D triple(s) with a literal where a resource belongs", [N]),
+        append(Notes0, [Removed], Notes)
+    ;   Notes = Notes0
+    ),
+    findall(_{subject: S, predicate: P, object: O}, member(d(S, P, O, _), Ops), Triples0),
+    maplist(term_text_triple, Triples0, Triples),
+    Report = _{notes: Notes, removed: Triples}.
+
+term_text_triple(D0, D) :-
+    format(string(O), "~q", [D0.object]),
+    D = D0.put(object, O).
 
 %!  kb_close is det.
 %
-%   Detach the store (its journals are complete) and empty the in-memory
-%   copy, so that another data directory can be opened next.
+%   Detach the store (every write is already in its journal) and empty the
+%   in-memory copy, so that another data directory can be opened next.
 kb_close :-
-    (   retract(open_dir(_))
-    ->  rdf_detach_db,
+    (   journal_is_open(_)
+    ->  journal_close,
         rdf_reset_db
     ;   true
     ).
 
 %!  kb_is_open(-Dir) is semidet.
-kb_is_open(Dir) :- open_dir(Dir).
+kb_is_open(Dir) :- journal_is_open(Dir).
+
+%!  kb_compact is det.
+%
+%   Fold the journal into a new snapshot (crash-safe; kb_journal.pl).
+kb_compact :- journal_compact.
 
 %!  kb_load_file(+File, +Graph, -Triples) is det.
 %
@@ -107,14 +194,12 @@ kb_load_file(File, Graph, Triples) :-
 staged_load(Source, Graph, Options, Load) :-
     format(atom(Scratch), 'homekb:staging:~w', [Graph]),
     rdf_unload_graph(Scratch),
-    rdf_persistency(Scratch, false),
     call_cleanup(
         ( in_thread(checked_load(Source,
                                  call(Load, [graph(Scratch), silent(true), on_error(error),
                                              register_namespaces(false)|Options]))),
-          kb_write(( rdf_unload_graph(Graph),
-                     forall(rdf(S, P, O, Scratch), rdf_assert(S, P, O, Graph))
-                   ))
+          findall(a(S, P, O, Graph), rdf(S, P, O, Scratch), Adds),
+          kb_write([u(Graph)|Adds])
         ),
         rdf_unload_graph(Scratch)).
 
@@ -200,7 +285,7 @@ kb_load_text(Text, Format, Graph, Triples) :-
 
 %!  kb_drop_graph(+Graph) is det.
 kb_drop_graph(Graph) :-
-    kb_write(rdf_unload_graph(Graph)).
+    kb_write([u(Graph)]).
 
 %!  kb_graph_triples(?Graph, -Count) is nondet.
 kb_graph_triples(Graph, Count) :-
@@ -209,12 +294,22 @@ kb_graph_triples(Graph, Count) :-
     ;   rdf_graph(Graph), rdf_graph_property(Graph, triples(Count))
     ).
 
-%!  kb_write(:Goal) is semidet.
+%!  kb_write(+Ops) is det.
+%!  kb_write(+Ops, :Check) is det.
 %
-%   Run Goal as one all-or-nothing change: an rdf_db transaction, journaled
-%   as a unit. Tables are refreshed before the next query.
-kb_write(Goal) :-
-    rdf_transaction(Goal).
+%   Apply Ops (kb_journal.pl's a/4, d/4, u/1) as one all-or-nothing change:
+%   an rdf_db transaction in which Check runs after the changes (it throws
+%   to refuse them) and the journal record is written last, so a refused
+%   write or an I/O error leaves memory and disk as they were. Tables are
+%   refreshed before the next query.
+kb_write(Ops) :-
+    kb_write(Ops, true).
+
+kb_write(Ops, Check) :-
+    rdf_transaction(( apply_ops(Ops),
+                      call(Check),
+                      journal_append(Ops)
+                    )).
 
 %!  kb_export_turtle(+File, -Triples) is det.
 %

@@ -120,16 +120,20 @@ test(graph_triples_enumerates, [cleanup(kb_drop_graph(test_text))]) :-
     assertion(memberchk(test_text-2, GNs)).
 
 test(write_is_all_or_nothing_on_failure, [fail]) :-
-    kb_write(( rdf_assert(t:w1, t:p, t:w2, test_write), fail )).
+    rdf_global_id(t:w1, W1), rdf_global_id(t:p, P), rdf_global_id(t:w2, W2),
+    kb_write([a(W1, P, W2, test_write)], fail).
 test(write_failure_left_nothing, [N == 0]) :-
-    ignore(kb_write(( rdf_assert(t:w1, t:p, t:w2, test_write), fail ))),
+    rdf_global_id(t:w1, W1), rdf_global_id(t:p, P), rdf_global_id(t:w2, W2),
+    ignore(kb_write([a(W1, P, W2, test_write)], fail)),
     graph_count(test_write, N).
 test(write_is_all_or_nothing_on_error, [N == 0]) :-
-    catch(kb_write(( rdf_assert(t:w1, t:p, t:w2, test_write), throw(oops) )), oops, true),
+    rdf_global_id(t:w1, W1), rdf_global_id(t:p, P), rdf_global_id(t:w2, W2),
+    catch(kb_write([a(W1, P, W2, test_write)], throw(oops)), oops, true),
     graph_count(test_write, N).
 test(write_commits, [cleanup(kb_drop_graph(test_write))]) :-
-    kb_write(( rdf_assert(t:w1, t:p, t:w2, test_write),
-               rdf_assert(t:w2, t:p, t:w3, test_write) )),
+    rdf_global_id(t:w1, W1), rdf_global_id(t:p, P), rdf_global_id(t:w2, W2),
+    rdf_global_id(t:w3, W3),
+    kb_write([a(W1, P, W2, test_write), a(W2, P, W3, test_write)]),
     graph_count(test_write, 2).
 
 test(export_and_reload_same_count,
@@ -196,7 +200,8 @@ test(write_survives_close_and_reopen) :-
     test_dir(Dir),
     kb_open(Dir),
     turtle_c(C),
-    kb_write(rdf_assert(t:s1, t:p, literal(kept), test_persist)),
+    rdf_global_id(t:s1, S1), rdf_global_id(t:p, P),
+    kb_write([a(S1, P, literal(kept), test_persist)]),
     kb_load_text(C, turtle, test_persist_text, 1),
     kb_close,
     assertion(\+ kb_is_open(_)),
@@ -215,7 +220,8 @@ test(drop_survives_close_and_reopen) :-
 test(failed_write_not_journaled) :-
     test_dir(Dir),
     kb_open(Dir),
-    catch(kb_write(( rdf_assert(t:s2, t:p, literal(lost), test_persist), throw(oops) )), oops, true),
+    rdf_global_id(t:s2, S2), rdf_global_id(t:p, P),
+    catch(kb_write([a(S2, P, literal(lost), test_persist)], throw(oops)), oops, true),
     kb_close,
     kb_open(Dir),
     \+ rdf(t:s2, _, _).

@@ -45,6 +45,18 @@ class Inconsistent(KBError):
     code = "failed_precondition"
 
 
+class Unavailable(KBError):
+    """The store could not do it now (a disk error: full, read-only, failing); nothing changed."""
+
+    code = "unavailable"
+
+
+class ResourceExhausted(KBError):
+    """A request over its budget (reasoning time or inferences, input depth or size)."""
+
+    code = "resource_exhausted"
+
+
 class PlaceNotUnderstood(InvalidArgument):
     """An answer to "where?" that names no room or piece of furniture the KB knows ("I don't
     know", words that are no place, an unknown word)."""
@@ -56,7 +68,8 @@ class EngineError(KBError):
     code = "internal"
 
 
-_BY_CODE = {cls.code: cls for cls in (NotFound, Ambiguous, InvalidArgument, Inconsistent)}
+_BY_CODE = {cls.code: cls for cls in (NotFound, Ambiguous, InvalidArgument, Inconsistent, Unavailable,
+                                      ResourceExhausted)}
 
 
 def from_code(code: str, message: str) -> KBError:

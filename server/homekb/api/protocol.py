@@ -442,6 +442,8 @@ FACADE_ONLY: Mapping[str, str] = MappingProxyType({
     "close": "detaches the local store",
     "import_file": "reads a file of the KB's own machine into a graph",
     "drop_graph": "removes a whole graph, the source graphs included: kept off the network",
+    "repair": "makes a damaged local store writable again (homekb kb repair)",
+    "compact": "folds the local journal into a new snapshot (homekb kb compact)",
 })
 
 #: public methods and properties of the client that are no part of the API
@@ -469,6 +471,8 @@ ENGINE_METHODS: Mapping[str, bool] = MappingProxyType({
     "load_file": False, "load_text": False,         # the facade's source graphs and import_file
     "drop_graph": False,
     "open": False, "close": False, "sync": False,   # the store's lifecycle
+    "repair": False, "compact": False,              # homekb kb repair / compact
+    "mark_read_only": False,                        # after a failed fsync (kb/engine.py)
 })
 
 #: RPCs of homekb.v1.Knowledge that no declared method carries

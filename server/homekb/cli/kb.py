@@ -1,4 +1,4 @@
-"""``homekb ask``, ``homekb kb export|import|check|info`` and ``homekb repl``: the KB itself.
+"""``homekb ask``, ``homekb kb export|import|check|info|repair|compact`` and ``homekb repl``: the KB itself.
 
 DL queries and the consistency check run against a local KB or a server (--server);
 export, import, info and the REPL need the data directory, so they are local only.
@@ -16,6 +16,7 @@ from pathlib import Path
 from homekb.api.vocab import short_iri
 from homekb.cli.common import (EXIT_FAIL, EXIT_OK, Subparsers, add_common, add_remote, format_entities,
                                open_either, open_kb, shows_help)
+from homekb.kb.store_lock import StoreLock
 from homekb.paths import PROLOG_DIR
 
 KINDS = ("instances", "subclasses", "superclasses", "equivalent")
@@ -61,6 +62,13 @@ def add_kb(sub: Subparsers) -> None:
     info.add_argument("--json", action="store_true")
     add_common(info)
     info.set_defaults(handler=_info)
+    rep = kbsub.add_parser("repair", help="make a store that opened read-only writable again "
+                           "(keeps every whole write; says what it removed)")
+    add_common(rep)
+    rep.set_defaults(handler=_repair)
+    comp = kbsub.add_parser("compact", help="fold the journal into a new snapshot (crash-safe)")
+    add_common(comp)
+    comp.set_defaults(handler=_compact)
 
 
 def add_repl(sub: Subparsers) -> None:
@@ -137,6 +145,24 @@ def _info(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _repair(args: argparse.Namespace) -> int:
+    with open_kb(args) as kb:
+        if not kb.store_report.read_only:
+            print(f"nothing to repair: {kb.data_dir} opens read-write")
+            return EXIT_OK
+        for line in kb.repair():
+            print(line)
+    print("repaired: the store is writable again")
+    return EXIT_OK
+
+
+def _compact(args: argparse.Namespace) -> int:
+    with open_kb(args) as kb:
+        kb.compact()
+    print(f"compacted {kb.data_dir}")
+    return EXIT_OK
+
+
 def _repl(args: argparse.Namespace) -> int:
     swipl = shutil.which("swipl")
     if swipl is None:
@@ -146,6 +172,10 @@ def _repl(args: argparse.Namespace) -> int:
     kb.open()  # make sure the ontology and the world are in the data directory
     data_dir = str(kb.data_dir.resolve())
     kb.close()
+    # swipl cannot flock: it inherits the lock's descriptor, held until it exits.
+    lock = StoreLock(kb.data_dir)
+    lock.acquire()
+    lock.inheritable_fd()
     # The data directory travels as a program argument (data), never inside a goal.
     os.execv(swipl, [swipl, "-q", str(PROLOG_DIR / "repl.pl"), "--", data_dir])
     return EXIT_FAIL  # not reached

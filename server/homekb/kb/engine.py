@@ -1,16 +1,24 @@
-"""The one thread that owns the SWI-Prolog engine.
+"""The one thread that owns the SWI-Prolog engine, and the one that makes writes durable.
 
 pyswip is not thread-safe (pyswip #3, #120, #126, #140), so every call into
 Prolog goes through a single owner thread that serves a queue; callers on any
 thread get the answer through a future. Requests and answers cross as JSON
 text, which Prolog parses as data (prolog/homekb_api.pl): no text ever becomes
 Prolog source.
+
+A write comes back from Prolog with the journal file it appended to; its
+caller is answered only after that file is fsync'd. The fsync runs on a second
+thread, so the engine goes on serving other calls meanwhile, and one fsync
+covers every write that finished while the previous one ran (group commit).
+If an fsync fails, the writes it covered are reported failed and the store is
+made read-only: what reached the disk can no longer be known.
 """
 
 from __future__ import annotations
 
 import atexit
 import json
+import os
 import queue
 import threading
 from concurrent.futures import Future
@@ -28,6 +36,7 @@ class PrologEngine:
     def __init__(self) -> None:
         self._queue: queue.Queue = queue.Queue()
         self._ready: Future = Future()
+        self._durable = _Durability(self._fsync_failed)
         self._thread = threading.Thread(target=self._serve, name="homekb-prolog", daemon=True)
         self._thread.start()
         self._ready.result()
@@ -40,6 +49,12 @@ class PrologEngine:
         if self._thread.is_alive():
             self._queue.put(_STOP)
             self._thread.join(timeout=10)
+        self._durable.stop()
+
+    def _fsync_failed(self, why: str) -> None:
+        """No later write may be acknowledged on a journal whose fsync failed."""
+        request = json.dumps({"m": "mark_read_only", "a": {"why": why}})
+        self._queue.put((request, Future()))
 
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
@@ -63,7 +78,7 @@ class PrologEngine:
             prolog.consult(str(PROLOG_DIR / "homekb.pl"))
             colon = Functor(":", 2)
             call = Functor("call", 1)  # Query needs a plain goal, not Module:Goal
-            api = Functor("api", 2)
+            api = Functor("api", 3)
             module = "homekb_api"
         except BaseException as exc:  # the engine cannot start: tell the constructor
             self._ready.set_exception(exc)
@@ -78,15 +93,21 @@ class PrologEngine:
             if not future.set_running_or_notify_cancel():
                 continue
             try:
-                result = Variable()
-                q = Query(call(colon(module, api(_utf8_string(request), result))))
+                result, sync = Variable(), Variable()
+                q = Query(call(colon(module, api(_utf8_string(request), result, sync))))
                 try:
                     if not q.nextSolution():
                         raise errors.EngineError(f"the reasoner found no answer to {request[:200]}")
                     value = result.value
+                    journal = sync.value
                 finally:
                     q.closeQuery()
-                future.set_result(value.value if isinstance(value, Atom) else str(value))
+                answer = value.value if isinstance(value, Atom) else str(value)
+                journal = journal.value if isinstance(journal, Atom) else str(journal)
+                if journal == "none":
+                    future.set_result(answer)
+                else:
+                    self._durable.submit(journal, future, answer)
             except BaseException as exc:
                 future.set_exception(exc)
 
@@ -97,13 +118,71 @@ class PrologEngine:
         from pyswip.core import _lib
 
         try:
-            q = Query(call(colon(module, api('{"m": "close", "a": {}}', Variable()))))
+            q = Query(call(colon(module, api('{"m": "close", "a": {}}', Variable(), Variable()))))
             try:
                 q.nextSolution()
             finally:
                 q.closeQuery()
         finally:
             _lib.PL_cleanup(0)  # this thread initialised Prolog, so it must clean it up
+
+
+class _Durability:
+    """fsyncs journal files before answering the writes that appended to them."""
+
+    def __init__(self, on_failure) -> None:
+        self._pending: queue.Queue = queue.Queue()
+        self._on_failure = on_failure
+        self._fds: dict[str, int] = {}
+        self._thread = threading.Thread(target=self._run, name="homekb-fsync", daemon=True)
+        self._thread.start()
+
+    def submit(self, journal: str, future: Future, answer: str) -> None:
+        self._pending.put((journal, future, answer))
+
+    def stop(self) -> None:
+        if self._thread.is_alive():
+            self._pending.put(_STOP)
+            self._thread.join(timeout=10)
+
+    def _run(self) -> None:
+        while True:
+            batch = [self._pending.get()]
+            while True:  # every write that finished meanwhile rides on the same fsync
+                try:
+                    batch.append(self._pending.get_nowait())
+                except queue.Empty:
+                    break
+            stop = _STOP in batch
+            writes = [item for item in batch if item is not _STOP]
+            failed: dict[str, str] = {}
+            for journal in dict.fromkeys(j for j, _, _ in writes):
+                try:
+                    self._fsync(journal)
+                except OSError as exc:
+                    failed[journal] = f"fsync of {journal} failed: {exc.strerror or exc}"
+            for journal, future, answer in writes:
+                if journal in failed:
+                    future.set_exception(errors.Unavailable(
+                        f"{failed[journal]}; the write may not be on disk, and the store is read-only "
+                        f"until the server restarts"))
+                else:
+                    future.set_result(answer)
+            for why in failed.values():
+                self._on_failure(why)
+            if stop:
+                for fd in self._fds.values():
+                    os.close(fd)
+                return
+
+    def _fsync(self, journal: str) -> None:
+        fd = self._fds.get(journal)
+        if fd is None:
+            for old in self._fds.values():  # a compaction moved the journal on
+                os.close(old)
+            self._fds.clear()
+            fd = self._fds[journal] = os.open(journal, os.O_RDONLY)
+        os.fsync(fd)
 
 
 def _utf8_string(text: str):

@@ -14,9 +14,11 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 import re
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +27,7 @@ from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, Li
                               QueryAnswer, Stats, Value, Violation, value_from_json)
 from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
 from homekb.kb.engine import PrologEngine, get_engine
+from homekb.kb.store_lock import StoreLock
 from homekb.lang import manchester
 from homekb.lang import query as query_language
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
@@ -32,6 +35,18 @@ from homekb.lang.grounding import Grounder, GroundingError
 from homekb.paths import DEFAULT_WORLD, ONTOLOGY_DIR, default_data_dir
 
 SOURCES_FILE = "sources.json"
+
+log = logging.getLogger("homekb.store")
+
+
+@dataclass(frozen=True)
+class StoreReport:
+    """What opening the store found: notes a user should see (a torn last write that was
+    dropped, a conversion), and whether it is read-only and why."""
+
+    notes: tuple[str, ...] = ()
+    read_only: bool = False
+    damage: str | None = None
 DL_KINDS = ("instances", "subclasses", "superclasses", "equivalent")
 
 _PREFIXED = re.compile(r"[A-Za-z][\w.-]*:[^\s/:]\S*\Z")
@@ -78,6 +93,8 @@ class KnowledgeBase:
             ONTOLOGY_DIR.glob("*.ttl"))
         self._engine = engine
         self._open = False
+        self._lock: StoreLock | None = None
+        self.store_report = StoreReport()
         self.world = None
 
     # ------------------------------------------------------------------ lifecycle
@@ -87,9 +104,23 @@ class KnowledgeBase:
         if self._open:
             return self
         self._engine = self._engine or get_engine()
-        self.data_dir.mkdir(parents=True, exist_ok=True)
-        self._call("open", dir=str(self.data_dir.resolve()))
+        if not self.data_dir.exists():
+            self.data_dir.mkdir(parents=True, mode=0o700)  # the home's contents are private
+        lock = StoreLock(self.data_dir)
+        lock.acquire()
+        try:
+            report = self._call("open", dir=str(self.data_dir.resolve()), sync="caller")
+        except BaseException:
+            lock.release()
+            raise
+        self._lock = lock
+        self.store_report = StoreReport(tuple(report["notes"]), bool(report["read_only"]), report["damage"])
+        for note in self.store_report.notes:
+            log.warning("%s", note)
         self._open = True
+        if self.store_report.read_only:
+            log.warning("%s", self.store_report.damage)
+            return self                  # nothing may be written; the sources are as they were
         try:
             self._ensure_sources()
         except BaseException:
@@ -98,10 +129,30 @@ class KnowledgeBase:
         return self
 
     def close(self) -> None:
-        """Detach the store; everything written is already in its journal."""
+        """Detach the store; everything acknowledged is already on disk."""
         if self._open:
-            self._call("close")
-            self._open = False
+            try:
+                self._call("close")
+            finally:
+                self._open = False
+                if self._lock is not None:
+                    self._lock.release()
+                    self._lock = None
+
+    def repair(self) -> list[str]:
+        """Make a read-only store writable: cut a damaged journal back to its last whole
+        write (the rest set aside) and remove, journaled, the triples the reasoner cannot
+        read. Returns what was done, one line each; then loads the sources."""
+        report = self._call("repair")
+        lines = list(report["notes"])
+        lines += [f"  removed: {t['subject']} {t['predicate']} {t['object']}" for t in report["removed"]]
+        self.store_report = StoreReport()
+        self._ensure_sources()
+        return lines
+
+    def compact(self) -> None:
+        """Fold the journal into a new snapshot (crash-safe), so the next open reads less."""
+        self._call("compact")
 
     def __enter__(self) -> KnowledgeBase:
         return self.open()
@@ -126,8 +177,14 @@ class KnowledgeBase:
             return {}
 
     def _write_sources(self, sources: dict[str, Any]) -> None:
+        """Replace sources.json whole (written, fsync'd, renamed): a crash leaves the old or the new."""
         tmp = self._sources_file().with_suffix(".tmp")
-        tmp.write_text(json.dumps(sources, indent=2, sort_keys=True))
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        try:
+            os.write(fd, json.dumps(sources, indent=2, sort_keys=True).encode())
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         os.replace(tmp, self._sources_file())
 
     def _ensure_sources(self) -> None:

@@ -29,6 +29,8 @@ _CODES = {
     "ambiguous": grpc.StatusCode.INVALID_ARGUMENT,
     "invalid_argument": grpc.StatusCode.INVALID_ARGUMENT,
     "failed_precondition": grpc.StatusCode.FAILED_PRECONDITION,
+    "unavailable": grpc.StatusCode.UNAVAILABLE,
+    "resource_exhausted": grpc.StatusCode.RESOURCE_EXHAUSTED,
 }
 
 #: errors a client raises as their very class, not only by status code: ``homekb-error``
@@ -36,6 +38,8 @@ _CODES = {
 _BY_KIND: dict[str, type[errors.KBError]] = {
     "ambiguous": errors.Ambiguous,
     "place_not_understood": errors.PlaceNotUnderstood,
+    "unavailable": errors.Unavailable,
+    "resource_exhausted": errors.ResourceExhausted,
 }
 
 
