@@ -37,6 +37,9 @@ class Subtask:
     x: float | None = None
     y: float | None = None
     room: Entity | None = None
+    #: a find's places to look next, in order, when the object is not at ``target`` (the
+    #: KB's belief, after the place the user named): looked at before asking "where else?"
+    fallback: tuple[Entity, ...] = ()
 
     def describe(self) -> str:
         where = f"the {self.target.label}" if self.target else ""
@@ -47,4 +50,4 @@ class Subtask:
 
     def to_json(self) -> dict:
         d = asdict(self)
-        return {k: v for k, v in d.items() if v is not None}
+        return {k: v for k, v in d.items() if v is not None and v != ()}
