@@ -172,6 +172,16 @@ class Executor:
             where = f"in the {sub.target.label}"
         else:
             where = "where I looked"
+        for alt in sub.fallback:  # not where the user said: where the KB believed, before asking
+            aid = _local(alt.iri)
+            if aid in self.sim.house.furniture and aid not in looked:
+                self.emit("said", f"I do not see {about} {where}; I'll look at the {alt.label}, "
+                                  "where I thought it was.")
+                looked.append(aid)
+                hit = self._look(aid, ids, move=True)
+                if hit:
+                    return self._found(sub, hit, aid)
+                where = f"{self._relation(aid)} the {alt.label}"
         for _ in range(MAX_WHERE_ELSE):
             candidates = self._where_else(about, where)
             for cand in candidates:
