@@ -24,8 +24,9 @@ def test_every_action_the_grammar_says_has_a_module():
 def test_roles_name_slots_and_what_they_must_name():
     for action in ACTIONS.values():
         assert set(action.roles) <= {"object", "source", "destination"}, action.name
-        assert set(action.roles.values()) <= {"object", "location", "furniture"}, action.name
-    assert ACTIONS["go"].roles == {"destination": "location"}
+        assert set(action.roles.values()) <= {"object", "location", "furniture", "goal"}, action.name
+    # go also reaches a world file's waypoints (the entrance, the dock)
+    assert ACTIONS["go"].roles == {"destination": "goal"}
     assert ACTIONS["place"].roles["destination"] == "furniture"
 
 

@@ -129,14 +129,20 @@ def test_bring_me_the_book(house_kb):
     assert result.plan[0].target.name == "bedroom_shelf"
 
 
-def test_bring_the_book_from_the_kitchen_finds_the_alternative_first(house_kb):
-    result, asked, _ = run(house_kb, "Bring me the book from the kitchen", "the one in the living room")
+def test_bring_the_book_from_the_kitchen_looks_in_the_kitchen_first(house_kb):
+    # The user's word is fresher than a default place: the kitchen is searched first, and
+    # the thesis's alternative places (Algorithm 5 line 16) are where to look after it.
+    result, asked, _ = run(house_kb, "Bring me the book from the kitchen")
     assert result.ok, result.message
     descriptions = [s.description for s in result.record.steps]
     assert any(d.startswith("No book is in the kitchen") for d in descriptions)
-    assert any("alternative places" in d for d in descriptions)
-    assert asked == ["options_pos"]
-    assert result.plan[0].target.name == "living_room_shelf"
+    assert 'Say "I thought the book was on the shelf in the bedroom or on the shelf in the living room; ' \
+           "I'll look in the kitchen first\"" in descriptions
+    assert asked == []
+    assert result.plan[0].action == "move_to" and result.plan[0].target.name == "kitchen"
+    find = result.plan[1]
+    assert find.action == "find" and find.target.name == "kitchen"
+    assert [p.name for p in find.fallback] == ["bedroom_shelf", "living_room_shelf"]
 
 
 def test_bring_me_the_soap_asks_which_kind(house_kb):
@@ -209,7 +215,7 @@ def test_plural_and_alternative_labels(house_kb):
 @pytest.mark.parametrize("text,needle", [
     ("Find the durian", "I don't know what a 'durian' is"),
     ("Bring me the sofa", "not something I can pick up"),
-    ("Go to the apple", "not a room or a piece of furniture"),
+    ("Go to the apple", "not a room, a piece of furniture or a waypoint"),
     ("Place the apple on the kitchen", "not a piece of furniture"),
 ])
 def test_refusals_name_the_problem(house_kb, text, needle):

@@ -18,7 +18,7 @@ before open ones, so it needs fewer questions on average (bench/bench_dialog.py)
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, options_pos, restate,
                                   specific_pos)
@@ -45,7 +45,7 @@ class Hyp:
     obj: Entity
     place: Entity | None
     room: Entity | None
-    how: str  # known | default | told | unknown
+    how: str  # known | default | told | named (a room the command named: search it) | unknown
 
 
 @dataclass
@@ -58,11 +58,26 @@ class Refiner:
     policy: str = "best"
     grounder: Grounder = None  # type: ignore[assignment]
 
+    #: what one command has settled, for its later clauses: the phrases resolved (members
+    #: -> hypothesis), the answers given (question text -> answer), the places to look
+    #: after the one the user named (object -> the KB's places)
+    memory: dict[frozenset[str], Hyp] = field(default_factory=dict)
+    answered: dict[str, str] = field(default_factory=dict)
+    fallbacks: dict[str, tuple[Entity, ...]] = field(default_factory=dict)
+
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
             raise ValueError(f"policy must be one of {POLICIES}")
         if self.grounder is None:
             self.grounder = Grounder(self.kb)
+
+    def remembered(self, ref: Referent) -> Hyp | None:
+        """The hypothesis an earlier clause of this command settled for the same phrase."""
+        return self.memory.get(_key(ref))
+
+    def fallback_for(self, hyp: Hyp) -> tuple[Entity, ...]:
+        """Where to look when the object is not where the user said: the KB's places."""
+        return self.fallbacks.get(hyp.obj.iri, ())
 
     # ------------------------------------------------------------------ object search
 
@@ -87,7 +102,15 @@ class Refiner:
                 self.record.add("infer", f"I am in the {here.label}: look here first, at "
                                 + _places(local))
                 hyps = local
-        return self._disambiguate(hyps, about, ref)
+            elif not local and all(h.place is None for h in hyps):
+                # "Go to the bedroom and find my keys": no place known, so search the room
+                # the user sent me to before asking anything.
+                self.record.add("infer", f"No known place for {about}: I am in the "
+                                f"{here.label}, so I search it first")
+                hyps = [Hyp(h.obj, None, here, "named") for h in hyps]
+        hyp = self._disambiguate(hyps, about, ref)
+        self.memory[_key(ref)] = hyp
+        return hyp
 
     def _hypotheses(self, ref: Referent) -> list[Hyp]:
         hyps: list[Hyp] = []
@@ -133,20 +156,59 @@ class Refiner:
             return matching
         if unknown:
             # The user says where it is: believe them.
-            told = []
-            for h in unknown:
-                if is_room:
-                    told.append(Hyp(h.obj, None, source.members[0] if source.unique else None, "told"))
-                elif source.unique:
-                    told.append(Hyp(h.obj, source.members[0], self._room(source.members[0]), "told"))
-                else:
-                    told.extend(Hyp(h.obj, p, self._room(p), "told") for p in source.members)
+            told = self._at_source(unknown, source, is_room)
             self.record.add("infer", f"Take the user's word: {ref.describe()} is {_prep(is_room)} {where}")
             return told
-        # No object matches the whole description: Algorithm 5 line 16, alternative places.
-        self.record.add("check", f"No {ref.words} is {_prep(is_room)} {where}")
-        self.record.add("infer", f"Look for alternative places for {ref.describe()}: " + _places(hyps))
-        return hyps
+        # The KB believes it is elsewhere, but the user's word is fresher than a default
+        # place and often than an old sighting: look where the user said first; the KB's
+        # places (Algorithm 5 line 16's alternatives) are where to look after that.
+        self.record.add("check", f"No {ref.words} is {_prep(is_room)} {where} by what I know")
+        objs = _unique_objs(hyps)
+        beliefs = _places(hyps)
+        prep = "in" if is_room else "on"
+        said = source.entity.label if source.unique else source.words
+        if len(objs) == 1:
+            self.record.add("infer", f'Say "I thought the {objs[0].label} was {self._on(hyps)}; '
+                            f"I'll look {prep} the {said} first\"")
+        else:
+            self.record.add("infer", f'Say "I thought the {plural(ref.words)} were {self._on(hyps)}; '
+                            f"I'll look {prep} the {said} first\"")
+        self.record.add("infer", f"If {ref.describe()} is not there, look at {beliefs}")
+        for obj in objs:
+            self.fallbacks[obj.iri] = tuple(dict.fromkeys(
+                h.place for h in hyps if h.obj.iri == obj.iri and h.place is not None))
+        return self._at_source(hyps, source, is_room, room_how="named")
+
+    def _on(self, hyps: list[Hyp]) -> str:
+        """Where the KB believes: "on the storage table", "in the fridge", "in the kitchen"."""
+        parts = []
+        labels = [p.label for p in _unique_places(hyps)]
+        for h in hyps:
+            if h.place is not None and not self._is_room(h.place):
+                inside = h.how == "known" and self.kb.query(
+                    f"triple(<{h.obj.iri}>, home:isInside, <{h.place.iri}>)").rows
+                same_name = labels.count(h.place.label) > 1 and h.room is not None
+                parts.append(f"{'in' if inside else 'on'} the {h.place.label}"
+                             + (f" in the {h.room.label}" if same_name else ""))
+            elif h.place is not None or h.room is not None:
+                parts.append(f"in the {(h.place or h.room).label}")
+        return join_or(list(dict.fromkeys(parts))) or "somewhere else"
+
+    def _at_source(self, hyps: list[Hyp], source: Referent, is_room: bool,
+                   room_how: str = "told") -> list[Hyp]:
+        """The objects of ``hyps`` where the user said they are. A room is searched whole
+        (``room_how`` "named") when the KB believed them elsewhere; for things of no known
+        place the thesis's follow-up asks which furniture in it ("told")."""
+        told: list[Hyp] = []
+        for h in _dedupe([Hyp(h.obj, None, None, "told") for h in hyps]):
+            if is_room:
+                told.append(Hyp(h.obj, None, source.members[0] if source.unique else None,
+                                room_how if source.unique else "told"))
+            elif source.unique:
+                told.append(Hyp(h.obj, source.members[0], self._room(source.members[0]), "told"))
+            else:
+                told.extend(Hyp(h.obj, p, self._room(p), "told") for p in source.members)
+        return told
 
     # ------------------------------------------------------------------ dialog
 
@@ -157,6 +219,13 @@ class Refiner:
             objs = _unique_objs(hyps)
             if len(hyps) == 1 and hyps[0].place is not None:
                 return hyps[0]
+            if hyps and all(h.how == "named" and h.place is None and h.room is not None for h in hyps) \
+                    and len({h.room.iri for h in hyps}) == 1:
+                # "find my keys in the bedroom": search the room the user named first.
+                room = hyps[0].room
+                obj = objs[0] if len(objs) == 1 else ref.entity
+                self.record.add("infer", f"Search the {room.label} for {about}")
+                return Hyp(obj, None, room, "named")
             places = _unique_places(hyps)
             # The thesis's Algorithm 5 always asks which object when there are several;
             # the best-split policy knows that for "a toy" any one will do.
@@ -233,10 +302,14 @@ class Refiner:
     def _ask_and_apply(self, question: Question, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
         current = question
         for attempt in range(MAX_REASKS + 1):
-            text = self.user.answer(current)
-            self.record.transcript.append(Exchange(current.label, current.text, text))
-            self.record.add("ask", f'Ask "{current.text}" Answer: "{text}"' if text is not None
-                            else f'Ask "{current.text}" (no answer)')
+            if current.text in self.answered:  # asked before in this command: the answer holds
+                text = self.answered.pop(current.text)
+                self.record.add("check", f'I asked "{current.text}" already: "{text}"')
+            else:
+                text = self.user.answer(current)
+                self.record.transcript.append(Exchange(current.label, current.text, text))
+                self.record.add("ask", f'Ask "{current.text}" Answer: "{text}"' if text is not None
+                                else f'Ask "{current.text}" (no answer)')
             if text is None:
                 raise TaskFailed(f"I cannot complete the task: I asked \"{current.text}\" "
                                  "and got no answer.")
@@ -251,6 +324,7 @@ class Refiner:
                                      f"{_wanted(question)} ({exc}).") from None
                 current = self._restructure(question, hyps, about)
                 continue
+            self.answered[current.text] = text
             return new
         raise AssertionError("unreachable")
 
@@ -443,6 +517,10 @@ def _places(hyps: list[Hyp]) -> str:
         parts.append(f"the {h.place.label}{room}")
     return join_or(list(dict.fromkeys(parts))).replace(" or ", " and ") or "nowhere"
 
+
+
+def _key(ref: Referent) -> frozenset[str]:
+    return frozenset(m.iri for m in ref.members) | {ref.entity.iri}
 
 
 def _prep(is_room: bool) -> str:

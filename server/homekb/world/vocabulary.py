@@ -48,7 +48,7 @@ class LocalResolver:
     def __call__(self, name: str) -> str | None:
         if not isinstance(name, str):
             return None
-        return self.local.get(_norm(name)) or shipped_resolver()(name) or self.base(name)
+        return self.local.get(_norm(name)) or self.base(name)
 
     def names(self) -> list[str]:
         more = getattr(self.base, "names", None)
@@ -87,9 +87,9 @@ def _shipped_resolver(files: tuple[tuple[str, float], ...]) -> ClassResolver:
 
 
 def shipped_resolver() -> ClassResolver:
-    """Class names by the ontology files alone (read again when one changes): a KB's
-    resolver also knows the classes of the world it loaded last, which a new version of
-    the file may have renamed."""
+    """Class names by the ontology files alone (read again when one changes), for the
+    duplicate check: a KB's resolver also knows the classes of the world it loaded last,
+    which are this file's own, not duplicates."""
     return _shipped_resolver(tuple((str(p), p.stat().st_mtime) for p in sorted(ONTOLOGY_DIR.glob("*.ttl"))))
 
 

@@ -10,10 +10,10 @@ refinements share the searches of ``homekb.dialog.refine`` and the steps of ``Pl
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from homekb.api import errors
-from homekb.api.goals import Goal, Interpretation
+from homekb.api.goals import Goal, Interpretation, Referent
 from homekb.api.plan import Subtask
 from homekb.api.types import Entity
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
@@ -24,43 +24,78 @@ from homekb.lang.factcache import FactCache
 @dataclass
 class Planner:
     """One command's plan while its goals are refined in turn: the refiner that asks, the
-    interpretation the subtasks and choices go into, and ``here``, the room an earlier
-    clause went to (places there are looked at first)."""
+    interpretation the subtasks and choices go into, and what one clause leaves the next:
+    ``here``, the room an earlier clause went to (places there are looked at first);
+    ``at``, where the robot stands after the last move (it does not move there again);
+    ``last``, the object the previous clause handled and where ("it"); ``found``, the
+    objects already seen at their places (not looked for there again)."""
 
     kb: KnowledgeBase
     refiner: Refiner
     result: Interpretation
     facts: FactCache
     here: Entity | None = None
+    at: Entity | None = None
+    last: Hyp | None = None
+    found: set[tuple[str, str]] = field(default_factory=set)
 
     def add(self, sub: Subtask) -> None:
         self.result.plan.append(sub)
 
     # ------------------------------------------------------------------ steps
 
+    def which(self, goal: Goal) -> Hyp:
+        """The object the goal means and where: "it" is the previous clause's object; a
+        phrase an earlier clause resolved keeps that answer; else the refiner's search."""
+        ref = goal.object.referent
+        if self.last is not None and (goal.pronoun or self._same(ref, self.last)):
+            self.result.record.add("check", f"The {self.last.obj.label} is the one I just handled")
+            return self.last
+        hyp = self.refiner.remembered(ref)
+        if hyp is not None:
+            self.result.record.add("check", f"I know which {ref.words} and where: the "
+                                   f"{hyp.obj.label}" + (f" at the {hyp.place.label}" if hyp.place else ""))
+            return hyp
+        return self.refiner.locate(ref, goal.source.referent if goal.source else None, here=self.here)
+
     def go_and_find(self, goal: Goal) -> Hyp:
         """Which object the goal means and where (asking when needed); move there and find it."""
-        hyp = self.refiner.locate(goal.object.referent,
-                                  goal.source.referent if goal.source else None, here=self.here)
+        hyp = self.which(goal)
         self.result.chosen.append({"action": goal.action, "object": hyp.obj.label,
                                    "place": hyp.place.label if hyp.place else None,
                                    "room": hyp.room.label if hyp.room else None})
-        self.add(self.move(hyp.place, hyp.room))
-        self.add(Subtask("find", target=hyp.place, obj=hyp.obj, room=hyp.room))
+        self.find(hyp)
         return hyp
+
+    def find(self, hyp: Hyp) -> None:
+        """Move to the hypothesis's place and look for the object, unless it was seen there
+        already in this command (then at most the move back)."""
+        where = hyp.place or hyp.room
+        key = (where.iri if where else "", hyp.obj.iri)
+        self.go(hyp.place, hyp.room)
+        if key in self.found:
+            self.result.record.add("check", f"I found the {hyp.obj.label} there already")
+        else:
+            self.add(Subtask("find", target=where, obj=hyp.obj, room=hyp.room,
+                             fallback=self.refiner.fallback_for(hyp)))
+            self.found.add(key)
+        self.last = hyp
 
     def grasp(self, hyp: Hyp) -> None:
         self.add(Subtask("grasp", target=hyp.place, obj=hyp.obj, room=hyp.room))
+        self.last = hyp
 
     def held_or_fetch(self, goal: Goal, held: Entity | None) -> Entity:
-        """The object in the robot's hand if the goal means it ("place it ..."); else fetch it."""
+        """The object in the robot's hand if the goal means it ("place it ..."); else fetch it
+        (the one an earlier clause found, without looking again)."""
         ref = goal.object.referent
-        if held is not None and (goal.pronoun or held.iri in {m.iri for m in ref.members}):
+        if held is not None and (goal.pronoun or held.iri in {m.iri for m in ref.members}
+                                 or held.iri == ref.entity.iri
+                                 or (self.last is not None and self._same(ref, self.last))):
             self.result.record.add("check", f"The {held.label} is in my hand")
             return held
-        hyp = self.refiner.locate(ref, goal.source.referent if goal.source else None, here=self.here)
-        self.add(self.move(hyp.place, hyp.room))
-        self.add(Subtask("find", target=hyp.place, obj=hyp.obj, room=hyp.room))
+        hyp = self.which(goal)
+        self.find(hyp)
         self.grasp(hyp)
         return hyp.obj
 
@@ -68,9 +103,26 @@ class Planner:
         """Move to the goal's destination (asking which, when several fit) and place ``obj``."""
         dest = self.refiner.choose_place(goal.destination.referent, "where to put it")
         self.result.chosen.append({"action": goal.action, "object": obj.label, "destination": dest.label})
-        self.add(self.move(dest))
+        self.go(dest)
         self.add(Subtask("place", target=dest, obj=obj, room=self.room(dest)))
+        if self.last is not None:
+            self.last = Hyp(self.last.obj, dest, self.room(dest), "known")
         return None
+
+    def go(self, target: Entity | None, room: Entity | None = None) -> None:
+        """Move to ``target`` (or its ``room``), unless the robot is there already."""
+        where = target or room
+        if where is not None and self.at is not None and where.iri == self.at.iri:
+            self.result.record.add("check", f"I am at the {where.label} already")
+            return
+        self.add(self.move(target, room))
+        self.at = where
+
+    @staticmethod
+    def _same(ref: Referent, hyp: Hyp) -> bool:
+        """Whether the phrase means the object ``hyp`` is about (by name, or as its class)."""
+        members = {m.iri for m in ref.members}
+        return hyp.obj.iri == ref.entity.iri or (ref.unique and hyp.obj.iri in members)
 
     # ------------------------------------------------------------------ coordinates
 
@@ -111,8 +163,8 @@ Refine = Callable[[Goal, Planner, "Entity | None"], "Entity | None"]
 @dataclass(frozen=True)
 class Action:
     """One action class: its ``name`` (as the grammar says it: ``homekb.lang.commands.ACTIONS``),
-    the ``roles`` of its keywords (what each slot must name: "object", "location" or
-    "furniture"; thesis Listing 2.1; a slot not listed names a location) and ``refine``."""
+    the ``roles`` of its keywords (what each slot must name: "object", "location", "furniture"
+    or "goal", a location or a waypoint; thesis Listing 2.1; a slot not listed names a location) and ``refine``."""
 
     name: str
     roles: Mapping[str, str]

@@ -19,7 +19,7 @@ def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
     hyp = p.go_and_find(goal)
     p.grasp(hyp)
     person = p.person()
-    p.add(p.move(person))
+    p.go(person)
     p.add(Subtask("hand_over", target=person, obj=hyp.obj))
     return None
 

@@ -15,7 +15,7 @@ ROLES = {"destination": "goal"}  # a room, a piece of furniture or a waypoint
 
 def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
     dest = p.refiner.choose_place(goal.destination.referent, "where to go")
-    p.add(p.move(dest))
+    p.go(dest)
     p.here = dest if p.is_room(dest) else p.room(dest)
     p.result.chosen.append({"action": "go", "destination": dest.label})
     return held
