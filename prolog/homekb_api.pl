@@ -21,6 +21,7 @@ homekb.lang.manchester produces.
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).
+:- use_module(library(time)).
 :- use_module(kb_store).
 :- use_module(kb_journal, [journal_take_appended/1, journal_sync_mode/1, mark_read_only/1]).
 :- use_module(owl_rdf).
@@ -65,7 +66,35 @@ api_call(M, Args, Result) :-
     ;   throw(homekb_error(invalid_argument, unknown_method(M)))
     ),
     kb_sync,
-    call_method(M, Args, Result).
+    (   unbudgeted(M)
+    ->  call_method(M, Args, Result)
+    ;   budget(Seconds, Inferences),
+        catch(call_with_time_limit(Seconds,
+                                   call_with_inference_limit(call_method(M, Args, Result0),
+                                                             Inferences, Outcome)),
+              time_limit_exceeded,
+              throw(homekb_error(resource_exhausted, budget(seconds, Seconds)))),
+        (   Outcome == inference_limit_exceeded
+        ->  throw(homekb_error(resource_exhausted, budget(inferences, Inferences)))
+        ;   Result = Result0
+        )
+    ).
+
+%   What one request may cost in reasoning: $HOMEKB_QUERY_SECONDS (default 30)
+%   and $HOMEKB_QUERY_INFERENCES (default 2,000,000,000). A request over it is
+%   stopped (a write inside it rolls back) and answered resource_exhausted.
+budget(Seconds, Inferences) :-
+    env_number('HOMEKB_QUERY_SECONDS', 30, Seconds),
+    env_number('HOMEKB_QUERY_INFERENCES', 2_000_000_000, Inferences).
+
+env_number(Var, Default, N) :-
+    (   getenv(Var, Text), catch(atom_number(Text, N0), _, fail), number(N0), N0 > 0
+    ->  N = N0
+    ;   N = Default
+    ).
+
+%   Store maintenance runs as long as the data takes (a large import, a snapshot).
+unbudgeted(M) :- memberchk(M, [open, close, load_file, load_text, compact, repair, mark_read_only, sync, methods]).
 
 method(M) :- clause(call_method(M, _, _), _), atom(M), !.
 
@@ -626,17 +655,20 @@ filler_text(class(C), E) :- !, entity(C, E).
 filler_text(F, _{expression: S}) :- format(string(S), "~q", [F]).
 
 
-entity(I, _{iri: I, name: N, label: L}) :-
-    iri_local_name(I, N),
-    label_of(I, L).
+%   Names and labels travel as JSON strings: an atom true, false or null
+%   would be written as the JSON constant (a label "true" came back True).
+entity(I, _{iri: IS, name: N, label: L}) :-
+    atom_string(I, IS),
+    iri_local_name(I, N0), text(N0, N),
+    label_of(I, L0), text(L0, L).
 
 values(Vs, R) :- maplist(value, Vs, R).
 
 value(literal(L), R) :- !, literal_dict(L, R).
 value(I, R) :- entity(I, R).
 
-literal_dict(type(T, V), _{literal: S, datatype: T, lang: null}) :- !, text(V, S).
-literal_dict(lang(L, V), _{literal: S, datatype: null, lang: L}) :- !, text(V, S).
+literal_dict(type(T, V), _{literal: S, datatype: TS, lang: null}) :- !, text(V, S), text(T, TS).
+literal_dict(lang(L, V), _{literal: S, datatype: null, lang: LS}) :- !, text(V, S), text(L, LS).
 literal_dict(V, _{literal: S, datatype: null, lang: null}) :- text(V, S).
 
 text(V, S) :- ( string(V) -> S = V ; format(string(S), '~w', [V]) ).
@@ -652,4 +684,4 @@ triple_dict(t(S, P, O), _{s: S, p: P, o: OJ}) :-
 describe(I, _{entity: E, kinds: Ks, labels: Ls}) :-
     entity(I, E),
     findall(K, entity_kind(I, K), Ks0), sort(Ks0, Ks),
-    labels_of(I, Ls).
+    labels_of(I, Ls0), maplist(text, Ls0, Ls).

@@ -34,6 +34,7 @@ store's generation moved, so answers always reflect the current triples.
 :- use_module(library(semweb/turtle)).
 :- use_module(library(readutil)).
 :- use_module(kb_journal).
+:- use_module(kb_turtle_out).
 
 :- meta_predicate kb_write(+, 0).
 
@@ -313,14 +314,10 @@ kb_write(Ops, Check) :-
 
 %!  kb_export_turtle(+File, -Triples) is det.
 %
-%   Write every graph as one Turtle file that Protégé opens.
+%   Write every graph as one Turtle file that Protégé opens, every literal
+%   exactly (kb_turtle_out.pl). Triples is the number of distinct triples.
 kb_export_turtle(File, Triples) :-
-    rdf_statistics(triples(Triples)),
-    rdf_save_turtle(File, [ prefixes([rdf, rdfs, owl, xsd, skos, home, hw, knowrob]),
-                            only_known_prefixes(false),
-                            silent(true),
-                            comment(false)
-                          ]).
+    write_turtle(File, [rdf, rdfs, owl, xsd, skos, home, hw, knowrob], Triples).
 
 %!  kb_sync is det.
 %

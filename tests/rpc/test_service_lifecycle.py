@@ -192,7 +192,15 @@ def tls_files(tmp_path_factory):
                     "-addext", "subjectAltName=DNS:localhost,IP:127.0.0.1"],
                    check=True, capture_output=True)
     (d / "token").write_text("s3cret-token\n")
+    (d / "token").chmod(0o600)
     return d
+
+
+def test_a_token_file_others_can_read_is_refused(tls_files, tmp_path):
+    token = tls_files / "token"
+    token.chmod(0o644)
+    out = run_serve("--token-file", str(token), "--data-dir", str(tmp_path))
+    assert out.returncode == 2 and "can be read by other users" in out.stderr and "chmod 600" in out.stderr
 
 
 def test_tls_and_a_bearer_token(tls_files, tmp_path):

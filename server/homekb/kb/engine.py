@@ -59,6 +59,12 @@ class PrologEngine:
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
         request = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
+        try:
+            request.encode("utf-8")
+        except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
+            raise errors.InvalidArgument(
+                f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
+                f"in the arguments of {method}") from None
         future: Future = Future()
         self._queue.put((request, future))
         response = future.result(timeout)

@@ -27,6 +27,7 @@ from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, Li
                               QueryAnswer, Stats, Value, Violation, value_from_json)
 from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
 from homekb.kb.engine import PrologEngine, get_engine
+from homekb.kb.input_limits import check_rdf
 from homekb.kb.store_lock import StoreLock
 from homekb.lang import manchester
 from homekb.lang import query as query_language
@@ -565,6 +566,12 @@ class KnowledgeBase:
         graph = graph or f"import:{path.name}"
         if graph in (ONTOLOGY_GRAPH, WORLD_GRAPH):
             raise errors.InvalidArgument(f"graph name {graph!r} is reserved")
+        try:
+            text = path.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise errors.InvalidArgument(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+        xml = path.suffix.lower() in (".owl", ".rdf", ".xml") or text.lstrip().startswith("<")
+        check_rdf(text, str(path), "xml" if xml else "turtle")
         d = self._call("load_file", path=str(path.resolve()), graph=graph)
         return GraphInfo(graph=d["graph"], triples=d["triples"])
 

@@ -26,6 +26,7 @@ from typing import Any, ClassVar, Literal as _Lit, Union
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
+from homekb.api import errors
 from homekb.api.errors import DLSyntaxError  # defined with the other errors, so rpc and the client need no lang
 from homekb.lang.lalr import lalr_parser
 from homekb.lang.phrases import join
@@ -173,7 +174,10 @@ def _unescape_string(body: str) -> str:
     def repl(m: re.Match[str]) -> str:
         e = m.group(1)
         if e[0] in "uU":
-            return chr(int(e[1:], 16))
+            code = int(e[1:], 16)
+            if code > 0x10FFFF or 0xD800 <= code <= 0xDFFF:
+                raise errors.InvalidArgument(f"\\{e} in a string is not a Unicode character")
+            return chr(code)
         return _ESCAPES[e]
 
     return _ESCAPE_RE.sub(repl, body)

@@ -83,6 +83,10 @@ def options_from(args: argparse.Namespace) -> ServeOptions:
     token = None
     if args.token_file is not None:
         try:
+            mode = args.token_file.stat().st_mode
+            if mode & 0o044:
+                raise ServeError(f"--token-file: {args.token_file} can be read by other users (mode "
+                                 f"{mode & 0o777:o}); make it private first: chmod 600 {args.token_file}")
             token = args.token_file.read_text(encoding="utf-8").strip()
         except OSError as exc:
             raise ServeError(f"--token-file: cannot read {args.token_file}: {exc.strerror}") from None

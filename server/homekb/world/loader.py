@@ -46,8 +46,16 @@ def parse_world(text: str, resolve_class: ClassResolverFn | None = None,
     if resolve_class is None:
         resolve_class = default_class_resolver()
     try:
-        data = load_strict_yaml(text)
         node = yaml.compose(text, Loader=_StrictLoader)
+        _check_limits(node, file)
+        data = load_strict_yaml(text)
+    except WorldError:
+        raise
+    except RecursionError:
+        raise WorldError(file, "YAML", "nested too deeply (a world file needs a few levels, "
+                         "not thousands)") from None
+    except ValueError as exc:  # an escape such as "\U00110000" names no character
+        raise WorldError(file, "YAML", f"YAML error: {exc}") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
@@ -67,6 +75,47 @@ def parse_world(text: str, resolve_class: ClassResolverFn | None = None,
         raise first
     assert world is not None
     return world
+
+
+#: at most this many nodes once aliases are expanded: a 300-byte "alias bomb" names billions
+MAX_NODES = 200_000
+MAX_DEPTH = 64
+
+
+def _check_limits(node: yaml.Node | None, file: str) -> None:
+    """Refuse what would exhaust the machine before anything walks the tree: aliases that
+    expand to more than MAX_NODES nodes, nesting deeper than MAX_DEPTH, and text that is not
+    Unicode (a lone surrogate from an escape such as "\uD800")."""
+    sizes: dict[int, int] = {}
+
+    def size(n: yaml.Node, depth: int) -> int:
+        if depth > MAX_DEPTH:
+            raise WorldError(file, _where(n), f"nested more than {MAX_DEPTH} levels deep",
+                             n.start_mark.line + 1, n.start_mark.column + 1)
+        if id(n) in sizes:
+            return sizes[id(n)]
+        sizes[id(n)] = 1  # a cycle through an alias counts once here; the constructor refuses it
+        if isinstance(n, yaml.MappingNode):
+            total = 1 + sum(size(k, depth + 1) + size(v, depth + 1) for k, v in n.value)
+        elif isinstance(n, yaml.SequenceNode):
+            total = 1 + sum(size(v, depth + 1) for v in n.value)
+        else:
+            total = 1
+            if any("\ud800" <= ch <= "\udfff" for ch in n.value):
+                raise WorldError(file, _where(n), "text that is not Unicode (a lone surrogate such as "
+                                 "\\uD800)", n.start_mark.line + 1, n.start_mark.column + 1)
+        if total > MAX_NODES:
+            raise WorldError(file, _where(n), f"aliases expand to more than {MAX_NODES:,} entries",
+                             n.start_mark.line + 1, n.start_mark.column + 1)
+        sizes[id(n)] = total
+        return total
+
+    if node is not None:
+        size(node, 0)
+
+
+def _where(n: yaml.Node) -> str:
+    return f"line {n.start_mark.line + 1}, column {n.start_mark.column + 1}"
 
 
 class _StrictLoader(yaml.SafeLoader):
