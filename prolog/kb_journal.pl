@@ -240,8 +240,7 @@ migrate(Dir, Snap, Journal, 1) :-
     rdf_reset_db,
     rdf_load_db(SnapFile).
 
-legacy_entry(_, 'prefixes.db').
-legacy_entry(_, lock).
+legacy_entry(_, 'prefixes.db').          % not `lock`: the caller holds its flock
 legacy_entry(Dir, E) :-
     atom_length(E, 2),
     directory_file_path(Dir, E, P),
