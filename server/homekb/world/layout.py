@@ -5,7 +5,7 @@ and no coordinates. The simulator still needs walls, doorways and poses, so this
 lays the rooms out in a row (in file order, each joined to the next by a doorway in the
 middle of their shared wall, a front door on the first room's west wall), stands the
 furniture along the north and south walls of its room, and puts the person, the robot
-and the waypoints in the free middle of their rooms. It works on the parsed YAML
+and the waypoints in the free middle of their rooms (off its very centre, where a robot sent to the room stops). It works on the parsed YAML
 (plain dicts) before the checker sees it, so the generated plan is checked by the same
 rules as a hand-written one.
 """
@@ -22,7 +22,7 @@ END_MARGIN = 0.7
 #: Space between two pieces of furniture along a wall, room for the robot's hand (m).
 GAP = 0.4
 #: The smallest generated room (m) and the free corridor kept between the wall rows.
-MIN_WIDTH, MIN_DEPTH, CORRIDOR = 3.5, 4.5, 2.2
+MIN_WIDTH, MIN_DEPTH, CORRIDOR = 3.5, 4.5, 2.8
 #: Distance of a piece of furniture from its wall (m), inside the wall's thickness.
 WALL_OFFSET = 0.08
 
@@ -122,8 +122,10 @@ def _place_row(row: list[dict[str, Any]], x0: float, depth: float, north_wall: b
 
 
 def _free_spot(centre: tuple[float, float], used: dict[str, int], room: str) -> list[float]:
-    """The room's middle, then spots 0.8 m apart along it, for the agents and waypoints."""
+    """Spots off the room's middle (where a robot sent to the room drives) and off the axis
+    of its doorways, one per agent or waypoint: 0.6 m north, then south, then 0.9 m aside."""
     n = used.get(room, 0)
     used[room] = n + 1
-    offset = 0.8 * ((n + 1) // 2) * (1 if n % 2 else -1)
-    return [round(centre[0] + offset, 3), round(centre[1], 3)]
+    dx = 0.9 * ((n // 2 + 1) // 2) * (1 if (n // 2) % 2 else -1)
+    dy = 0.6 if n % 2 == 0 else -0.6
+    return [round(centre[0] + dx, 3), round(centre[1] + dy, 3)]
