@@ -96,5 +96,5 @@ objects:
 waypoints:
   - {id: front_door_spot, class: EntryPoint, labels: [front door, entrance], room: living_room, at: [9, 9.2]}
   - {id: garage_door_spot, class: ExitPoint, labels: [garage door], room: garage, at: [2.5, 1.0]}
-person: {room: living_room, at: [9.5, 7.5]}
+person: {room: living_room, at: [8.8, 7.2]}
 robot: {room: kitchen, at: [10.5, 4.0], yaw: 90}

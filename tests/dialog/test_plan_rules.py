@@ -197,3 +197,24 @@ def test_a_room_named_in_the_find_itself_narrows_the_question(home):
     room_label = {"thesis": "bedroom", "flat": "hallway"}[name]
     result, user = say(kb, f"Find my keys in the {room_label}")
     assert questions(user)[0] == f"In which piece of furniture in the {room_label} can I find the keys?"
+
+
+def test_take_then_bring_it_grasps_once(home):
+    name, kb = home
+    room = {"thesis": "kitchen", "flat": "kitchenette"}[name]
+    result, user = say(kb, "Go to the kitchen, take the milk and bring it to me")
+    assert result.ok, result.message
+    assert questions(user) == []
+    assert moves(result) == [room, "fridge", "person"]
+    assert grasps(result) == ["milk"]
+    assert [s.action for s in result.plan][-2:] == ["move_to", "hand_over"]
+
+
+def test_find_then_pick_it_up_looks_and_grasps_once(home):
+    name, kb = home
+    obj, place = {"thesis": ("soda", "sideboard"), "flat": ("towel", "bathroom_shelf")}[name]
+    label = obj.replace("_", " ")
+    result, user = say(kb, f"Find the {label}, pick it up and put it on the desk")
+    assert result.ok, result.message
+    assert moves(result) == [place, "desk"]
+    assert len(finds(result)) == 1 and grasps(result) == [obj]

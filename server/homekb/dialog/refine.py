@@ -102,12 +102,18 @@ class Refiner:
                 self.record.add("infer", f"I am in the {here.label}: look here first, at "
                                 + _places(local))
                 hyps = local
-            elif not local and all(h.place is None for h in hyps):
-                # "Go to the bedroom and find my keys": no place known, so search the room
-                # the user sent me to before asking anything.
-                self.record.add("infer", f"No known place for {about}: I am in the "
+            elif not local and all(h.how in ("default", "unknown") for h in hyps):
+                # "Go to the bedroom and find my keys": nothing seen or told elsewhere, so
+                # the room the user sent me to is searched before anything is asked; the
+                # usual places, if any, are where to look after it.
+                self.record.add("infer", f"No sighting of {about}: I am in the "
                                 f"{here.label}, so I search it first")
-                hyps = [Hyp(h.obj, None, here, "named") for h in hyps]
+                for obj in _unique_objs(hyps):
+                    places = tuple(dict.fromkeys(h.place for h in hyps
+                                                 if h.obj.iri == obj.iri and h.place is not None))
+                    if places:
+                        self.fallbacks[obj.iri] = places
+                hyps = _dedupe([Hyp(h.obj, None, here, "named") for h in hyps])
         hyp = self._disambiguate(hyps, about, ref)
         self.memory[_key(ref)] = hyp
         return hyp

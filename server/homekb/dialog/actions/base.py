@@ -94,8 +94,7 @@ class Planner:
                                  or (self.last is not None and self._same(ref, self.last))):
             self.result.record.add("check", f"The {held.label} is in my hand")
             return held
-        hyp = self.which(goal)
-        self.find(hyp)
+        hyp = self.go_and_find(goal)
         self.grasp(hyp)
         return hyp.obj
 

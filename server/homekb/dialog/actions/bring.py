@@ -16,11 +16,10 @@ ROLES = {"object": "object", "source": "location"}
 
 
 def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
-    hyp = p.go_and_find(goal)
-    p.grasp(hyp)
+    obj = p.held_or_fetch(goal, held)  # "take the soda and bring it to me": the one held
     person = p.person()
     p.go(person)
-    p.add(Subtask("hand_over", target=person, obj=hyp.obj))
+    p.add(Subtask("hand_over", target=person, obj=obj))
     return None
 
 

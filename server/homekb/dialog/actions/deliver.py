@@ -15,9 +15,8 @@ ROLES = {"object": "object", "source": "location", "destination": "furniture"}
 
 
 def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
-    hyp = p.go_and_find(goal)
-    p.grasp(hyp)
-    return p.put_down(goal, hyp.obj)
+    obj = p.held_or_fetch(goal, held)
+    return p.put_down(goal, obj)
 
 
 ACTION = Action("deliver", ROLES, refine)

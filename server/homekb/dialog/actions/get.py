@@ -16,11 +16,10 @@ ROLES = {"object": "object", "source": "location", "destination": "furniture"}
 
 
 def refine(goal: Goal, p: Planner, held: Entity | None) -> Entity | None:
-    hyp = p.go_and_find(goal)
-    p.grasp(hyp)
+    obj = p.held_or_fetch(goal, held)  # "find the ball and pick it up": grasped once
     if goal.destination is not None:  # take ... from ... to ...
-        return p.put_down(goal, hyp.obj)
-    return hyp.obj
+        return p.put_down(goal, obj)
+    return obj
 
 
 ACTION = Action("get", ROLES, refine)
