@@ -45,8 +45,8 @@ rooms:
 furniture:
   - {id: shoe_rack, class: ShoeRack, room: hall, size: [0.9, 0.35, 0.5]}
   - {id: sofa, class: Sofa, room: common_room, size: [2.0, 0.9, 0.8]}
-  - {id: games_shelf, class: Shelf, labels: [games shelf], room: common_room, size: [1.0, 0.4, 1.4]}
-  - {id: mantelpiece, class: Sideboard, labels: [mantelpiece, mantel], room: common_room, size: [1.4, 0.4, 1.1]}
+  - {id: games_shelf, class: Shelf, labels: [games shelf], room: common_room, size: [1.0, 0.4, 1.0]}
+  - {id: mantelpiece, class: Sideboard, labels: [mantelpiece, mantel], room: common_room, size: [1.4, 0.4, 1.0]}
   - {id: kitchen_counter, class: Counter, labels: [kitchen counter, counter], room: shared_kitchen, size: [2.0, 0.6, 0.9]}
   - {id: mug_rack, class: MugRack, room: shared_kitchen, size: [0.6, 0.3, 1.0]}
   - {id: kettle, class: Kettle, room: shared_kitchen, size: [0.4, 0.4, 0.9]}
