@@ -22,6 +22,7 @@ break it. Rules:
 :- use_module(library(semweb/rdf_db)).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(ordsets)).
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
 :- use_module(kb_names).
@@ -115,9 +116,12 @@ disjoint_member(I, A, B) :-
     ->  named_individual(I)
     ;   true
     ),
-    instance_of(I, A0),
+    % One table of I's classes: asking instance_of(I, B0) for each disjoint
+    % class B0 made a table per pair (a write of 1,000 new individuals took 14 s).
+    findall(C, instance_of(I, C), Cs0), sort(Cs0, Cs),
+    member(A0, Cs),
     told_disjoint(class(A0), class(B0)),
-    instance_of(I, B0),
+    ord_memberchk(B0, Cs),
     most_specific_type(I, A0, A),
     most_specific_type(I, B0, B).
 

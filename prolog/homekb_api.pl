@@ -370,24 +370,11 @@ violations(Focus, Vs) :- kb_violations(Focus, Vs).
 % unless it touches the schema (all).
 focus(Ts, all) :-
     member(t(S, P, O), Ts),
-    schema_triple(S, P, O), !.
+    kb_schema_triple(S, P, O), !.
 focus(Ts, Focus) :-
     findall(E, ( member(t(S, _, O), Ts), ( E = S ; atom(O), E = O ) ), Es),
     sort(Es, Focus).
 
-:- rdf_meta schema_triple(r, r, o).
-schema_triple(_, P, _) :-
-    takes_resource(P),
-    P \== rdf:type, P \== owl:sameAs, P \== owl:differentFrom, !.
-schema_triple(_, rdf:type, O) :-
-    atom(O),
-    (   rdf_global_id(owl:_, O) ; rdf_global_id(rdfs:_, O) ; rdf_global_id(rdf:_, O) ), !.
-schema_triple(S, _, _) :-
-    atom(S),
-    (   rdf(S, rdf:type, owl:'Class') ; rdf(S, rdf:type, rdfs:'Class')
-    ;   rdf(S, rdf:type, owl:'ObjectProperty') ; rdf(S, rdf:type, owl:'DatatypeProperty')
-    ;   rdf(S, rdf:type, owl:'Restriction') ; rdf_is_bnode(S)
-    ), !.
 
 		 /*******************************
 		 *          ARGUMENTS           *

@@ -13,6 +13,7 @@
             kb_export_turtle/2,     % +File, -Triples
             kb_sync/0,
             kb_repair/1,            % -Report
+            kb_schema_triple/3,     % +S, +P, +O
             kb_compact/0,
             takes_resource/1,       % ?Predicate
             kb_prefix/2             % ?Prefix, ?IRI
@@ -124,6 +125,32 @@ takes_resource(owl:allValuesFrom).
 takes_resource(owl:intersectionOf).
 takes_resource(owl:unionOf).
 takes_resource(owl:complementOf).
+
+%!  kb_schema_triple(+S, +P, +O) is semidet.
+%
+%   The triple is part of the schema (a class or property axiom, a
+%   restriction): a change to it can change any inference, so it is checked
+%   against the whole KB and drops every tabled answer; a change to facts
+%   only drops the answers about individuals (kb_sync/0).
+:- rdf_meta kb_schema_triple(r, r, o).
+kb_schema_triple(_, P, _) :-
+    var(P), !.
+kb_schema_triple(_, P, _) :-
+    takes_resource(P),
+    \+ rdf_equal(P, rdf:type), \+ rdf_equal(P, owl:sameAs), \+ rdf_equal(P, owl:differentFrom), !.
+kb_schema_triple(_, rdf:type, O) :-
+    atom(O),
+    (   rdf_global_id(owl:_, O) ; rdf_global_id(rdfs:_, O) ; rdf_global_id(rdf:_, O) ), !.
+kb_schema_triple(S, _, _) :-
+    atom(S),
+    (   rdf(S, rdf:type, owl:'Class') ; rdf(S, rdf:type, rdfs:'Class')
+    ;   rdf(S, rdf:type, owl:'ObjectProperty') ; rdf(S, rdf:type, owl:'DatatypeProperty')
+    ;   rdf(S, rdf:type, owl:'Restriction') ; rdf_is_bnode(S)
+    ), !.
+
+schema_op(u(_)).
+schema_op(a(S, P, O, _)) :- kb_schema_triple(S, P, O).
+schema_op(d(S, P, O, _)) :- ( var(S) -> true ; kb_schema_triple(S, P, O) ).
 
 %!  kb_repair(-Report) is det.
 %
@@ -307,10 +334,19 @@ kb_write(Ops) :-
     kb_write(Ops, true).
 
 kb_write(Ops, Check) :-
-    rdf_transaction(( apply_ops(Ops),
-                      call(Check),
-                      journal_append(Ops)
-                    )).
+    (   member(Op, Ops), schema_op(Op) -> Schema = true ; Schema = false ),
+    % Counted before (the check inside sees a new schema) and after (answers
+    % tabled inside a transaction that rolled back are about a schema that
+    % never was).
+    schema_changed(Schema),
+    call_cleanup(rdf_transaction(( apply_ops(Ops),
+                                   call(Check),
+                                   journal_append(Ops)
+                                 )),
+                 schema_changed(Schema)).
+
+schema_changed(true) :- flag(kb_schema_generation, N, N + 1).
+schema_changed(false).
 
 %!  kb_export_turtle(+File, -Triples) is det.
 %
@@ -321,12 +357,23 @@ kb_export_turtle(File, Triples) :-
 
 %!  kb_sync is det.
 %
-%   Drop all tabled inference answers if the store changed since they were
-%   computed. Called at the entry of every public query.
+%   Drop the tabled inference answers that the store's changes since they
+%   were computed can have changed. Called at the entry of every public query.
+%   After writes of facts only (kb_write/2 counts schema writes), the answers
+%   about classes and properties stay (they read only the schema), unless the
+%   schema has nominals (owl:oneOf), through which classes depend on facts.
 kb_sync :-
     rdf_generation(G),
     (   nb_current(kb_store_generation, G)
     ->  true
-    ;   abolish_all_tables,
+    ;   flag(kb_schema_generation, T, T),
+        (   nb_current(kb_store_schema, T),
+            \+ rdf(_, owl:oneOf, _)
+        ->  abolish_table_subgoals(owl_reasoner:instance_of(_, _)),
+            abolish_table_subgoals(owl_reasoner:holds(_, _, _)),
+            abolish_table_subgoals(owl_reasoner:data_value(_, _, _))
+        ;   abolish_all_tables,
+            nb_setval(kb_store_schema, T)
+        ),
         nb_setval(kb_store_generation, G)
     ).

@@ -295,16 +295,29 @@ instance_of(I, C) :-
     rdf_expr(B, E),
     named_supers_of_expr(E, C).
 instance_of(I, C) :-                     % rdfs:domain
-    rdf(P, rdfs:domain, D0),
+    (   nonvar(I)
+    ->  % from the few properties I has, not from every domain axiom
+        value_properties(I, Ps),
+        member(P1, Ps),
+        subproperty_of(P1, P),
+        rdf(P, rdfs:domain, D0)
+    ;   rdf(P, rdfs:domain, D0),
+        has_some_value(I, P)
+    ),
     rdf_expr(D0, D),
-    named_supers_of_expr(D, C),
-    has_some_value(I, P).
+    named_supers_of_expr(D, C).
 instance_of(I, C) :-                     % rdfs:range
-    rdf(P, rdfs:range, R0),
-    object_property(P),
+    (   nonvar(I)
+    ->  property_into(I, P1),
+        subproperty_of(P1, P),
+        rdf(P, rdfs:range, R0),
+        object_property(P)
+    ;   rdf(P, rdfs:range, R0),
+        object_property(P),
+        holds(_, P, I)
+    ),
     rdf_expr(R0, R),
-    named_supers_of_expr(R, C),
-    holds(_, P, I).
+    named_supers_of_expr(R, C).
 instance_of(I, C) :-                     % defined classes
     told_equivalent_expr(D, G),
     G \= class(_),
@@ -325,6 +338,22 @@ named_supers_of_expr(or([E1|Es]), D) :-
 all_named_super([], _).
 all_named_super([E|Es], D) :- named_supers_of_expr(E, D), !, all_named_super(Es, D).
 
+%   value_properties(+I, -Ps): the properties I has a value of, stated or
+%   through an inverse (I is the object of the inverse): I is in their domains.
+value_properties(I, Ps) :-
+    \+ rdf_is_bnode(I),
+    findall(P, ( rdf(I, P, _) ; rdf(_, Q, I), inverse_prop(P, Q) ), Ps0),
+    sort(Ps0, Ps).
+
+%   property_into(+I, -P): an object property that holds into I (each of
+%   holds/3's ways: stated, by an inverse, by symmetry, by a hasValue axiom
+%   of a class with an instance; a transitive chain ends in one of these).
+%   I is in the ranges of P and its super-properties. May repeat P.
+property_into(I, P) :- rdf(S, P, I), atom(S).
+property_into(I, P) :- rdf(I, Q, O), atom(O), inverse_prop(P, Q).
+property_into(I, P) :- symmetric_property(P), holds(I, P, _).
+property_into(I, P) :- told_superexpr(C, value(P, I)), instance_of(_, C).
+
 has_some_value(I, P) :-
     subproperty_of(P1, P),
     (   rdf(I, P1, _)
@@ -336,7 +365,13 @@ has_some_value(I, P) :-
 %
 %   Individual I satisfies class expression E. May yield I more than once.
 ce_instance(I, class(C)) :- !,
-    instance_of(I, C).
+    (   nonvar(I), nonvar(C)
+    ->  % the individual's one table of classes, not a table per class asked:
+        % defined classes ask this for every class they name (a write of 1,000
+        % new individuals made 86 tables each)
+        instance_of(I, X), X == C
+    ;   instance_of(I, C)
+    ).
 ce_instance(I, and([E|Es])) :- !,
     select_generator([E|Es], G, Rest),
     ce_instance(I, G),
