@@ -10,6 +10,12 @@ time and the ratio episode / interpretation; then the worst and the median, and
 whether every Table 2.4 episode met the aim (under 10 s on this machine).
 
     .venv/bin/python bench/bench_episodes.py [--repeat 3] [FILE_OR_FOLDER ...]
+    .venv/bin/python bench/bench_episodes.py --houses   # every house's episodes, by house
+
+``--houses`` runs the thesis experiment and the episodes of every other house
+(``episodes/<world name>/``) and prints, per house, the commands, how many succeeded, the
+questions and the steps per command, the wall time per command, and each figure's ratio
+to the thesis house's, the peer measured in the same run.
 """
 
 from __future__ import annotations
@@ -36,6 +42,8 @@ from homekb_sim.placement import place_objects, truth_world  # noqa: E402
 from homekb_sim.runner import run_episode  # noqa: E402
 
 AIM_SECONDS = 10.0
+#: The houses besides the thesis house, each with its episodes in episodes/<name>/.
+HOUSES = ("small_flat", "family_house", "shared_house")
 
 
 def interpretation_only(ep: Episode) -> tuple[float, float]:
@@ -60,7 +68,11 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("paths", nargs="*", type=Path, help="episode files or folders (default: the experiment)")
     ap.add_argument("--repeat", type=int, default=1, help="runs per episode; the median is shown")
+    ap.add_argument("--houses", action="store_true",
+                    help="every house's episodes: questions, steps and success per house, against the thesis house")
     args = ap.parse_args()
+    if args.houses:
+        return by_house(args.paths or list(CHAPTER_2) + [ROOT / "episodes" / h for h in HOUSES])
     episodes = load_all(args.paths or list(CHAPTER_2))
     print(f"{len(episodes)} episodes, {args.repeat} run(s) each; times are medians (s)\n")
     head = (f"{'episode':<34} {'ok':>3} {'wall':>6} {'sim':>6} {'x real':>6} {'steps':>6} "
@@ -92,6 +104,41 @@ def main() -> int:
         print(f"Table 2.4 episodes: worst {worst:.2f} s; aim under {AIM_SECONDS:g} s: "
               f"{'met' if worst < AIM_SECONDS else 'NOT met'}")
     return 0
+
+
+def by_house(paths: list[Path]) -> int:
+    """Questions, steps and success per command, per house, with ratios to the thesis house."""
+    episodes = load_all(paths)
+    houses: dict[str, list] = {}
+    for ep in episodes:
+        run = run_episode(ep)
+        houses.setdefault(ep.world.name, []).append(run)
+        print(f"  ran {ep.name:<34} ({ep.world.name}): {'ok' if run.ok else 'FAILED'} in {run.wall_seconds:.1f} s")
+    rows = {}
+    for house, runs in houses.items():
+        cmds = [c for r in runs for c in r.commands]
+        n = len(cmds)
+        rows[house] = {
+            "episodes": len(runs), "commands": n, "ok": sum(c.ok for c in cmds),
+            "clauses": sum(len(c.interpretation.goals) for c in cmds) / n,
+            "questions": sum(c.counts()["ask"] for c in cmds) / n,
+            "steps": sum(sum(c.counts().values()) for c in cmds) / n,
+            "acts": sum(c.counts()["act"] for c in cmds) / n,
+            "wall": sum(c.wall_seconds for c in cmds) / n,
+        }
+    peer = rows.get("thesis_house")
+    head = (f"\n{'house':<14} {'eps':>4} {'cmds':>5} {'ok':>8} {'clauses':>7} {'ask/cmd':>8} "
+            f"{'steps/cmd':>9} {'act/cmd':>8} {'s/cmd':>6}   ratios to the thesis house (ask, steps, s)")
+    print(head)
+    print("-" * len(head))
+    for house, r in rows.items():
+        ratio = ""
+        if peer and house != "thesis_house":
+            ratio = "   " + ", ".join(f"{r[k] / peer[k]:.2f}" if peer[k] else "-" for k in ("questions", "steps", "wall"))
+        print(f"{house:<14} {r['episodes']:>4} {r['commands']:>5} {r['ok']:>3}/{r['commands']:<3} "
+              f"{r['clauses']:>7.2f} {r['questions']:>8.2f} {r['steps']:>9.1f} {r['acts']:>8.1f} "
+              f"{r['wall']:>6.2f}{ratio}")
+    return 0 if all(r["ok"] == r["commands"] for r in rows.values()) else 1
 
 
 if __name__ == "__main__":
