@@ -279,8 +279,20 @@ load_exception(Source, error(syntax_error(What), Ctx)) :- !,
     ;   format(string(Msg), "~w", [What])
     ),
     throw(homekb_error(invalid_argument, rdf_syntax(Source, Msg))).
+load_exception(_, error(existence_error(file, F), C)) :- !,
+    throw(error(existence_error(file, F), C)).
+load_exception(Source, E) :-                 % any other refusal of the parser is the input's
+    E = error(_, _), !,
+    message_to_codes(E, Msg),
+    throw(homekb_error(invalid_argument, rdf_syntax(Source, Msg))).
 load_exception(_, E) :-
     throw(E).
+
+message_to_codes(E, Msg) :-
+    catch(( '$messages':translate_message(E, Lines, []),
+            with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
+            split_string(Msg0, "\n", " ", [Msg|_]) ),
+          _, format(string(Msg), "~q", [E])).
 
 file_format(File, Format) :-
     file_name_extension(_, Ext0, File),
