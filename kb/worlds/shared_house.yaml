@@ -18,7 +18,6 @@ classes:
   - {name: Toothpaste, labels: [toothpaste], wordnet: toothpaste.n.01}
   - {name: Candle, labels: [candle], wordnet: candle.n.01}
   - {name: Vase, labels: [vase], wordnet: vase.n.01}
-  - {name: Tray, labels: [tray, serving tray]}
   - {name: Broom, labels: [broom], wordnet: broom.n.01}
   - {name: Bucket, labels: [bucket, pail]}
 categories:

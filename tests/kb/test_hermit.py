@@ -55,14 +55,19 @@ def short(iri: str) -> str:
     return f"<{iri}>"
 
 
-def home_graph() -> rdflib.Graph:
-    """The home ontology and the thesis house, as the KB loads them by default."""
+#: The thesis house, and two houses whose world files declare classes, categories (with
+#: built-in members) and default locations of their own (format v2).
+WORLDS = [DEFAULT_WORLD, DEFAULT_WORLD.parent / "family_house.yaml", DEFAULT_WORLD.parent / "small_flat.yaml"]
+
+
+def home_graph(world: Path = DEFAULT_WORLD) -> rdflib.Graph:
+    """The home ontology and a house, as the KB loads them (by default the thesis house)."""
     from homekb.world import default_class_resolver, load_world, world_turtle
 
     g = rdflib.Graph()
     for path in sorted(ONTOLOGY_DIR.glob("*.ttl")):
         g.parse(path, format="turtle")
-    g.parse(data=world_turtle(load_world(DEFAULT_WORLD, default_class_resolver())), format="turtle")
+    g.parse(data=world_turtle(load_world(world, default_class_resolver())), format="turtle")
     return g
 
 
@@ -93,9 +98,14 @@ class Inferences:
     memberships_by_class: set[Pair] | None = None
 
 
+@pytest.fixture(scope="module", params=WORLDS, ids=lambda p: p.stem)
+def world_file(request: pytest.FixtureRequest) -> Path:
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def graph() -> rdflib.Graph:
-    return home_graph()
+def graph(world_file: Path) -> rdflib.Graph:
+    return home_graph(world_file)
 
 
 @pytest.fixture(scope="module")
@@ -110,7 +120,7 @@ def hermit(graph: rdflib.Graph) -> Inferences:
         try:
             owlready2.sync_reasoner_hermit(world, infer_property_values=False, debug=0)
         except owlready2.OwlReadyInconsistentOntologyError:
-            pytest.fail("HermiT finds the home ontology plus the thesis house inconsistent")
+            pytest.fail("HermiT finds the home ontology plus the house inconsistent")
         individuals = list(world.individuals())
         classes = [c for c in world.classes() if c.iri not in (THING, NOTHING)]
         memberships = {(i.iri, c.iri) for i in individuals for c in i.INDIRECT_is_a
@@ -124,14 +134,14 @@ def hermit(graph: rdflib.Graph) -> Inferences:
 
 
 @pytest.fixture(scope="module")
-def ours(hermit: Inferences, tmp_path_factory: pytest.TempPathFactory) -> Inferences:
+def ours(hermit: Inferences, world_file: Path, tmp_path_factory: pytest.TempPathFactory) -> Inferences:
     """Everything we infer about the same names, gathered in one open/close of the KB."""
     from homekb.kb.knowledge import KnowledgeBase
 
     memberships: set[Pair] = set()
     by_class: set[Pair] = set()
     pairs: set[Pair] = set()
-    with KnowledgeBase(tmp_path_factory.mktemp("kb")) as kb:
+    with KnowledgeBase(tmp_path_factory.mktemp("kb"), world=world_file) as kb:
         individuals = {e.iri for e in kb.get_individuals_of_class("owl:Thing")}
         classes = {e.iri for e in kb.get_sub_classes_of_class_expression("owl:Thing")} - {THING, NOTHING}
         for i in sorted(hermit.individuals):
@@ -160,7 +170,7 @@ def diff_report(what: str, left: str, ours: set[Pair], theirs: set[Pair], g: rdf
     return "\n".join(lines)
 
 
-def test_hermit_sees_a_nontrivial_house(hermit: Inferences) -> None:
+def test_hermit_sees_a_nontrivial_house(hermit: Inferences, world_file: Path) -> None:
     # Inferred, not stated: an apple is a graspable object (defined class) and a spatial
     # thing; a cupboard is a Location (defined as Furniture or Room).
     apple = "https://w3id.org/homekb/world#apple"
@@ -168,7 +178,8 @@ def test_hermit_sees_a_nontrivial_house(hermit: Inferences) -> None:
     assert (apple, "http://knowrob.org/kb/knowrob.owl#SpatialThing") in hermit.memberships
     assert ("http://knowrob.org/kb/knowrob.owl#Cupboard",
             "https://w3id.org/homekb/ontology#Location") in hermit.subclass_pairs
-    assert len(hermit.individuals) > 50 and len(hermit.classes) > 100
+    big = 50 if world_file == DEFAULT_WORLD else 35  # the small flat has 41 individuals
+    assert len(hermit.individuals) > big and len(hermit.classes) > 100
 
 
 def test_same_individuals_and_classes(hermit: Inferences, ours: Inferences) -> None:
