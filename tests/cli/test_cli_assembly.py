@@ -64,8 +64,8 @@ def test_an_entry_point_that_cannot_load_is_left_out_with_a_warning(monkeypatch,
     err = capsys.readouterr().err
     assert err.startswith("homekb: the 'broken' command is unavailable: No module named 'homekb_no_such_module'")
     choices = parser._subparsers._group_actions[0].choices
-    assert list(choices) == ["ask", "query", "tell", "kb", "say", "parse", "repl", "demo", "episode", "learn", "images",
-                             "serve"]
+    assert list(choices) == ["ask", "query", "tell", "kb", "say", "parse", "repl", "world", "demo", "episode", "learn",
+                             "images", "serve"]
 
 
 def test_every_command_has_a_handler():
@@ -73,7 +73,8 @@ def test_every_command_has_a_handler():
     for argv in (["ask", "Mug"], ["kb"], ["kb", "export", "f.ttl"], ["kb", "import", "f.ttl"], ["kb", "check"],
                  ["kb", "info"], ["say", "Find a drink"], ["parse", "Find a drink"], ["repl"], ["demo"],
                  ["episode"], ["episode", "run", "e.yaml"], ["learn", "--name", "x", "--image", "x.png"],
-                 ["images"], ["images", "add", "d"], ["images", "search", "q"], ["images", "info"], ["serve"]):
+                 ["images"], ["images", "add", "d"], ["images", "search", "q"], ["images", "info"], ["serve"],
+                 ["world"], ["world", "check", "w.yaml"], ["world", "new"], ["world", "show", "w.yaml"]):
         assert callable(parser.parse_args(argv).handler), argv
 
 

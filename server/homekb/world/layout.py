@@ -71,7 +71,11 @@ def generate(data: dict[str, Any]) -> dict[str, Any]:
             doors.append({"between": [a["id"], b["id"]], "at": [b["extent"][0], depth / 2]})
         out["doorways"] = doors
 
-    centres = {r["id"]: ((r["extent"][0] + r["extent"][2]) / 2, depth / 2) for r in rooms}
+    centres = {}  # the middle of each room's free corridor, between its two rows of furniture
+    for r in rooms:
+        north, south = rows[r["id"]]
+        low, high = _row_depth(south), depth - _row_depth(north)
+        centres[r["id"]] = ((r["extent"][0] + r["extent"][2]) / 2, (low + high) / 2)
     used: dict[str, int] = {}
     for key in ("person", "robot"):
         agent = out.get(key)
