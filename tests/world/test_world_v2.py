@@ -325,3 +325,30 @@ def test_the_docs_small_house_is_complete_in_under_30_lines(resolver, tmp_path):
     objects = shown.stdout[shown.stdout.index("Objects"):].splitlines()[1:]
     assert {line.split(None, 1)[0]: line.split(None, 1)[1] for line in objects} == {
         "banana": "usually: the counter", "charger": "on the desk", "milk": "in the fridge"}
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_generated_plans_pass_every_geometry_rule(resolver, seed):
+    """Houses of 1-6 rooms with 0-7 pieces of furniture each, of random sizes (fixed
+    seeds): the generated plan keeps every rule a written one must (the checker's)."""
+    import random
+
+    rng = random.Random(seed)
+    kinds = ["Table", "Shelf", "Cabinet", "Sofa", "Bed", "Desk", "Counter"]
+    lines = ["version: 2", f"world: random_{seed}", "rooms:"]
+    rooms = [f"room_{i}" for i in range(rng.randint(1, 6))]
+    lines += [f"  - {{id: {r}, class: Room}}" for r in rooms]
+    lines.append("furniture:")
+    n = 0
+    for r in rooms:
+        for _ in range(rng.randint(0, 7)):
+            size = [round(rng.uniform(0.3, 2.2), 2), round(rng.uniform(0.3, 2.0), 2), round(rng.uniform(0.3, 2.0), 2)]
+            lines.append(f"  - {{id: f{n}, class: {rng.choice(kinds)}, room: {r}, size: {size}}}")
+            n += 1
+    if n == 0:
+        lines.pop()
+    lines += ["waypoints:", f"  - {{id: dock, class: ChargingDock, room: {rooms[-1]}}}",
+              f"person: {{room: {rooms[0]}}}", f"robot: {{room: {rooms[-1]}}}"]
+    world = parse("\n".join(lines) + "\n", resolver)     # raises WorldError on any broken rule
+    assert world.generated and len(world.furniture) == n
+    assert len(world.doorways) == len(rooms)             # a front door, then one per shared wall

@@ -59,6 +59,8 @@ class WorldError(ValueError):
         where = self.file
         if self.line is not None:
             where += f":{self.line}" + (f":{self.column}" if self.column is not None else "")
+        if self.path.startswith("line ") and self.line is not None:  # a YAML error: the path is the place
+            return f"{where}: {self.message}"
         return f"{where}: {self.path}: {self.message}"
 
 
