@@ -14,3 +14,4 @@ knowledge and the JSON API that Python uses.
 :- use_module(consistency).
 :- use_module(home_knowledge).
 :- use_module(homekb_api).
+:- use_module(api_writer).

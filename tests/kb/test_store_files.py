@@ -69,5 +69,4 @@ def test_a_second_process_is_refused_while_the_lock_is_held(tmp_path):
     with KnowledgeBase(data):
         out = subprocess.run([sys.executable, "-c", script, str(data)], capture_output=True, text=True,
                              timeout=300)
-    assert out.returncode != 0 and "in use by another homekb process" in out.stderr
-    assert f"(process {os.getpid()})" in out.stderr
+    assert out.returncode != 0 and f"is in use by process {os.getpid()}" in out.stderr

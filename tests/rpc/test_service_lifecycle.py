@@ -196,8 +196,9 @@ def tls_files(tmp_path_factory):
     return d
 
 
-def test_a_token_file_others_can_read_is_refused(tls_files, tmp_path):
-    token = tls_files / "token"
+def test_a_token_file_others_can_read_is_refused(tmp_path):
+    token = tmp_path / "token"
+    token.write_text("s3cret-token\n")
     token.chmod(0o644)
     out = run_serve("--token-file", str(token), "--data-dir", str(tmp_path))
     assert out.returncode == 2 and "can be read by other users" in out.stderr and "chmod 600" in out.stderr

@@ -12,22 +12,34 @@ thread, so the engine goes on serving other calls meanwhile, and one fsync
 covers every write that finished while the previous one ran (group commit).
 If an fsync fails, the writes it covered are reported failed and the store is
 made read-only: what reached the disk can no longer be known.
+
+Reads and writes run on two Prolog threads: the owner thread answers reads
+itself and hands every other call, in order, to a Prolog writer thread
+(prolog/api_writer.pl), whose answers it collects between reads. A large write
+is checked and journaled there while reads go on, against the store as it was
+before the write (rdf_db transactions are isolated) until it commits.
 """
 
 from __future__ import annotations
 
 import atexit
+import itertools
 import json
 import os
 import queue
 import threading
+import time
 from concurrent.futures import Future
 from typing import Any
 
 from homekb.api import errors
+from homekb.api.protocol import read_only_prolog_methods
 from homekb.paths import PROLOG_DIR
 
 _STOP = object()
+
+#: answered on the owner thread; every other method goes to the Prolog writer thread, in order
+_READS = read_only_prolog_methods()
 
 
 class PrologEngine:
@@ -54,7 +66,7 @@ class PrologEngine:
     def _fsync_failed(self, why: str) -> None:
         """No later write may be acknowledged on a journal whose fsync failed."""
         request = json.dumps({"m": "mark_read_only", "a": {"why": why}})
-        self._queue.put((request, Future()))
+        self._queue.put((request, Future(), False))
 
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
@@ -66,7 +78,7 @@ class PrologEngine:
                 f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
                 f"in the arguments of {method}") from None
         future: Future = Future()
-        self._queue.put((request, future))
+        self._queue.put((request, future, method in _READS))
         response = future.result(timeout)
         answer = json.loads(response)
         if "error" in answer:
@@ -90,32 +102,70 @@ class PrologEngine:
             self._ready.set_exception(exc)
             return
         self._ready.set_result(True)
+        submit, done_of = Functor("writer_submit", 2), Functor("writer_done", 1)
+        writes: dict[int, Future] = {}
+        ids = itertools.count(1)
+
+        def run(functor, *args, where: str = module) -> list:
+            """Call ``where:functor(args...)``; the values its Variable arguments have in the
+            first solution."""
+            q = Query(call(colon(where, functor(*args))))
+            try:
+                if not q.nextSolution():
+                    raise errors.EngineError("the reasoner found no answer")
+                return [a.value for a in args if isinstance(a, Variable)]
+            finally:
+                q.closeQuery()
+
+        def text(term) -> str:
+            return term.value if isinstance(term, Atom) else str(term)
+
+        def answer(future: Future, response, sync) -> None:
+            journal = text(sync)
+            if journal == "none":
+                future.set_result(text(response))
+            else:
+                self._durable.submit(journal, future, text(response))
+
+        def collect() -> None:
+            (done,) = run(done_of, Variable(), where="api_writer")
+            for item in done:  # done(Id, Response, Sync)
+                ident, response, sync = item.args
+                answer(writes.pop(int(ident)), response, sync)
+
         while True:
-            item = self._queue.get()
+            try:  # while writes are out, look for their answers between reads
+                item = self._queue.get(timeout=0.0005 if writes else None)
+            except queue.Empty:
+                item = None
             if item is _STOP:
+                while writes:
+                    collect()
+                    time.sleep(0.001)
+                run(Functor("writer_stop", 0), where="api_writer")
                 self._shutdown(Query, Functor, call, colon, module, api, Variable)
                 break
-            request, future = item
-            if not future.set_running_or_notify_cancel():
-                continue
-            try:
-                result, sync = Variable(), Variable()
-                q = Query(call(colon(module, api(_utf8_string(request), result, sync))))
+            if item is not None:
+                request, future, is_read = item
+                if future.set_running_or_notify_cancel():
+                    ident = next(ids)
+                    try:
+                        if is_read:
+                            response, sync = run(api, _utf8_string(request), Variable(), Variable())
+                            answer(future, response, sync)
+                        else:
+                            writes[ident] = future
+                            run(submit, ident, _utf8_string(request), where="api_writer")
+                    except BaseException as exc:
+                        writes.pop(ident, None)
+                        future.set_exception(exc)
+            if writes:
                 try:
-                    if not q.nextSolution():
-                        raise errors.EngineError(f"the reasoner found no answer to {request[:200]}")
-                    value = result.value
-                    journal = sync.value
-                finally:
-                    q.closeQuery()
-                answer = value.value if isinstance(value, Atom) else str(value)
-                journal = journal.value if isinstance(journal, Atom) else str(journal)
-                if journal == "none":
-                    future.set_result(answer)
-                else:
-                    self._durable.submit(journal, future, answer)
-            except BaseException as exc:
-                future.set_exception(exc)
+                    collect()
+                except BaseException as exc:  # the writer thread is gone: fail what it had
+                    for future in writes.values():
+                        future.set_exception(errors.EngineError(f"the writer thread failed: {exc}"))
+                    writes.clear()
 
 
     @staticmethod

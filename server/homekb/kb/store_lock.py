@@ -34,9 +34,9 @@ class StoreLock:
             holder = _read_holder(fd)
             os.close(fd)
             if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
-                who = f" (process {holder})" if holder else ""
+                who = f"process {holder}" if holder else "another homekb process"
                 raise errors.Inconsistent(
-                    f"the data directory {self.path.parent} is in use by another homekb process{who}: "
+                    f"the data directory {self.path.parent} is in use by {who} (a server?): "
                     f"stop it, or use --server, or another --data-dir") from None
             raise
         os.ftruncate(fd, 0)
