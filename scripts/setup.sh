@@ -3,7 +3,8 @@
 #
 #   * Debian: SWI-Prolog (swi-prolog-nox) and WordNet 3.0 (wordnet-base, wordnet-sense-index);
 #     for concept learning, openclipart-svg and tuxpaint-stamps-default (captioned images)
-#     and librsvg2-bin (rsvg-convert draws the SVG clip-art)
+#     and librsvg2-bin (rsvg-convert draws the SVG clip-art); for voice, espeak-ng (speaks)
+#     and libportaudio2 (a sound device, for --microphone and --speak)
 #   * .venv/ with homekb installed editable, with its test extras
 #   * .venv/nltk_data/corpora/wordnet/: WordNet 3.0 copied where NLTK reads it
 #
@@ -23,6 +24,9 @@ APT_PACKAGES=(swi-prolog-nox wordnet-base wordnet-sense-index)
 # Concept learning's offline image corpora (captioned clip-art and stamps) and the SVG
 # rasteriser (rsvg-convert) that draws the clip-art for the image network.
 APT_PACKAGES+=(openclipart-svg tuxpaint-stamps-default librsvg2-bin)
+# Voice (homekb.voice): espeak-ng says the robot's sentences; PortAudio plays and records
+# where a sound device exists (files and streams need none).
+APT_PACKAGES+=(espeak-ng libportaudio2)
 
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do
