@@ -218,3 +218,4 @@ def test_find_then_pick_it_up_looks_and_grasps_once(home):
     assert result.ok, result.message
     assert moves(result) == [place, "desk"]
     assert len(finds(result)) == 1 and grasps(result) == [obj]
+

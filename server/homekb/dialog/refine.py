@@ -170,6 +170,11 @@ class Refiner:
         # places (Algorithm 5 line 16's alternatives) are where to look after that.
         self.record.add("check", f"No {ref.words} is {_prep(is_room)} {where} by what I know")
         objs = _unique_objs(hyps)
+        if not is_room and source.unique and not any(self._fits(o, source.members[0]) for o in objs):
+            # The named place cannot hold it at all: the alternative places stay first.
+            self.record.add("infer", f"The {source.members[0].label} cannot hold {ref.describe()}: look for "
+                            "alternative places: " + _places(hyps))
+            return hyps
         beliefs = _places(hyps)
         prep = "in" if is_room else "on"
         said = source.entity.label if source.unique else source.words
@@ -184,6 +189,22 @@ class Refiner:
             self.fallbacks[obj.iri] = tuple(dict.fromkeys(
                 h.place for h in hyps if h.obj.iri == obj.iri and h.place is not None))
         return self._at_source(hyps, source, is_room, room_how="named")
+
+    def _fits(self, obj: Entity, place: Entity) -> bool:
+        """Whether ``obj``'s footprint fits on ``place``'s (either way round); true when a
+        size is not known (a class of objects, a size the world file leaves out)."""
+        obj_size, place_size = self._footprint(obj), self._footprint(place)
+        if obj_size is None or place_size is None:
+            return True
+        (ow, od), (pw, pd) = obj_size, place_size
+        return (ow <= pw and od <= pd) or (ow <= pd and od <= pw)
+
+    def _footprint(self, e: Entity) -> tuple[float, float] | None:
+        rows = self.kb.query(f"triple(<{e.iri}>, home:width, W), triple(<{e.iri}>, home:depth, D)").rows
+        try:
+            return (float(rows[0][0].value), float(rows[0][1].value)) if rows else None
+        except (AttributeError, ValueError):
+            return None
 
     def _on(self, hyps: list[Hyp]) -> str:
         """Where the KB believes: "on the storage table", "in the fridge", "in the kitchen"."""
