@@ -305,6 +305,20 @@ def test_the_kb_answers_the_homes_defaults(tmp_path):
         assert [c.place.name for c in kb.default_locations("banana")] == ["worktop"]
         assert {e.name for e in kb.ask("CleaningSupplies").results} == {"blue_sponge", "rag"}
         assert {e.name for e in kb.ask("Waypoint").results} == {"door_spot", "dock"}
+        # a waypoint is where "go" may go, by its labels or its class's
+        from homekb.api.questions import ScriptedUser
+        from homekb.dialog.interpret import Interpreter
+
+        world = kb.world
+        for said, target in (("Go to the front door", "door_spot"), ("go to the charging dock", "dock"),
+                             ("Navigate to the entrance and then go to the charging station", "dock")):
+            result = Interpreter(kb).run(said, ScriptedUser([]))
+            assert result.ok, (said, result.message)
+            move = result.plan[-1]
+            assert move.action == "move_to" and move.target.name == target, said
+            assert (move.x, move.y) == world.get(target).at
+        refused = Interpreter(kb).run("Pick up the dock", ScriptedUser([]))
+        assert not refused.ok and "pick up" in refused.message
 
 
 def test_the_docs_small_house_is_complete_in_under_30_lines(resolver, tmp_path):
