@@ -50,3 +50,25 @@ def test_check_lists_every_problem_with_line_and_column(tmp_path):
     assert lines[1] == f"{path}:6:{col(6, 'Vase')}: categories[0].members[1]: category 'Decor' names no class 'Vase'"
     assert lines[2] == f"{path}:8:{col(8, 'class')}: rooms[0].class: unknown class 'Study'"
     assert lines[-1] == f"3 problems in {path}"
+
+
+def test_show_reports_a_category_that_makes_the_kb_inconsistent(tmp_path):
+    # cutlery is no food vessel: a category under FoodVessel with a fork in it breaks
+    # the disjointness the reasoner keeps, which only a KB can tell
+    path = tmp_path / "cutlery.yaml"
+    path.write_text(
+        "version: 2\n"
+        "world: cutlery\n"
+        "categories:\n"
+        "  - {name: crockery, parent: FoodVessel, members: [Plate, Fork]}\n"
+        "rooms:\n"
+        "  - {id: kitchen, class: Kitchen}\n"
+        "furniture:\n"
+        "  - {id: drawer, class: KitchenCabinet, room: kitchen}\n"
+        "objects:\n"
+        "  - {id: fork, class: Fork, in: drawer}\n")
+    assert run_homekb("world", "check", str(path), data_dir=tmp_path / "data").returncode == 0
+    shown = run_homekb("world", "show", str(path), data_dir=tmp_path / "data")
+    assert shown.returncode == 1
+    report = shown.stdout.split("Consistency:", 1)[1]
+    assert "violation(s)" in report and "[unsatisfiable_class] class fork can have no instances" in report

@@ -4,7 +4,9 @@
 was expected), touching no data directory; ``new`` prints a commented skeleton that
 loads as it is; ``show`` loads the file into a KB of its own, in a temporary directory,
 and prints the rooms, furniture, waypoints, the file's classes and where each object is
-or usually is, as the KB then answers them.
+or usually is, as the KB then answers them, and the KB's consistency report (which
+``check``, reading the file without a reasoner, cannot give: a category that puts a
+class under two disjoint ones); exit status 1 when inconsistent.
 """
 
 from __future__ import annotations
@@ -171,4 +173,11 @@ def _show(args: argparse.Namespace) -> int:
                 where = ("usually: " + ", ".join(f"the {c.place.label}" for c in found)) if found \
                     else "no known or usual place"
             print(f"  {obj.label:<20} {where}")
-    return EXIT_OK
+        problems = kb.check()
+        if not problems:
+            print("Consistency: no violations")
+            return EXIT_OK
+        print(f"Consistency: {len(problems)} violation(s) (a class of this file under two disjoint ones?)")
+        for v in problems:
+            print(f"  - [{v.rule}] {v.message}")
+    return EXIT_FAIL
