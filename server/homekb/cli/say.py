@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
+from homekb.api import errors
 from homekb.api.goals import Interpretation
 from homekb.api.vocab import short_iri
 from homekb.cli.common import (EXIT_FAIL, EXIT_OK, Subparsers, add_common, add_remote, open_client, open_kb,
@@ -22,13 +24,25 @@ def add_say(sub: Subparsers) -> None:
                          description='Interpret a command such as "Bring me the book": the robot '
                                      "asks its questions on the terminal (or takes --answer in "
                                      "order), then prints the plan and the steps by kind.")
-    say.add_argument("text", metavar="COMMAND", help='what you say, e.g. "Bring me the book"')
+    say.add_argument("text", metavar="COMMAND", nargs="?", default=None,
+                     help='what you say, e.g. "Bring me the book" (none with --listen or --microphone)')
     say.add_argument("--answer", action="append", default=[], metavar="TEXT",
                      help="an answer to the robot's next question (repeat for several); "
                           "with --answer no terminal is used")
     say.add_argument("--policy", choices=("best", "fixed"), default="best",
                      help="question policy: best split (default) or the thesis's fixed order")
     say.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    voice = say.add_argument_group("voice", "speak the command and the answers, hear the robot "
+                                   "(PocketSphinx listens, espeak-ng speaks; nothing is downloaded)")
+    voice.add_argument("--listen", action="append", default=[], metavar="FILE.wav",
+                       help="hear the command from a WAV file, then each answer (or \"Did you say\" "
+                            "reply) from the next --listen; '-' reads raw 16 kHz mono s16le from stdin "
+                            "(once: the command)")
+    voice.add_argument("--microphone", action="store_true",
+                       help="hear the command and the answers from the sound input device")
+    voice.add_argument("--speak", action="store_true", help="say the robot's sentences on the speaker")
+    voice.add_argument("--speak-to", type=Path, default=None, metavar="DIR",
+                       help="write each robot sentence to DIR as a WAV file (001-robot.wav, ...)")
     add_common(say)
     add_remote(say)
     say.set_defaults(handler=_say)
@@ -44,6 +58,16 @@ def add_parse(sub: Subparsers) -> None:
 
 
 def _say(args: argparse.Namespace) -> int:
+    spoken = bool(args.listen or args.microphone)
+    if spoken and args.text is not None:
+        raise errors.InvalidArgument("give the command as text or by voice (--listen, --microphone), not both")
+    if not spoken and args.text is None:
+        raise errors.InvalidArgument('say what the robot should do: homekb say "Bring me the book" '
+                                     "(or --listen FILE.wav, --microphone)")
+    if spoken or args.speak or args.speak_to:
+        from homekb.cli.voice import say_spoken  # voice loads PocketSphinx: only when asked for
+
+        return say_spoken(args)
     interactive = not args.answer
     user = user_for(args.answer, args.json)
     if args.server:
