@@ -336,7 +336,8 @@ def test_the_docs_small_house_is_complete_in_under_30_lines(resolver, tmp_path):
     # a process of its own: the store's caches follow one data directory per process
     shown = run_homekb("world", "show", str(path), data_dir=tmp_path / "data")
     assert shown.returncode == 0, shown.stderr
-    objects = shown.stdout[shown.stdout.index("Objects"):].splitlines()[1:]
+    objects = shown.stdout[shown.stdout.index("Objects"):shown.stdout.index("Consistency:")].splitlines()[1:]
+    assert "Consistency: no violations" in shown.stdout
     assert {line.split(None, 1)[0]: line.split(None, 1)[1] for line in objects} == {
         "banana": "usually: the counter", "charger": "on the desk", "milk": "in the fridge"}
 
