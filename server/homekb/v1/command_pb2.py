@@ -26,51 +26,57 @@ from google.protobuf import empty_pb2 as google_dot_protobuf_dot_empty__pb2
 from homekb.v1 import types_pb2 as homekb_dot_v1_dot_types__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x17homekb/v1/command.proto\x12\thomekb.v1\x1a\x1bgoogle/protobuf/empty.proto\x1a\x15homekb/v1/types.proto\"\\\n\x03Say\x12\x0c\n\x04text\x18\x01 \x01(\t\x12!\n\x06policy\x18\x02 \x01(\x0e\x32\x11.homekb.v1.Policy\x12\x16\n\tplan_acts\x18\x03 \x01(\x08H\x00\x88\x01\x01\x42\x0c\n\n_plan_acts\"$\n\x06\x41nswer\x12\x11\n\x04text\x18\x01 \x01(\tH\x00\x88\x01\x01\x42\x07\n\x05_text\"X\n\nClientTurn\x12\x1d\n\x03say\x18\x01 \x01(\x0b\x32\x0e.homekb.v1.SayH\x00\x12#\n\x06\x61nswer\x18\x02 \x01(\x0b\x32\x11.homekb.v1.AnswerH\x00\x42\x06\n\x04turn\"X\n\x08Question\x12\r\n\x05label\x18\x01 \x01(\t\x12\x0c\n\x04text\x18\x02 \x01(\t\x12\x0f\n\x07\x65xpects\x18\x03 \x01(\t\x12\x0f\n\x07options\x18\x04 \x03(\t\x12\r\n\x05\x61\x62out\x18\x05 \x01(\t\"\xc1\x01\n\x07Subtask\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12!\n\x06target\x18\x02 \x01(\x0b\x32\x11.homekb.v1.Entity\x12!\n\x06object\x18\x03 \x01(\x0b\x32\x11.homekb.v1.Entity\x12\x0e\n\x01x\x18\x04 \x01(\x01H\x00\x88\x01\x01\x12\x0e\n\x01y\x18\x05 \x01(\x01H\x01\x88\x01\x01\x12\x1f\n\x04room\x18\x06 \x01(\x0b\x32\x11.homekb.v1.Entity\x12\x13\n\x0b\x64\x65scription\x18\x07 \x01(\tB\x04\n\x02_xB\x04\n\x02_y\",\n\x04Plan\x12$\n\x08subtasks\x18\x01 \x03(\x0b\x32\x12.homekb.v1.Subtask\"C\n\x11\x45xecutionProgress\x12\x0f\n\x07subtask\x18\x01 \x01(\x05\x12\r\n\x05state\x18\x02 \x01(\t\x12\x0e\n\x06\x64\x65tail\x18\x03 \x01(\t\"\xa0\x01\n\x07Keyword\x12\x0c\n\x04said\x18\x01 \x01(\t\x12\r\n\x05words\x18\x02 \x01(\t\x12\x0c\n\x04kind\x18\x03 \x01(\t\x12\x0c\n\x04role\x18\x04 \x01(\t\x12#\n\x08grounded\x18\x05 \x01(\x0b\x32\x11.homekb.v1.Entity\x12%\n\ncandidates\x18\x06 \x03(\x0b\x32\x11.homekb.v1.Entity\x12\x10\n\x08\x64\x65\x66inite\x18\x07 \x01(\x08\"\xb4\x01\n\x04Goal\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12\x0c\n\x04verb\x18\x02 \x01(\t\x12\x0c\n\x04text\x18\x03 \x01(\t\x12\"\n\x06object\x18\x04 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\"\n\x06source\x18\x05 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\'\n\x0b\x64\x65stination\x18\x06 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\x0f\n\x07pronoun\x18\x07 \x01(\x08\"\x9c\x01\n\x06\x43hoice\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12\x13\n\x06object\x18\x02 \x01(\tH\x00\x88\x01\x01\x12\x12\n\x05place\x18\x03 \x01(\tH\x01\x88\x01\x01\x12\x11\n\x04room\x18\x04 \x01(\tH\x02\x88\x01\x01\x12\x18\n\x0b\x64\x65stination\x18\x05 \x01(\tH\x03\x88\x01\x01\x42\t\n\x07_objectB\x08\n\x06_placeB\x07\n\x05_roomB\x0e\n\x0c_destination\")\n\x04Step\x12\x0c\n\x04kind\x18\x01 \x01(\t\x12\x13\n\x0b\x64\x65scription\x18\x02 \x01(\t\"K\n\x08\x45xchange\x12\r\n\x05label\x18\x01 \x01(\t\x12\x10\n\x08question\x18\x02 \x01(\t\x12\x13\n\x06\x61nswer\x18\x03 \x01(\tH\x00\x88\x01\x01\x42\t\n\x07_answer\"D\n\nStepCounts\x12\x0b\n\x03\x61sk\x18\x01 \x01(\x05\x12\r\n\x05\x63heck\x18\x02 \x01(\x05\x12\r\n\x05infer\x18\x03 \x01(\x05\x12\x0b\n\x03\x61\x63t\x18\x04 \x01(\x05\"\xe9\x01\n\x06Result\x12\x0f\n\x07\x63ommand\x18\x01 \x01(\t\x12\n\n\x02ok\x18\x02 \x01(\x08\x12\x0f\n\x07message\x18\x03 \x01(\t\x12\x1e\n\x05goals\x18\x04 \x03(\x0b\x32\x0f.homekb.v1.Goal\x12!\n\x06\x63hosen\x18\x05 \x03(\x0b\x32\x11.homekb.v1.Choice\x12\x1e\n\x05steps\x18\x06 \x03(\x0b\x32\x0f.homekb.v1.Step\x12\'\n\ntranscript\x18\x07 \x03(\x0b\x32\x13.homekb.v1.Exchange\x12%\n\x06\x63ounts\x18\x08 \x01(\x0b\x32\x15.homekb.v1.StepCounts\"\xb4\x01\n\tRobotTurn\x12\'\n\x08question\x18\x01 \x01(\x0b\x32\x13.homekb.v1.QuestionH\x00\x12\x1f\n\x04plan\x18\x02 \x01(\x0b\x32\x0f.homekb.v1.PlanH\x00\x12\x30\n\x08progress\x18\x03 \x01(\x0b\x32\x1c.homekb.v1.ExecutionProgressH\x00\x12#\n\x06result\x18\x04 \x01(\x0b\x32\x11.homekb.v1.ResultH\x00\x42\x06\n\x04turn\"\x1c\n\x0cParseRequest\x12\x0c\n\x04text\x18\x01 \x01(\t\"-\n\x0bParseResult\x12\x1e\n\x05goals\x18\x01 \x03(\x0b\x32\x0f.homekb.v1.Goal\"<\n\rCommandStatus\x12\x16\n\x0e\x61\x63tive_dialogs\x18\x01 \x01(\x05\x12\x13\n\x0bmax_dialogs\x18\x02 \x01(\x05*C\n\x06Policy\x12\x16\n\x12POLICY_UNSPECIFIED\x10\x00\x12\x0f\n\x0bPOLICY_BEST\x10\x01\x12\x10\n\x0cPOLICY_FIXED\x10\x02\x32\xbc\x01\n\x07\x43ommand\x12;\n\x08\x43onverse\x12\x15.homekb.v1.ClientTurn\x1a\x14.homekb.v1.RobotTurn(\x01\x30\x01\x12\x38\n\x05Parse\x12\x17.homekb.v1.ParseRequest\x1a\x16.homekb.v1.ParseResult\x12:\n\x06Status\x12\x16.google.protobuf.Empty\x1a\x18.homekb.v1.CommandStatusb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x17homekb/v1/command.proto\x12\thomekb.v1\x1a\x1bgoogle/protobuf/empty.proto\x1a\x15homekb/v1/types.proto\"{\n\x03Say\x12\x0c\n\x04text\x18\x01 \x01(\t\x12!\n\x06policy\x18\x02 \x01(\x0e\x32\x11.homekb.v1.Policy\x12\x16\n\tplan_acts\x18\x03 \x01(\x08H\x00\x88\x01\x01\x12\x0e\n\x06listen\x18\x04 \x01(\x08\x12\r\n\x05speak\x18\x05 \x01(\x08\x42\x0c\n\n_plan_acts\"!\n\x05\x41udio\x12\x0b\n\x03pcm\x18\x01 \x01(\x0c\x12\x0b\n\x03\x65nd\x18\x02 \x01(\x08\"$\n\x06\x41nswer\x12\x11\n\x04text\x18\x01 \x01(\tH\x00\x88\x01\x01\x42\x07\n\x05_text\"{\n\nClientTurn\x12\x1d\n\x03say\x18\x01 \x01(\x0b\x32\x0e.homekb.v1.SayH\x00\x12#\n\x06\x61nswer\x18\x02 \x01(\x0b\x32\x11.homekb.v1.AnswerH\x00\x12!\n\x05\x61udio\x18\x03 \x01(\x0b\x32\x10.homekb.v1.AudioH\x00\x42\x06\n\x04turn\"X\n\x08Question\x12\r\n\x05label\x18\x01 \x01(\t\x12\x0c\n\x04text\x18\x02 \x01(\t\x12\x0f\n\x07\x65xpects\x18\x03 \x01(\t\x12\x0f\n\x07options\x18\x04 \x03(\t\x12\r\n\x05\x61\x62out\x18\x05 \x01(\t\"\xc1\x01\n\x07Subtask\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12!\n\x06target\x18\x02 \x01(\x0b\x32\x11.homekb.v1.Entity\x12!\n\x06object\x18\x03 \x01(\x0b\x32\x11.homekb.v1.Entity\x12\x0e\n\x01x\x18\x04 \x01(\x01H\x00\x88\x01\x01\x12\x0e\n\x01y\x18\x05 \x01(\x01H\x01\x88\x01\x01\x12\x1f\n\x04room\x18\x06 \x01(\x0b\x32\x11.homekb.v1.Entity\x12\x13\n\x0b\x64\x65scription\x18\x07 \x01(\tB\x04\n\x02_xB\x04\n\x02_y\",\n\x04Plan\x12$\n\x08subtasks\x18\x01 \x03(\x0b\x32\x12.homekb.v1.Subtask\"C\n\x11\x45xecutionProgress\x12\x0f\n\x07subtask\x18\x01 \x01(\x05\x12\r\n\x05state\x18\x02 \x01(\t\x12\x0e\n\x06\x64\x65tail\x18\x03 \x01(\t\"\xa0\x01\n\x07Keyword\x12\x0c\n\x04said\x18\x01 \x01(\t\x12\r\n\x05words\x18\x02 \x01(\t\x12\x0c\n\x04kind\x18\x03 \x01(\t\x12\x0c\n\x04role\x18\x04 \x01(\t\x12#\n\x08grounded\x18\x05 \x01(\x0b\x32\x11.homekb.v1.Entity\x12%\n\ncandidates\x18\x06 \x03(\x0b\x32\x11.homekb.v1.Entity\x12\x10\n\x08\x64\x65\x66inite\x18\x07 \x01(\x08\"\xb4\x01\n\x04Goal\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12\x0c\n\x04verb\x18\x02 \x01(\t\x12\x0c\n\x04text\x18\x03 \x01(\t\x12\"\n\x06object\x18\x04 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\"\n\x06source\x18\x05 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\'\n\x0b\x64\x65stination\x18\x06 \x01(\x0b\x32\x12.homekb.v1.Keyword\x12\x0f\n\x07pronoun\x18\x07 \x01(\x08\"\x9c\x01\n\x06\x43hoice\x12\x0e\n\x06\x61\x63tion\x18\x01 \x01(\t\x12\x13\n\x06object\x18\x02 \x01(\tH\x00\x88\x01\x01\x12\x12\n\x05place\x18\x03 \x01(\tH\x01\x88\x01\x01\x12\x11\n\x04room\x18\x04 \x01(\tH\x02\x88\x01\x01\x12\x18\n\x0b\x64\x65stination\x18\x05 \x01(\tH\x03\x88\x01\x01\x42\t\n\x07_objectB\x08\n\x06_placeB\x07\n\x05_roomB\x0e\n\x0c_destination\")\n\x04Step\x12\x0c\n\x04kind\x18\x01 \x01(\t\x12\x13\n\x0b\x64\x65scription\x18\x02 \x01(\t\"K\n\x08\x45xchange\x12\r\n\x05label\x18\x01 \x01(\t\x12\x10\n\x08question\x18\x02 \x01(\t\x12\x13\n\x06\x61nswer\x18\x03 \x01(\tH\x00\x88\x01\x01\x42\t\n\x07_answer\"D\n\nStepCounts\x12\x0b\n\x03\x61sk\x18\x01 \x01(\x05\x12\r\n\x05\x63heck\x18\x02 \x01(\x05\x12\r\n\x05infer\x18\x03 \x01(\x05\x12\x0b\n\x03\x61\x63t\x18\x04 \x01(\x05\"\xe9\x01\n\x06Result\x12\x0f\n\x07\x63ommand\x18\x01 \x01(\t\x12\n\n\x02ok\x18\x02 \x01(\x08\x12\x0f\n\x07message\x18\x03 \x01(\t\x12\x1e\n\x05goals\x18\x04 \x03(\x0b\x32\x0f.homekb.v1.Goal\x12!\n\x06\x63hosen\x18\x05 \x03(\x0b\x32\x11.homekb.v1.Choice\x12\x1e\n\x05steps\x18\x06 \x03(\x0b\x32\x0f.homekb.v1.Step\x12\'\n\ntranscript\x18\x07 \x03(\x0b\x32\x13.homekb.v1.Exchange\x12%\n\x06\x63ounts\x18\x08 \x01(\x0b\x32\x15.homekb.v1.StepCounts\"J\n\x05Heard\x12\x0c\n\x04text\x18\x01 \x01(\t\x12\x12\n\nconfidence\x18\x02 \x01(\x01\x12\x0e\n\x06source\x18\x03 \x01(\t\x12\x0f\n\x07grammar\x18\x04 \x01(\t\"#\n\x06Speech\x12\x0c\n\x04text\x18\x01 \x01(\t\x12\x0b\n\x03wav\x18\x02 \x01(\x0c\"\xfc\x01\n\tRobotTurn\x12\'\n\x08question\x18\x01 \x01(\x0b\x32\x13.homekb.v1.QuestionH\x00\x12\x1f\n\x04plan\x18\x02 \x01(\x0b\x32\x0f.homekb.v1.PlanH\x00\x12\x30\n\x08progress\x18\x03 \x01(\x0b\x32\x1c.homekb.v1.ExecutionProgressH\x00\x12#\n\x06result\x18\x04 \x01(\x0b\x32\x11.homekb.v1.ResultH\x00\x12!\n\x05heard\x18\x05 \x01(\x0b\x32\x10.homekb.v1.HeardH\x00\x12#\n\x06speech\x18\x06 \x01(\x0b\x32\x11.homekb.v1.SpeechH\x00\x42\x06\n\x04turn\"\x1c\n\x0cParseRequest\x12\x0c\n\x04text\x18\x01 \x01(\t\"-\n\x0bParseResult\x12\x1e\n\x05goals\x18\x01 \x03(\x0b\x32\x0f.homekb.v1.Goal\"<\n\rCommandStatus\x12\x16\n\x0e\x61\x63tive_dialogs\x18\x01 \x01(\x05\x12\x13\n\x0bmax_dialogs\x18\x02 \x01(\x05*C\n\x06Policy\x12\x16\n\x12POLICY_UNSPECIFIED\x10\x00\x12\x0f\n\x0bPOLICY_BEST\x10\x01\x12\x10\n\x0cPOLICY_FIXED\x10\x02\x32\xbc\x01\n\x07\x43ommand\x12;\n\x08\x43onverse\x12\x15.homekb.v1.ClientTurn\x1a\x14.homekb.v1.RobotTurn(\x01\x30\x01\x12\x38\n\x05Parse\x12\x17.homekb.v1.ParseRequest\x1a\x16.homekb.v1.ParseResult\x12:\n\x06Status\x12\x16.google.protobuf.Empty\x1a\x18.homekb.v1.CommandStatusb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
 _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'homekb.v1.command_pb2', _globals)
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
-  _globals['_POLICY']._serialized_start=1966
-  _globals['_POLICY']._serialized_end=2033
+  _globals['_POLICY']._serialized_start=2252
+  _globals['_POLICY']._serialized_end=2319
   _globals['_SAY']._serialized_start=90
-  _globals['_SAY']._serialized_end=182
-  _globals['_ANSWER']._serialized_start=184
-  _globals['_ANSWER']._serialized_end=220
-  _globals['_CLIENTTURN']._serialized_start=222
-  _globals['_CLIENTTURN']._serialized_end=310
-  _globals['_QUESTION']._serialized_start=312
-  _globals['_QUESTION']._serialized_end=400
-  _globals['_SUBTASK']._serialized_start=403
-  _globals['_SUBTASK']._serialized_end=596
-  _globals['_PLAN']._serialized_start=598
-  _globals['_PLAN']._serialized_end=642
-  _globals['_EXECUTIONPROGRESS']._serialized_start=644
-  _globals['_EXECUTIONPROGRESS']._serialized_end=711
-  _globals['_KEYWORD']._serialized_start=714
-  _globals['_KEYWORD']._serialized_end=874
-  _globals['_GOAL']._serialized_start=877
-  _globals['_GOAL']._serialized_end=1057
-  _globals['_CHOICE']._serialized_start=1060
-  _globals['_CHOICE']._serialized_end=1216
-  _globals['_STEP']._serialized_start=1218
-  _globals['_STEP']._serialized_end=1259
-  _globals['_EXCHANGE']._serialized_start=1261
-  _globals['_EXCHANGE']._serialized_end=1336
-  _globals['_STEPCOUNTS']._serialized_start=1338
-  _globals['_STEPCOUNTS']._serialized_end=1406
-  _globals['_RESULT']._serialized_start=1409
-  _globals['_RESULT']._serialized_end=1642
-  _globals['_ROBOTTURN']._serialized_start=1645
-  _globals['_ROBOTTURN']._serialized_end=1825
-  _globals['_PARSEREQUEST']._serialized_start=1827
-  _globals['_PARSEREQUEST']._serialized_end=1855
-  _globals['_PARSERESULT']._serialized_start=1857
-  _globals['_PARSERESULT']._serialized_end=1902
-  _globals['_COMMANDSTATUS']._serialized_start=1904
-  _globals['_COMMANDSTATUS']._serialized_end=1964
-  _globals['_COMMAND']._serialized_start=2036
-  _globals['_COMMAND']._serialized_end=2224
+  _globals['_SAY']._serialized_end=213
+  _globals['_AUDIO']._serialized_start=215
+  _globals['_AUDIO']._serialized_end=248
+  _globals['_ANSWER']._serialized_start=250
+  _globals['_ANSWER']._serialized_end=286
+  _globals['_CLIENTTURN']._serialized_start=288
+  _globals['_CLIENTTURN']._serialized_end=411
+  _globals['_QUESTION']._serialized_start=413
+  _globals['_QUESTION']._serialized_end=501
+  _globals['_SUBTASK']._serialized_start=504
+  _globals['_SUBTASK']._serialized_end=697
+  _globals['_PLAN']._serialized_start=699
+  _globals['_PLAN']._serialized_end=743
+  _globals['_EXECUTIONPROGRESS']._serialized_start=745
+  _globals['_EXECUTIONPROGRESS']._serialized_end=812
+  _globals['_KEYWORD']._serialized_start=815
+  _globals['_KEYWORD']._serialized_end=975
+  _globals['_GOAL']._serialized_start=978
+  _globals['_GOAL']._serialized_end=1158
+  _globals['_CHOICE']._serialized_start=1161
+  _globals['_CHOICE']._serialized_end=1317
+  _globals['_STEP']._serialized_start=1319
+  _globals['_STEP']._serialized_end=1360
+  _globals['_EXCHANGE']._serialized_start=1362
+  _globals['_EXCHANGE']._serialized_end=1437
+  _globals['_STEPCOUNTS']._serialized_start=1439
+  _globals['_STEPCOUNTS']._serialized_end=1507
+  _globals['_RESULT']._serialized_start=1510
+  _globals['_RESULT']._serialized_end=1743
+  _globals['_HEARD']._serialized_start=1745
+  _globals['_HEARD']._serialized_end=1819
+  _globals['_SPEECH']._serialized_start=1821
+  _globals['_SPEECH']._serialized_end=1856
+  _globals['_ROBOTTURN']._serialized_start=1859
+  _globals['_ROBOTTURN']._serialized_end=2111
+  _globals['_PARSEREQUEST']._serialized_start=2113
+  _globals['_PARSEREQUEST']._serialized_end=2141
+  _globals['_PARSERESULT']._serialized_start=2143
+  _globals['_PARSERESULT']._serialized_end=2188
+  _globals['_COMMANDSTATUS']._serialized_start=2190
+  _globals['_COMMANDSTATUS']._serialized_end=2250
+  _globals['_COMMAND']._serialized_start=2322
+  _globals['_COMMAND']._serialized_end=2510
 # @@protoc_insertion_point(module_scope)

@@ -19,14 +19,26 @@ POLICY_BEST: Policy
 POLICY_FIXED: Policy
 
 class Say(_message.Message):
-    __slots__ = ("text", "policy", "plan_acts")
+    __slots__ = ("text", "policy", "plan_acts", "listen", "speak")
     TEXT_FIELD_NUMBER: _ClassVar[int]
     POLICY_FIELD_NUMBER: _ClassVar[int]
     PLAN_ACTS_FIELD_NUMBER: _ClassVar[int]
+    LISTEN_FIELD_NUMBER: _ClassVar[int]
+    SPEAK_FIELD_NUMBER: _ClassVar[int]
     text: str
     policy: Policy
     plan_acts: bool
-    def __init__(self, text: _Optional[str] = ..., policy: _Optional[_Union[Policy, str]] = ..., plan_acts: _Optional[bool] = ...) -> None: ...
+    listen: bool
+    speak: bool
+    def __init__(self, text: _Optional[str] = ..., policy: _Optional[_Union[Policy, str]] = ..., plan_acts: _Optional[bool] = ..., listen: _Optional[bool] = ..., speak: _Optional[bool] = ...) -> None: ...
+
+class Audio(_message.Message):
+    __slots__ = ("pcm", "end")
+    PCM_FIELD_NUMBER: _ClassVar[int]
+    END_FIELD_NUMBER: _ClassVar[int]
+    pcm: bytes
+    end: bool
+    def __init__(self, pcm: _Optional[bytes] = ..., end: _Optional[bool] = ...) -> None: ...
 
 class Answer(_message.Message):
     __slots__ = ("text",)
@@ -35,12 +47,14 @@ class Answer(_message.Message):
     def __init__(self, text: _Optional[str] = ...) -> None: ...
 
 class ClientTurn(_message.Message):
-    __slots__ = ("say", "answer")
+    __slots__ = ("say", "answer", "audio")
     SAY_FIELD_NUMBER: _ClassVar[int]
     ANSWER_FIELD_NUMBER: _ClassVar[int]
+    AUDIO_FIELD_NUMBER: _ClassVar[int]
     say: Say
     answer: Answer
-    def __init__(self, say: _Optional[_Union[Say, _Mapping]] = ..., answer: _Optional[_Union[Answer, _Mapping]] = ...) -> None: ...
+    audio: Audio
+    def __init__(self, say: _Optional[_Union[Say, _Mapping]] = ..., answer: _Optional[_Union[Answer, _Mapping]] = ..., audio: _Optional[_Union[Audio, _Mapping]] = ...) -> None: ...
 
 class Question(_message.Message):
     __slots__ = ("label", "text", "expects", "options", "about")
@@ -190,17 +204,41 @@ class Result(_message.Message):
     counts: StepCounts
     def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ...) -> None: ...
 
+class Heard(_message.Message):
+    __slots__ = ("text", "confidence", "source", "grammar")
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
+    GRAMMAR_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    confidence: float
+    source: str
+    grammar: str
+    def __init__(self, text: _Optional[str] = ..., confidence: _Optional[float] = ..., source: _Optional[str] = ..., grammar: _Optional[str] = ...) -> None: ...
+
+class Speech(_message.Message):
+    __slots__ = ("text", "wav")
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    WAV_FIELD_NUMBER: _ClassVar[int]
+    text: str
+    wav: bytes
+    def __init__(self, text: _Optional[str] = ..., wav: _Optional[bytes] = ...) -> None: ...
+
 class RobotTurn(_message.Message):
-    __slots__ = ("question", "plan", "progress", "result")
+    __slots__ = ("question", "plan", "progress", "result", "heard", "speech")
     QUESTION_FIELD_NUMBER: _ClassVar[int]
     PLAN_FIELD_NUMBER: _ClassVar[int]
     PROGRESS_FIELD_NUMBER: _ClassVar[int]
     RESULT_FIELD_NUMBER: _ClassVar[int]
+    HEARD_FIELD_NUMBER: _ClassVar[int]
+    SPEECH_FIELD_NUMBER: _ClassVar[int]
     question: Question
     plan: Plan
     progress: ExecutionProgress
     result: Result
-    def __init__(self, question: _Optional[_Union[Question, _Mapping]] = ..., plan: _Optional[_Union[Plan, _Mapping]] = ..., progress: _Optional[_Union[ExecutionProgress, _Mapping]] = ..., result: _Optional[_Union[Result, _Mapping]] = ...) -> None: ...
+    heard: Heard
+    speech: Speech
+    def __init__(self, question: _Optional[_Union[Question, _Mapping]] = ..., plan: _Optional[_Union[Plan, _Mapping]] = ..., progress: _Optional[_Union[ExecutionProgress, _Mapping]] = ..., result: _Optional[_Union[Result, _Mapping]] = ..., heard: _Optional[_Union[Heard, _Mapping]] = ..., speech: _Optional[_Union[Speech, _Mapping]] = ...) -> None: ...
 
 class ParseRequest(_message.Message):
     __slots__ = ("text",)

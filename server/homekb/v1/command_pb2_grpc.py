@@ -58,6 +58,10 @@ class CommandServicer:
     def Converse(self, request_iterator, context):
         """Client: Say, then an Answer to each Question, (then another Say, ...), then half-close.
         Server: a Question whenever its knowledge runs out, then the Plan, then the Result.
+        Spoken (Say.listen): the command and each answer come as Audio chunks, each utterance
+        ending with a chunk whose end is true; the server says what it Heard, asks "Did you
+        say ...?" (a Question labelled confirm) when unsure, and with Say.speak sends each of
+        its sentences as Speech.
         """
         context.set_code(grpc.StatusCode.UNIMPLEMENTED)
         context.set_details('Method not implemented!')

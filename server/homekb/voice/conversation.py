@@ -117,6 +117,8 @@ class VoiceDialog:
     ears: Ears
     speaker: Speaker | None = None
     threshold: float | None = None
+    on_question: Callable[[Question], None] | None = None  # each question, before it is heard
+    on_heard: Callable[[Hearing], None] | None = None      # each hearing, as it is made
     hearings: list[Hearing] = field(default_factory=list)
     confirmations: list[tuple[int, Exchange]] = field(default_factory=list)
     _answered: int = 0
@@ -135,6 +137,8 @@ class VoiceDialog:
 
     def answer(self, question: Question) -> str | None:
         """Say ``question``, hear the answer with the grammar of what it expects."""
+        if self.on_question is not None:
+            self.on_question(question)
         self.say(question.text)
         expects = question.expects if question.expects in ANSWER_STARTS else "choice"
         text = self._listen(expects)
@@ -146,8 +150,7 @@ class VoiceDialog:
             audio = self.ears.next(listening_for)
             if audio is None:
                 return None
-            heard = self.listener.hear(audio, listening_for)
-            self.hearings.append(heard)
+            heard = self._heard(self.listener.hear(audio, listening_for))
             if heard.text and heard.source == "grammar" and heard.confidence >= self._threshold:
                 return heard.text
             if heard.text:
@@ -160,16 +163,23 @@ class VoiceDialog:
                 self.say("Please say it again.")
         return None
 
+    def _heard(self, heard: Hearing) -> Hearing:
+        self.hearings.append(heard)
+        if self.on_heard is not None:
+            self.on_heard(heard)
+        return heard
+
     def _confirm(self, text: str) -> bool | None:
         """Ask "Did you say: ...?"; True for yes, False for no, None when no answer came."""
         question = f"Did you say: {text}?"
+        if self.on_question is not None:
+            self.on_question(Question("confirm", question, "yes_no", ("yes", "no"), text))
         self.say(question)
         audio = self.ears.next("yes_no")
         if audio is None:
             self.confirmations.append((self._answered, Exchange("confirm", question, None)))
             return None
-        heard = self.listener.hear(audio, "yes_no")
-        self.hearings.append(heard)
+        heard = self._heard(self.listener.hear(audio, "yes_no"))
         self.confirmations.append((self._answered, Exchange("confirm", question, heard.text or None)))
         try:
             polar = parse_answer(heard.text, "yes_no").kind if heard.text else None

@@ -1,0 +1,78 @@
+"""A spoken dialog over the Command service: audio chunks in, what the robot heard, its
+questions (and its sentences as speech) out, and the same plan as the typed dialog."""
+
+from __future__ import annotations
+
+import grpc
+import pytest
+
+from homekb.v1 import command_pb2 as cmd
+from homekb.v1 import command_pb2_grpc
+from homekb.voice.conversation import chunks
+from homekb_server import Stream
+
+
+@pytest.fixture(scope="module")
+def stub(server):
+    channel = grpc.insecure_channel(server.address)
+    yield command_pb2_grpc.CommandStub(channel)
+    channel.close()
+
+
+def send_audio(s: Stream, pcm: bytes) -> None:
+    for piece in chunks(pcm, 8_000):
+        s.send(audio=cmd.Audio(pcm=piece))
+    s.send(audio=cmd.Audio(end=True))
+
+
+def until(s: Stream, kind: str) -> list:
+    """The turns up to and with the next one of ``kind``."""
+    got = []
+    while True:
+        turn = s.next()
+        got.append(turn)
+        if turn.WhichOneof("turn") == kind:
+            return got
+
+
+def test_a_spoken_dialog_gives_the_typed_plan(stub, speak):
+    typed = Stream(stub)
+    typed.say("Find a drink")
+    assert typed.next().question.text == "Which drink do you want?"
+    typed.answer("the milk")
+    typed_plan = typed.next().plan
+    typed.close()
+
+    s = Stream(stub)
+    s.send(say=cmd.Say(listen=True, speak=True))
+    send_audio(s, speak("find a drink").pcm())
+    turns = until(s, "question")
+    heard = [t.heard for t in turns if t.WhichOneof("turn") == "heard"]
+    assert heard[0].text == "find a drink" and heard[0].grammar == "command" and heard[0].confidence > 0.5
+    assert turns[-1].question.text == "Which drink do you want?"
+    send_audio(s, speak("the milk").pcm())
+    turns = until(s, "plan")
+    said = [t.speech for t in turns if t.WhichOneof("turn") == "speech"]
+    spoken_plan = turns[-1].plan
+    heard = [t.heard for t in turns if t.WhichOneof("turn") == "heard"]
+    assert heard[0].grammar == "answer:thing" and heard[0].text == "the milk"
+    assert [t.description for t in spoken_plan.subtasks] == [t.description for t in typed_plan.subtasks]
+    turns = until(s, "result")
+    assert turns[-1].result.ok and turns[-1].result.transcript[0].answer == "the milk"
+    # the robot said its question and its last sentence (the result's message) as WAV audio
+    assert said[-1].text == turns[-1].result.message and said[-1].wav[:4] == b"RIFF"
+    s.close()
+
+
+def test_a_spoken_say_with_text_or_odd_audio_is_refused(stub):
+    s = Stream(stub)
+    s.send(say=cmd.Say(text="go to the kitchen", listen=True))
+    with pytest.raises(grpc.RpcError) as e:
+        s.next()
+    assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "has no text" in e.value.details()
+    s = Stream(stub)
+    s.send(say=cmd.Say(listen=True))
+    s.send(audio=cmd.Audio(pcm=b"\x01\x02\x03", end=True))
+    with pytest.raises(grpc.RpcError) as e:
+        s.next()
+    assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "16-bit samples" in e.value.details()
