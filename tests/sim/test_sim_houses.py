@@ -75,3 +75,26 @@ def test_chained_clauses_grasp_once_and_ask_at_most_once_per_thing(house_run):
         assert len(grasped(cmd)) <= 1, cmd.say
         questions = asked(cmd)
         assert len(questions) == len(set(questions)), (cmd.say, questions)
+
+
+def test_the_issues_commands_in_the_thesis_house():
+    """The plans the issue found wrong, run in pybullet in the thesis house."""
+    run = run_episode(load_episode(EPISODES / "plan_rules" / "01_the_thesis_house.yaml"))
+    assert run.ok, [(c.say, c.message) for c in run.commands if not c.ok]
+    apple, book, bowl, keys, milk = run.commands
+    # the living room the user named is searched before the kitchen table the KB believed
+    looks = looked_at(apple)
+    assert looks[-1] == "kitchen table" and {"dining table", "sofa", "sideboard"} <= set(looks[:-1])
+    assert asked(apple) == [] and len(grasped(apple)) == 1
+    # "it" is the book grasped: no "Which book do you want?", no second grasp
+    assert asked(book) == [] and len(grasped(book)) == 1
+    # found once, grasped where it was found
+    assert len(grasped(bowl)) == 1 and looked_at(bowl).count("kitchen table") == 1
+    # the bedroom is searched before the one question, "where else?"
+    steps = [s.description for s in keys.interpretation.record.steps]
+    first_ask = next(i for i, d in enumerate(steps) if d.startswith("Ask "))
+    bedroom = {"bed", "nightstand", "shelf", "dresser"}
+    assert bedroom <= {d.split(":", 1)[0][len("Look at the "):] for d in steps[:first_ask]
+                       if d.startswith("Look at the ")}
+    assert len(asked(keys)) == 1 and "in the bedroom" in asked(keys)[0]
+    assert len(grasped(milk)) == 1
