@@ -59,7 +59,9 @@ violation(Focus, Rule, Msg, Triples) :-
 % the violation is about.
 violation_(I, disjoint_classes, Msg, Triples) :-
     distinct(I-A-B, ( disjoint_member(I, A0, B0), msort([A0, B0], [A, B]) )),
-    \+ domain_range_caused(I, A, B),
+    % left to the domain/range rule when that one reports it (it names the
+    % triple); reported here otherwise, so nothing is missed
+    \+ ( domain_range_caused(I, A, B), domain_range_violation(I) ),
     why_member(I, A, TA),
     why_member(I, B, TB),
     append(TA, TB, Triples0), sort(Triples0, Triples),
@@ -83,12 +85,12 @@ violation_(S, datatype_range, Msg, [t(S, P, literal(L))]) :-
     fmt(Msg, 'the value ~w of ~w on ~w is not a ~w', [L, P, S, DT]).
 violation_(S, functional_property, Msg, Triples) :-
     functional_property(P),
-    rdf(S, P, V1),
-    rdf(S, P, V2),
-    V1 @< V2,
-    \+ same_value(V1, V2),
-    Triples = [t(S, P, V1), t(S, P, V2)],
+    distinct(S-V1-V2, ( functional_value(S, P, V1), functional_value(S, P, V2),
+                        V1 @< V2, \+ same_value(V1, V2) )),
+    value_why(S, P, V1, T1), value_why(S, P, V2, T2),
+    append(T1, T2, Triples0), sort(Triples0, Triples),
     fmt(Msg, '~w is functional but ~w has two values', [P, S]).
+
 violation_(F, unsatisfiable_class, Msg, Triples) :-
     (   var(F)
     ->  class_unsatisfiable(C)
@@ -203,3 +205,27 @@ show(type(_, V), S) :- !, format(string(S), '"~w"', [V]).
 show(lang(_, V), S) :- !, format(string(S), '"~w"', [V]).
 show(X, S) :- atom(X), entity_kind(X, _), !, label_of(X, L), format(string(S), '~w', [L]).
 show(X, S) :- format(string(S), '~w', [X]).
+
+% A value of P on S: stated, or entailed (a hasValue axiom of one of S's
+% classes, an inverse, a sub-property): the functional rule counts both.
+functional_value(S, P, V) :-
+    (   var(S) -> rdf(S, P, _) ; true ),
+    (   data_property(P)
+    ->  data_value(S, P, L), V = literal(L)
+    ;   holds(S, P, V)
+    ).
+
+% The triples behind a value: the stated one, else S's type triples that
+% bring the class whose hasValue axiom gives it.
+value_why(S, P, V, [t(S, P, V)]) :-
+    rdf(S, P, V), !.
+value_why(S, P, literal(L), Triples) :-
+    told_superexpr(C, value(P, literal(L))), instance_of(S, C), !,
+    why_member(S, C, Triples).
+value_why(S, P, V, Triples) :-
+    told_superexpr(C, value(P, V)), instance_of(S, C), !,
+    why_member(S, C, Triples).
+value_why(S, P, V, [t(S, P, V)]).
+
+domain_range_violation(I) :-
+    (   violation_(I, domain, _, _) ; violation_(I, range, _, _) ), !.

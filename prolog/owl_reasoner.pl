@@ -255,7 +255,7 @@ holds(S, P, O) :-
     told_superexpr(C, value(P1, O)),
     atom(O),
     subproperty_of(P1, P),
-    instance_of(S, C).
+    member_of(S, C).
 
 %!  data_value(?S, +P, ?Literal) is nondet.
 %
@@ -267,7 +267,16 @@ data_value(S, P, L) :-
 data_value(S, P, L) :-
     told_superexpr(C, value(P1, literal(L))),
     subproperty_of(P1, P),
-    instance_of(S, C).
+    member_of(S, C).
+
+%   member_of(?I, +C): instance_of/2, reading a known individual's one table of
+%   classes rather than making a table for each class asked (a write's check
+%   asks about every class with a hasValue axiom).
+member_of(I, C) :-
+    (   nonvar(I), nonvar(C)
+    ->  instance_of(I, X), X == C
+    ;   instance_of(I, C)
+    ).
 
 		 /*******************************
 		 *          MEMBERSHIP          *
@@ -365,13 +374,7 @@ has_some_value(I, P) :-
 %
 %   Individual I satisfies class expression E. May yield I more than once.
 ce_instance(I, class(C)) :- !,
-    (   nonvar(I), nonvar(C)
-    ->  % the individual's one table of classes, not a table per class asked:
-        % defined classes ask this for every class they name (a write of 1,000
-        % new individuals made 86 tables each)
-        instance_of(I, X), X == C
-    ;   instance_of(I, C)
-    ).
+    member_of(I, C).                % defined classes ask this for every class they name
 ce_instance(I, and([E|Es])) :- !,
     select_generator([E|Es], G, Rest),
     ce_instance(I, G),

@@ -57,6 +57,16 @@ def test_a_range_that_stored_facts_break_is_refused(kb):
     assert kb.check() == []
 
 
+def test_a_soda_declared_furniture_is_refused_with_both_violations_named(kb):
+    # furniture and graspable objects are disjoint, and the classes' hasValue axioms give
+    # the functional graspable both true and false: inferred types and values count
+    with pytest.raises(errors.Inconsistent) as info:
+        kb.assert_triples([(f"{HW}soda", f"{RDF}type", f"{HOME}Furniture")])
+    message = str(info.value)
+    assert "disjoint" in message and "graspable is functional but soda has two values" in message
+    assert f"{HOME}Furniture" not in {e.iri for e in kb.get_all_classes_of_individual("soda")}
+
+
 def test_a_literal_in_a_schema_position_is_refused_and_nothing_stored(kb):
     for p in ("subClassOf", "domain", "range"):
         with pytest.raises(errors.InvalidArgument, match="not a literal"):
