@@ -198,7 +198,7 @@ lexicon_entry(Key, IRI, Kind) :-
     lex_entry(Key, IRI, Kind).
 
 ensure_lexicon :-
-    rdf_generation(G),
+    kb_version(G),                       % not rdf_generation: it repeats after a reset
     (   lex_generation(G)
     ->  true
     ;   with_mutex(kb_names_lexicon, rebuild_lexicon(G))

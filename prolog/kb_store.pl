@@ -12,6 +12,7 @@
             kb_write/2,             % +Ops, :Check
             kb_export_turtle/2,     % +File, -Triples
             kb_sync/0,
+            kb_version/1,           % -Version
             kb_repair/1,            % -Report
             kb_schema_triple/3,     % +S, +P, +O
             kb_compact/0,
@@ -72,6 +73,7 @@ kb_open(Dir, Report) :-
         ;   throw(homekb_error(failed_precondition, already_open(Old, Dir)))
         )
     ;   rdf_reset_db,
+        new_epoch,
         catch(journal_open(Dir, Report0), E, ( rdf_reset_db, throw(E) )),
         store_damage(Report0, Report)
     ).
@@ -189,7 +191,8 @@ term_text_triple(D0, D) :-
 kb_close :-
     (   journal_is_open(_)
     ->  journal_close,
-        rdf_reset_db
+        rdf_reset_db,
+        new_epoch
     ;   true
     ).
 
@@ -367,6 +370,19 @@ schema_changed(false).
 kb_export_turtle(File, Triples) :-
     write_turtle(File, [rdf, rdfs, owl, xsd, skos, home, hw, knowrob], Triples).
 
+%!  kb_version(-Version) is det.
+%
+%   Moves with every change of the store: rdf_db's generation, which starts
+%   again after rdf_reset_db, paired with the count of opens and closes, so
+%   answers kept about one data directory are never taken for another's.
+kb_version(E-G) :-
+    flag(kb_store_epoch, E, E),
+    rdf_generation(G).
+
+new_epoch :-                             % another store: nothing tabled holds
+    flag(kb_store_epoch, E, E + 1),
+    flag(kb_schema_generation, N, N + 1).
+
 %!  kb_sync is det.
 %
 %   Drop the tabled inference answers that the store's changes since they
@@ -375,7 +391,7 @@ kb_export_turtle(File, Triples) :-
 %   about classes and properties stay (they read only the schema), unless the
 %   schema has nominals (owl:oneOf), through which classes depend on facts.
 kb_sync :-
-    rdf_generation(G),
+    kb_version(G),
     (   nb_current(kb_store_generation, G)
     ->  true
     ;   flag(kb_schema_generation, T, T),
