@@ -27,6 +27,8 @@ APT_PACKAGES+=(openclipart-svg tuxpaint-stamps-default librsvg2-bin)
 # Voice (homekb.voice): espeak-ng says the robot's sentences; PortAudio plays and records
 # where a sound device exists (files and streams need none).
 APT_PACKAGES+=(espeak-ng libportaudio2)
+# The tests' OWL oracle, HermiT (through owlready2), runs in Java: a JRE where none is.
+command -v java >/dev/null 2>&1 || APT_PACKAGES+=(default-jre-headless)
 
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do

@@ -24,6 +24,8 @@ if ((${#lint_failed[@]})); then
     exit 1
 fi
 
+# The HermiT oracle must run here: a missing Java fails the tests instead of skipping them.
+export HOMEKB_REQUIRE_ORACLE=1
 echo "homekb test: .venv/bin/python -m pytest $*"
 rc=0
 .venv/bin/python -m pytest "$@" </dev/null || rc=$?

@@ -22,6 +22,7 @@ the tests skip. owl:Thing is left out of both sides (HermiT does not list it).
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -34,7 +35,20 @@ from rdflib.namespace import OWL, RDF
 from homekb.paths import DEFAULT_WORLD, ONTOLOGY_DIR
 
 JAVA = shutil.which("java")
+# scripts/test.sh (CI) sets HOMEKB_REQUIRE_ORACLE: there a missing oracle fails, never skips
+if JAVA is None and os.environ.get("HOMEKB_REQUIRE_ORACLE"):
+    raise RuntimeError("HermiT needs Java and there is no `java` on the PATH: run scripts/setup.sh "
+                       "(it installs default-jre-headless)")
 pytestmark = pytest.mark.skipif(JAVA is None, reason="HermiT needs Java: no `java` on the PATH")
+
+
+def _owlready2():
+    """owlready2, which carries HermiT: required under HOMEKB_REQUIRE_ORACLE, else skipped without."""
+    if os.environ.get("HOMEKB_REQUIRE_ORACLE"):
+        import owlready2  # noqa: PLC0415 - the oracle must be there (CI)
+
+        return owlready2
+    return pytest.importorskip("owlready2")
 
 THING = str(OWL.Thing)
 NOTHING = str(OWL.Nothing)
@@ -110,7 +124,7 @@ def graph(world_file: Path) -> rdflib.Graph:
 
 @pytest.fixture(scope="module")
 def hermit(graph: rdflib.Graph) -> Inferences:
-    owlready2 = pytest.importorskip("owlready2")
+    owlready2 = _owlready2()
     with tempfile.TemporaryDirectory(prefix="homekb-hermit-") as tmp:
         path = Path(tmp) / "house.nt"
         graph.serialize(path, format="nt", encoding="utf-8")
