@@ -67,7 +67,7 @@ def _say(args: argparse.Namespace) -> int:
     if spoken or args.speak or args.speak_to:
         from homekb.cli.voice import say_spoken  # voice loads PocketSphinx: only when asked for
 
-        return say_spoken(args)
+        return say_spoken(args, format_interpretation)
     interactive = not args.answer
     user = user_for(args.answer, args.json)
     if args.server:

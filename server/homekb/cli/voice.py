@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 
 from homekb.api import errors
 from homekb.api.goals import Interpretation
@@ -20,7 +21,7 @@ from homekb.voice.audio import AudioError, from_pcm, read_wav
 from homekb.voice.conversation import Listener, Utterances, VoiceDialog, run_spoken
 from homekb.voice.microphone import MicrophoneEars, MicrophoneError
 from homekb.voice.recognizer import VoiceUnavailable
-from homekb.voice.speech import Speaker, SpeechError
+from homekb.voice.speech import Speaker, SpeechError, check_output_device
 
 
 class _SpeakingUser:
@@ -52,14 +53,13 @@ def _ears(args: argparse.Namespace):
     return Utterances(items)
 
 
-def say_spoken(args: argparse.Namespace) -> int:
-    """The handler of ``homekb say`` when a voice option is given."""
+def say_spoken(args: argparse.Namespace, format_interpretation: Callable[..., str]) -> int:
+    """The handler of ``homekb say`` when a voice option is given (``format_interpretation``:
+    how ``say`` prints a result, handed in so that this module need not import ``say``)."""
     try:
         speaker = Speaker(out_dir=args.speak_to, aloud=args.speak) if (args.speak or args.speak_to) else None
         if speaker is not None and args.speak:
-            from homekb.voice.speech import _sounddevice_check
-
-            _sounddevice_check()
+            check_output_device()
         if args.listen or args.microphone:
             if args.answer:
                 raise errors.InvalidArgument("with --listen or --microphone the answers are heard too: "
@@ -76,8 +76,6 @@ def say_spoken(args: argparse.Namespace) -> int:
     except (MicrophoneError, SpeechError, VoiceUnavailable) as exc:
         print(f"homekb: {exc}", file=sys.stderr)
         return EXIT_FAIL
-    from homekb.cli.say import format_interpretation
-
     if args.json:
         out = result.to_json()
         out["hearings"] = [h.to_json() for h in hearings]

@@ -102,8 +102,10 @@ class Listener:
             r.load(name, jsgf, accepts)  # a no-op when the text is the same
             return name
 
-    def hear(self, audio: Audio, listening_for: str) -> Hearing:
-        return self.recognizer.hear(audio, self.grammar(listening_for))
+    def hear(self, audio: Audio, listening_for: str, *, fallback: bool = True) -> Hearing:
+        """What ``audio`` says, heard with the grammar for ``listening_for`` (and the general
+        model when the grammar finds nothing, with ``fallback``)."""
+        return self.recognizer.hear(audio, self.grammar(listening_for), fallback=fallback)
 
 
 @dataclass

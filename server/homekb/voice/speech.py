@@ -15,7 +15,7 @@ from pathlib import Path
 
 from homekb.voice.audio import Audio, from_wav
 
-__all__ = ["SpeechError", "synthesize", "Speaker", "play", "VOICE", "SPEED"]
+__all__ = ["SpeechError", "synthesize", "Speaker", "play", "check_output_device", "VOICE", "SPEED"]
 
 VOICE = "en-us"
 SPEED = 160  # words a minute (espeak-ng's default is 175)
@@ -52,7 +52,7 @@ def synthesize(text: str, voice: str = VOICE, speed: int = SPEED, pitch: int | N
     return proc.stdout
 
 
-def _sounddevice_check() -> None:
+def check_output_device() -> None:
     """Raise SpeechError now, before any dialog, when no sound output device can play."""
     try:
         import sounddevice as sd

@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Voice round trip: sentences spoken by espeak-ng, heard by PocketSphinx, interpreted.
+
+Commands and answers of our own (many phrasings over the thesis house's names; none of the
+thesis's own sentences), each spoken by espeak-ng in one of several voices and speeds,
+heard clean and with white noise at 20 dB and 10 dB SNR, with the constrained grammar
+(``homekb.voice``: generated from the Lark grammars and the KB's names) and, on a subset,
+with PocketSphinx's general US English model (the peer). Reported per condition: word
+error rate, sentence accuracy, and for commands the share ending in the right plan (the
+plan and goals of the typed sentence), how many the robot asks about ("Did you say ...?")
+and how many it silently misreads (acts on a wrong hearing without asking); recognition
+time per command, and the ratio of the general model's time to the grammar's.
+
+    .venv/bin/python bench/bench_voice.py                 # all: ~25 min on 2 busy cores
+    .venv/bin/python bench/bench_voice.py --limit 40      # the first 40 commands and 20 answers
+    .venv/bin/python bench/bench_voice.py --save out.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+from homekb.api.questions import ScriptedUser
+from homekb.dialog.interpret import Interpreter
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.voice.audio import Audio, from_wav
+from homekb.voice.conversation import Listener
+from homekb.voice.recognizer import word_errors
+from homekb.voice.speech import synthesize
+
+VOICES = [("en-us", 150), ("en-us", 185), ("en-gb", 140), ("en-us+f3", 165), ("en-gb", 175), ("en-us+m3", 130)]
+NOISE = [None, 20.0, 10.0]  # SNR in dB; None: clean
+
+OBJECTS = ["book", "can of soda", "milk", "bottle of water", "bottle of wine", "apple", "banana", "cup",
+           "mug", "salad bowl", "remote", "soap", "cellphone", "teddy bear", "toy car", "wallet", "laptop",
+           "newspaper", "pen", "plate", "spoon", "ball", "bread", "cereal box", "orange juice", "keys"]
+FURNITURE = ["shelf", "coffee table", "dining table", "sofa", "fridge", "kitchen cabinet", "desk", "bed",
+             "dresser", "sideboard", "armchair", "kitchen counter", "bedside table", "sink"]
+ROOMS = ["kitchen", "bedroom", "living room", "lobby"]
+
+COMMAND_TEMPLATES = [
+    "bring me the {o}", "please bring me the {o}", "could you bring me the {o}", "can you get me the {o}",
+    "give me the {o}", "robot, bring me the {o} please", "bring the {o} to me", "get me a {o}",
+    "find the {o}", "find the {o} in the {r}", "look for the {o}", "look for the {o} on the {f}",
+    "locate the {o} in the {r}", "could you find a {o}", "please find the {o} on the {f}",
+    "go to the {r}", "go into the {r}", "navigate to the {f}", "please go to the {r}", "enter the {r}",
+    "can you go to the {f}", "take the {o} to the {f}", "deliver the {o} to the {f}",
+    "take the {o} from the {f}", "pick up the {o}", "pick the {o} up from the {f}", "grasp the {o}",
+    "get the {o} from the {f}", "put the {o} on the {f}", "place the {o} on the {f}",
+    "go to the {r} and find the {o}", "go to the {r} then take the {o}",
+    "take the {o} and put it on the {f}", "find the {o} and bring it to me",
+    "go to the {r}, take the {o} and place it on the {f}", "bring me the {o} from the {f}",
+    "would you please take the {o} to the {f}", "get the {o} and then go to the {r}",
+]
+
+ANSWER_SETS = [  # (expects, answer)
+    ("room", "in the {r}"), ("room", "the {r}"), ("room", "it's in the {r}"), ("room", "I think it's in the {r}"),
+    ("room", "I don't know"), ("furniture", "on the {f}"), ("furniture", "the {f}"),
+    ("furniture", "it is on the {f}"), ("furniture", "maybe on the {f}"), ("furniture", "in the {f}"),
+    ("thing", "the {o}"), ("thing", "a {o}"), ("thing", "I want the {o}"), ("thing", "any"),
+    ("yes_no", "yes"), ("yes_no", "no"), ("yes_no", "yes please"), ("yes_no", "no, it isn't"),
+    ("yes_no", "I think so"), ("yes_no", "I don't think so"),
+]
+
+
+def sentence_sets(seed: int = 2026) -> tuple[list[str], list[tuple[str, str]]]:
+    """About 190 commands and 40 answers (distinct), each template filled with names drawn by a
+    seeded RNG."""
+    rng = random.Random(seed)
+    commands = []
+    for _ in range(5):
+        for t in COMMAND_TEMPLATES:
+            commands.append(t.format(o=rng.choice(OBJECTS), f=rng.choice(FURNITURE), r=rng.choice(ROOMS)))
+    answers = []
+    for _ in range(3):
+        for expects, t in ANSWER_SETS:
+            answers.append((expects, t.format(o=rng.choice(OBJECTS), f=rng.choice(FURNITURE), r=rng.choice(ROOMS))))
+    return list(dict.fromkeys(commands)), list(dict.fromkeys(answers))
+
+
+def words(text: str) -> list[str]:
+    return [w.strip(".,!?;") for w in text.lower().replace(",", " ").split() if w.strip(".,!?;")]
+
+
+def meaning(kb: KnowledgeBase, text: str) -> tuple:
+    """What the robot makes of a command (no one answers its questions): ok, goals, plan."""
+    r = Interpreter(kb).run(text, ScriptedUser([]))
+    goals = tuple((g.action, *(getattr(g, s).referent.entity.iri if getattr(g, s) else None
+                               for s in ("object", "source", "destination"))) for g in r.goals)
+    return (r.ok, goals, tuple(s.describe() for s in r.plan), r.message if not r.goals else "")
+
+
+def answer_meaning(text: str, expects: str) -> tuple | None:
+    try:
+        a = parse_answer(text, expects)
+    except AnswerSyntaxError:
+        return None
+    return (a.kind, a.phrase.text if a.phrase else None, a.preposition, a.value, a.polarity)
+
+
+@dataclass
+class Tally:
+    n: int = 0
+    errors: int = 0
+    ref_words: int = 0
+    exact: int = 0
+    right: int = 0        # understood right: the plan (command) or the parsed answer of the typed text
+    asked: int = 0        # confirmed first ("Did you say ...?")
+    silent_wrong: int = 0  # acted on unasked, wrongly
+    seconds: list[float] = field(default_factory=list)
+
+    def add(self, ref: str, heard: str, right: bool, asked: bool, seconds: float) -> None:
+        self.n += 1
+        r, h = words(ref), words(heard)
+        self.errors += word_errors(r, h)
+        self.ref_words += len(r)
+        self.exact += r == h
+        self.right += right and not asked or right and asked  # a confirmed right hearing is understood
+        self.asked += asked
+        self.silent_wrong += (not right) and not asked
+        self.seconds.append(seconds)
+
+    def row(self) -> dict:
+        s = sorted(self.seconds)
+        return {"n": self.n, "wer": self.errors / max(1, self.ref_words), "sentence_acc": self.exact / max(1, self.n),
+                "right": self.right / max(1, self.n), "asked": self.asked / max(1, self.n),
+                "silent_wrong": self.silent_wrong, "mean_s": statistics.mean(s) if s else 0.0,
+                "median_s": statistics.median(s) if s else 0.0, "p90_s": s[int(0.9 * (len(s) - 1))] if s else 0.0}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--limit", type=int, default=0, help="only the first N commands (and N/2 answers)")
+    ap.add_argument("--general-every", type=int, default=10,
+                    help="the general model hears every Nth utterance (clean and 20 dB): it takes seconds each")
+    ap.add_argument("--save", default=None, metavar="FILE.json")
+    args = ap.parse_args(argv)
+    commands, answers = sentence_sets()
+    if args.limit:
+        commands, answers = commands[:args.limit], answers[:max(1, args.limit // 2)]
+    print(f"{len(commands)} commands, {len(answers)} answers; voices {VOICES}; noise {NOISE}", flush=True)
+    tallies: dict[tuple[str, str, str], Tally] = {}
+    with tempfile.TemporaryDirectory() as tmp, KnowledgeBase(tmp + "/data") as kb:
+        listener = Listener(kb)
+        t0 = time.perf_counter()
+        listener.grammar("command")
+        print(f"command grammar generated and loaded in {time.perf_counter() - t0:.2f} s", flush=True)
+        rec = listener.recognizer
+        typed = {}
+        usable = []
+        for c in commands:
+            m = meaning(kb, c)
+            if not m[1]:
+                print(f"  (left out, the typed command is refused: {c!r}: {m[3][:80]})")
+                continue
+            typed[c] = m
+            usable.append(c)
+        items = [("command", c, "command") for c in usable] + [("answer", a, e) for e, a in answers]
+        for i, (kind, text, listening_for) in enumerate(items):
+            voice, speed = VOICES[i % len(VOICES)]
+            clean = from_wav(synthesize(text, voice, speed))
+            for snr in NOISE:
+                audio = clean if snr is None else clean.with_noise(snr, seed=i)
+                cond = "clean" if snr is None else f"{snr:g} dB"
+                # without the fallback: its hearing is always confirmed (confidence 0), so it
+                # only changes what the robot asks, and the general model is measured below
+                h = listener.hear(audio, listening_for, fallback=False)
+                unasked = h.source == "grammar" and h.confidence >= rec.threshold
+                asked = bool(h.text) and not unasked
+                if kind == "command":
+                    right = bool(h.text) and meaning(kb, h.text) == typed[text]
+                else:
+                    right = bool(h.text) and answer_meaning(h.text, listening_for) == answer_meaning(text, listening_for)
+                tallies.setdefault((kind, "grammar", cond), Tally()).add(text, h.text, right, asked, h.seconds)
+                if i % args.general_every == 0 and snr in (None, 20.0):
+                    t = time.perf_counter()
+                    g = _general(rec, audio)
+                    dt = time.perf_counter() - t
+                    right_g = (bool(g) and (meaning(kb, g) == typed[text] if kind == "command"
+                                            else answer_meaning(g, listening_for) == answer_meaning(text, listening_for)))
+                    # the general model has no confidence to ask by: what it heard is acted on
+                    tallies.setdefault((kind, "general", cond), Tally()).add(text, g, right_g, False, dt)
+            if i % 20 == 0:
+                print(f"  {i + 1}/{len(items)} ...", flush=True)
+    rows = {f"{k[0]} / {k[1]} / {k[2]}": t.row() for k, t in sorted(tallies.items())}
+    print()
+    print(f"{'kind / model / noise':32} {'n':>4} {'WER':>6} {'sent':>6} {'right':>6} {'asked':>6} "
+          f"{'silent':>6} {'mean s':>7} {'med s':>6} {'p90 s':>6}")
+    for name, r in rows.items():
+        print(f"{name:32} {r['n']:4d} {r['wer']:6.1%} {r['sentence_acc']:6.1%} {r['right']:6.1%} "
+              f"{r['asked']:6.1%} {r['silent_wrong']:6d} {r['mean_s']:7.2f} {r['median_s']:6.2f} {r['p90_s']:6.2f}")
+    g, c = rows.get("command / general / clean"), rows.get("command / grammar / clean")
+    if g and c:
+        print(f"\nrecognition time per command, clean: grammar {c['mean_s']:.2f} s, general model {g['mean_s']:.2f} s "
+              f"(ratio general/grammar {g['mean_s'] / c['mean_s']:.1f}x)")
+    if args.save:
+        with open(args.save, "w", encoding="utf-8") as f:
+            json.dump({"rows": rows, "voices": VOICES, "noise": NOISE, "commands": len(usable),
+                       "answers": len(answers)}, f, indent=2)
+    return 0
+
+
+def _general(rec, audio: Audio) -> str:
+    """What the general model alone hears (the same per-utterance normalisation)."""
+    x = audio.padded()
+    with rec._lock:
+        cmn = rec._means(x, None)
+        return rec._decode(x, None, cmn)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
