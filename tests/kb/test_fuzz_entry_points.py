@@ -78,29 +78,24 @@ def kb(tmp_path_factory):
         assert again.ask("Drink").results
 
 
-@FUZZ
-@given(text=texts)
-def test_dl_queries(kb, text):
-    _user_error_or_answer(lambda: kb.ask(text))
+#: the text doors of the KB: DL queries, the query language, tell, names
+TEXT_DOORS = {
+    "ask": lambda kb, text: kb.ask(text),
+    "query": lambda kb, text: kb.query(text),
+    "tell": lambda kb, text: kb.tell(text),
+    "class name": lambda kb, text: kb.check_exists_class(text),
+    "individual name": lambda kb, text: kb.get_all_classes_of_individual(text),
+}
 
 
-@FUZZ
-@given(text=texts)
-def test_the_query_language(kb, text):
-    _user_error_or_answer(lambda: kb.query(text))
+@pytest.mark.parametrize("door", sorted(TEXT_DOORS))
+def test_text_doors(kb, door):
+    @FUZZ
+    @given(text=texts)
+    def fuzz(text):
+        _user_error_or_answer(lambda: TEXT_DOORS[door](kb, text))
 
-
-@FUZZ
-@given(text=texts)
-def test_tell(kb, text):
-    _user_error_or_answer(lambda: kb.tell(text))
-
-
-@FUZZ
-@given(text=texts)
-def test_names(kb, text):
-    _user_error_or_answer(lambda: kb.check_exists_class(text))
-    _user_error_or_answer(lambda: kb.get_all_classes_of_individual(text))
+    fuzz()
 
 
 @FUZZ
