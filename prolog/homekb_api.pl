@@ -68,7 +68,7 @@ api_call(M, Args, Result) :-
     kb_sync,
     (   unbudgeted(M)
     ->  call_method(M, Args, Result)
-    ;   budget(Seconds, Inferences),
+    ;   budget(M, Args, Seconds, Inferences),
         catch(call_with_time_limit(Seconds,
                                    call_with_inference_limit(call_method(M, Args, Result0),
                                                              Inferences, Outcome)),
@@ -81,11 +81,25 @@ api_call(M, Args, Result) :-
     ).
 
 %   What one request may cost in reasoning: $HOMEKB_QUERY_SECONDS (default 30)
-%   and $HOMEKB_QUERY_INFERENCES (default 2,000,000,000). A request over it is
-%   stopped (a write inside it rolls back) and answered resource_exhausted.
-budget(Seconds, Inferences) :-
-    env_number('HOMEKB_QUERY_SECONDS', 30, Seconds),
-    env_number('HOMEKB_QUERY_INFERENCES', 2_000_000_000, Inferences).
+%   and $HOMEKB_QUERY_INFERENCES (default 2,000,000,000), a write more by its
+%   size. A request over it is stopped (a write inside it rolls back) and
+%   answered resource_exhausted.
+%   A write's check grows with its size: it has the budget again for every
+%   1,000 triples it carries (the largest write the API takes, 10,000 facts,
+%   gets eleven times a query's).
+budget(M, Args, Seconds, Inferences) :-
+    env_number('HOMEKB_QUERY_SECONDS', 30, Seconds0),
+    env_number('HOMEKB_QUERY_INFERENCES', 2_000_000_000, Inferences0),
+    write_size(M, Args, N),
+    Scale is 1 + N / 1000,
+    Seconds is Seconds0 * Scale,
+    Inferences is round(Inferences0 * Scale).
+
+write_size(M, Args, N) :-
+    memberchk(M-Key, [assert_triples-triples, retract_triples-triples, tell-statements]),
+    get_dict(Key, Args, L), is_list(L), !,
+    length(L, N).
+write_size(_, _, 0).
 
 env_number(Var, Default, N) :-
     (   getenv(Var, Text), catch(atom_number(Text, N0), _, fail), number(N0), N0 > 0
