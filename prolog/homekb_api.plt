@@ -338,4 +338,11 @@ test(tell_refuses_a_query_predicate, Code == invalid_argument) :-
     req(tell, _{statements: [_{pred: "instance_of", args: [_{name: "milk"}, _{name: "drink"}]}]}, R),
     error_code(R, Code).
 
+test(write_budget_grows_with_its_size) :-
+    numlist(1, 2000, L),
+    homekb_api:budget(assert_triples, _{triples: L}, WriteS, WriteI),
+    homekb_api:budget(instances, _{}, QueryS, QueryI),
+    assertion(WriteS =:= 3 * QueryS),
+    assertion(WriteI =:= 3 * QueryI).
+
 :- end_tests(homekb_api).
