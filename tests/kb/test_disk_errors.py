@@ -10,7 +10,6 @@ every refused one absent, and the store must open.
 from __future__ import annotations
 
 import json
-import os
 import resource
 import shutil
 import signal
