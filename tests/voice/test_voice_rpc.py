@@ -76,3 +76,13 @@ def test_a_spoken_say_with_text_or_odd_audio_is_refused(stub):
     with pytest.raises(grpc.RpcError) as e:
         s.next()
     assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "16-bit samples" in e.value.details()
+
+
+def test_the_python_client_speaks_to_the_server(remote, speak):
+    """HomekbClient.say_spoken: the utterances in order (command, then answers); the robot's
+    sentences come back as WAV, and each hearing is reported."""
+    heard, said = [], []
+    result = remote.say_spoken([speak("go to the bedroom").pcm()], speak=True,
+                               on_heard=heard.append, on_speech=lambda text, wav: said.append((text, wav[:4])))
+    assert result.ok and [s.describe() for s in result.plan] == ["Move to the bedroom"]
+    assert heard[0].grammar == "command" and said[-1] == (result.message, b"RIFF")

@@ -36,6 +36,7 @@ from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation
 from homekb.api.protocol import Declared, Text, fill_uniform
 from homekb.api.learned import relation_of
+from homekb.api.questions import Question
 from homekb.api.robot import Answerer, as_user
 from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
 from homekb.api.vocab import OBSERVATIONS_GRAPH, SERVER_ENV, TOKEN_ENV
@@ -65,6 +66,9 @@ class WriteOutcome:
 class DialogStatus:
     active_dialogs: int
     max_dialogs: int
+
+
+AUDIO_CHUNK = 32_000  # bytes of raw audio a message: 1 s at 16 kHz s16le
 
 
 class Conversation:
@@ -108,6 +112,53 @@ class Conversation:
                     plan = turn.plan
                 elif which == "progress" and on_progress is not None:
                     on_progress(turn.progress)
+                elif which == "result":
+                    return pc.interpretation(plan, turn.result)
+        except grpc.RpcError as exc:
+            self._closed = True
+            raise self._client._error(exc) from None
+        raise ServiceError(grpc.StatusCode.UNKNOWN, "the server ended the dialog without a result")
+
+    def say_spoken(self, utterances: Iterable[bytes | None] | Callable[[Question | None], bytes | None], *,
+                   speak: bool = False, policy: str = "best", plan_acts: bool = True,
+                   on_heard: Callable[[cmd.Heard], None] | None = None,
+                   on_speech: Callable[[str, bytes], None] | None = None) -> Interpretation:
+        """Give a command by voice: each utterance is raw 16 kHz mono s16le audio, heard by the
+        server (the command, then the answer to each question, a "Did you say" one included).
+        ``utterances``: in order, or a function of the question (None for the command) that
+        returns the next; None gives no answer. ``speak``: the robot's sentences come back as
+        WAV, handed to ``on_speech(text, wav)``; each hearing to ``on_heard``."""
+        if policy not in pc.POLICIES:
+            raise errors.InvalidArgument(f"policy must be one of {', '.join(pc.POLICIES)}, not {policy!r}")
+        if callable(utterances):
+            next_utterance = utterances
+        else:
+            pending = iter(utterances)
+            next_utterance = lambda _question: next(pending, None)  # noqa: E731
+
+        def send(pcm: bytes | None) -> None:
+            if pcm is None:
+                self._outgoing.put(cmd.ClientTurn(answer=cmd.Answer()))
+                return
+            for i in range(0, len(pcm), AUDIO_CHUNK):
+                self._outgoing.put(cmd.ClientTurn(audio=cmd.Audio(pcm=pcm[i:i + AUDIO_CHUNK])))
+            self._outgoing.put(cmd.ClientTurn(audio=cmd.Audio(end=True)))
+
+        self._outgoing.put(cmd.ClientTurn(say=cmd.Say(listen=True, speak=speak, policy=pc.POLICIES[policy],
+                                                       plan_acts=plan_acts)))
+        send(next_utterance(None))
+        plan = cmd.Plan()
+        try:
+            for turn in self._responses:
+                which = turn.WhichOneof("turn")
+                if which == "question":
+                    send(next_utterance(pc.question(turn.question)))
+                elif which == "heard" and on_heard is not None:
+                    on_heard(turn.heard)
+                elif which == "speech" and on_speech is not None:
+                    on_speech(turn.speech.text, turn.speech.wav)
+                elif which == "plan":
+                    plan = turn.plan
                 elif which == "result":
                     return pc.interpretation(plan, turn.result)
         except grpc.RpcError as exc:
@@ -346,6 +397,14 @@ class HomekbClient:
         from ``user`` (an object with ``answer(question)``, or a function of the question)."""
         with self.conversation(timeout) as conv:
             return conv.say(text, answers=answers, user=user, policy=policy, plan_acts=plan_acts)
+
+    def say_spoken(self, utterances: Iterable[bytes | None] | Callable[[Question | None], bytes | None], *,
+                   speak: bool = False, policy: str = "best", timeout: float | None = None,
+                   **callbacks: Any) -> Interpretation:
+        """A spoken command (``Conversation.say_spoken``): raw 16 kHz s16le utterances in, the
+        server hears them; ``on_heard``, ``on_speech`` as there."""
+        with self.conversation(timeout) as conv:
+            return conv.say_spoken(utterances, speak=speak, policy=policy, **callbacks)
 
     def parse(self, text: str) -> list[Goal]:
         """The goals of a command, grounded, before refinement (as ``homekb parse``)."""
