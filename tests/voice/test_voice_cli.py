@@ -51,13 +51,21 @@ def test_bad_input_is_refused_with_what_and_where(tmp_path):
     assert out.returncode == 2 and b"stdin (--listen -)" in out.stderr
 
 
-def test_no_microphone_is_a_clear_error(tmp_path):
+def _has_device(kind: str) -> bool:
     try:
         import sounddevice as sd
-        sd.query_devices(kind="input")
-        pytest.skip("this machine has a sound input device")
+        sd.query_devices(kind=kind)
+        return True
     except Exception:
-        pass
+        return False
+
+
+def test_no_microphone_or_speaker_is_a_clear_error(tmp_path):
+    if _has_device("input") or _has_device("output"):
+        pytest.skip("this machine has a sound device")
     out = homekb("say", "--microphone", data_dir=tmp_path)
     assert out.returncode == 1
-    assert b"--listen FILE.wav" in out.stderr and b"Traceback" not in out.stderr
+    assert b"no sound input device" in out.stderr and b"--listen FILE.wav" in out.stderr
+    assert b"Traceback" not in out.stderr
+    out = homekb("say", "Go to the kitchen", "--speak", data_dir=tmp_path)
+    assert out.returncode == 1 and b"--speak-to DIR" in out.stderr and b"Traceback" not in out.stderr
