@@ -3,15 +3,19 @@
 
 Commands and answers of our own (many phrasings over the thesis house's names; none of the
 thesis's own sentences), each spoken by espeak-ng in one of several voices and speeds,
-heard clean and with white noise at 20 dB and 10 dB SNR, with the constrained grammar
+heard clean or with white noise at 20 dB or 10 dB SNR (each sentence in one condition, the
+conditions rotating apart from the voices; ``--all-conditions``: each in all three), with
+the constrained grammar
 (``homekb.voice``: generated from the Lark grammars and the KB's names) and, on a subset,
 with PocketSphinx's general US English model (the peer). Reported per condition: word
 error rate, sentence accuracy, and for commands the share ending in the right plan (the
-plan and goals of the typed sentence), how many the robot asks about ("Did you say ...?")
-and how many it silently misreads (acts on a wrong hearing without asking); recognition
+plan and goals of the typed sentence), how many the robot asks about ("Did you say ...?"),
+how many it hears nothing in, and how many it silently misreads (acts on a wrong hearing
+without asking); recognition
 time per command, and the ratio of the general model's time to the grammar's.
 
-    .venv/bin/python bench/bench_voice.py                 # all: ~25 min on 2 busy cores
+    .venv/bin/python bench/bench_voice.py                 # ~15 min on 2 busy cores
+    .venv/bin/python bench/bench_voice.py --all-conditions  # every sentence in every condition: ~45 min
     .venv/bin/python bench/bench_voice.py --limit 40      # the first 40 commands and 20 answers
     .venv/bin/python bench/bench_voice.py --save out.json
 """
@@ -113,8 +117,10 @@ class Tally:
     ref_words: int = 0
     exact: int = 0
     right: int = 0        # understood right: the plan (command) or the parsed answer of the typed text
+                          # (asked or not: a right hearing that is confirmed gets "yes")
     asked: int = 0        # confirmed first ("Did you say ...?")
-    silent_wrong: int = 0  # acted on unasked, wrongly
+    nothing: int = 0      # nothing heard: the robot says so and asks again
+    silent_wrong: int = 0  # something wrong heard and acted on unasked
     seconds: list[float] = field(default_factory=list)
 
     def add(self, ref: str, heard: str, right: bool, asked: bool, seconds: float) -> None:
@@ -123,15 +129,17 @@ class Tally:
         self.errors += word_errors(r, h)
         self.ref_words += len(r)
         self.exact += r == h
-        self.right += right and not asked or right and asked  # a confirmed right hearing is understood
+        self.right += right
         self.asked += asked
-        self.silent_wrong += (not right) and not asked
+        self.nothing += not h
+        self.silent_wrong += bool(h) and not right and not asked
         self.seconds.append(seconds)
 
     def row(self) -> dict:
         s = sorted(self.seconds)
         return {"n": self.n, "wer": self.errors / max(1, self.ref_words), "sentence_acc": self.exact / max(1, self.n),
                 "right": self.right / max(1, self.n), "asked": self.asked / max(1, self.n),
+                "nothing": self.nothing / max(1, self.n),
                 "silent_wrong": self.silent_wrong, "mean_s": statistics.mean(s) if s else 0.0,
                 "median_s": statistics.median(s) if s else 0.0, "p90_s": s[int(0.9 * (len(s) - 1))] if s else 0.0}
 
@@ -139,15 +147,19 @@ class Tally:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--limit", type=int, default=0, help="only the first N commands (and N/2 answers)")
-    ap.add_argument("--general-every", type=int, default=10,
-                    help="the general model hears every Nth utterance (clean and 20 dB): it takes seconds each")
+    ap.add_argument("--general-every", type=int, default=5,
+                    help="the general model hears every Nth utterance too: it takes seconds each")
+    ap.add_argument("--all-conditions", action="store_true",
+                    help="every sentence clean and at both noise levels (three times the time)")
     ap.add_argument("--save", default=None, metavar="FILE.json")
     args = ap.parse_args(argv)
     commands, answers = sentence_sets()
     if args.limit:
         commands, answers = commands[:args.limit], answers[:max(1, args.limit // 2)]
-    print(f"{len(commands)} commands, {len(answers)} answers; voices {VOICES}; noise {NOISE}", flush=True)
+    print(f"{len(commands)} commands, {len(answers)} answers; voices {VOICES}; noise {NOISE}"
+          f"{' (each sentence in each)' if args.all_conditions else ' (each sentence in one)'}", flush=True)
     tallies: dict[tuple[str, str, str], Tally] = {}
+    heard_log: list[dict] = []
     with tempfile.TemporaryDirectory() as tmp, KnowledgeBase(tmp + "/data") as kb:
         listener = Listener(kb)
         t0 = time.perf_counter()
@@ -167,7 +179,10 @@ def main(argv: list[str] | None = None) -> int:
         for i, (kind, text, listening_for) in enumerate(items):
             voice, speed = VOICES[i % len(VOICES)]
             clean = from_wav(synthesize(text, voice, speed))
-            for snr in NOISE:
+            # each sentence once, in one condition (the conditions rotate apart from the voices),
+            # unless --all-conditions hears every sentence in every condition
+            conditions = NOISE if args.all_conditions else [NOISE[(i // len(VOICES)) % len(NOISE)]]
+            for snr in conditions:
                 audio = clean if snr is None else clean.with_noise(snr, seed=i)
                 cond = "clean" if snr is None else f"{snr:g} dB"
                 # without the fallback: its hearing is always confirmed (confidence 0), so it
@@ -180,7 +195,10 @@ def main(argv: list[str] | None = None) -> int:
                 else:
                     right = bool(h.text) and answer_meaning(h.text, listening_for) == answer_meaning(text, listening_for)
                 tallies.setdefault((kind, "grammar", cond), Tally()).add(text, h.text, right, asked, h.seconds)
-                if i % args.general_every == 0 and snr in (None, 20.0):
+                heard_log.append({"kind": kind, "said": text, "voice": voice, "speed": speed, "noise": cond,
+                                  "heard": h.text, "confidence": round(h.confidence, 3), "right": right,
+                                  "asked": asked, "seconds": round(h.seconds, 3)})
+                if i % args.general_every == 0:
                     t = time.perf_counter()
                     g = _general(rec, audio)
                     dt = time.perf_counter() - t
@@ -193,10 +211,11 @@ def main(argv: list[str] | None = None) -> int:
     rows = {f"{k[0]} / {k[1]} / {k[2]}": t.row() for k, t in sorted(tallies.items())}
     print()
     print(f"{'kind / model / noise':32} {'n':>4} {'WER':>6} {'sent':>6} {'right':>6} {'asked':>6} "
-          f"{'silent':>6} {'mean s':>7} {'med s':>6} {'p90 s':>6}")
+          f"{'none':>6} {'silent':>6} {'mean s':>7} {'med s':>6} {'p90 s':>6}")
     for name, r in rows.items():
         print(f"{name:32} {r['n']:4d} {r['wer']:6.1%} {r['sentence_acc']:6.1%} {r['right']:6.1%} "
-              f"{r['asked']:6.1%} {r['silent_wrong']:6d} {r['mean_s']:7.2f} {r['median_s']:6.2f} {r['p90_s']:6.2f}")
+              f"{r['asked']:6.1%} {r['nothing']:6.1%} {r['silent_wrong']:6d} {r['mean_s']:7.2f} "
+              f"{r['median_s']:6.2f} {r['p90_s']:6.2f}")
     g, c = rows.get("command / general / clean"), rows.get("command / grammar / clean")
     if g and c:
         print(f"\nrecognition time per command, clean: grammar {c['mean_s']:.2f} s, general model {g['mean_s']:.2f} s "
@@ -204,7 +223,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.save:
         with open(args.save, "w", encoding="utf-8") as f:
             json.dump({"rows": rows, "voices": VOICES, "noise": NOISE, "commands": len(usable),
-                       "answers": len(answers)}, f, indent=2)
+                       "answers": len(answers), "hearings": heard_log}, f, indent=2)
     return 0
 
 
