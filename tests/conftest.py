@@ -21,8 +21,8 @@ REPO = Path(__file__).resolve().parents[1]
 HOMEKB = REPO / ".venv" / "bin" / "homekb"
 
 #: The real-server fixtures (``serve``, ``server``, ``remote``) that the service tests of
-#: tests/rpc and tests/sim share.
-pytest_plugins = ["homekb_server"]
+#: tests/rpc and tests/sim share, and the voice tests' (``speak``, ``house_kb``, ``listener``).
+pytest_plugins = ["homekb_server", "voice_fixtures"]
 
 
 @pytest.fixture(scope="module")

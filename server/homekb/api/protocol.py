@@ -455,6 +455,7 @@ CLIENT_ONLY: Mapping[str, str] = MappingProxyType({
     "export_turtle": "the Export stream as text, without a file",
     "conversation": "the Command service: a Converse stream",
     "say": "the Command service: one command and its dialog",
+    "say_spoken": "the Command service: one command and its dialog by voice (audio in, speech out)",
     "parse": "the Command service: the grounded goals of a command",
     "dialog_status": "the Command service: dialogs open",
     "learn": "the Learn service",

@@ -1,5 +1,7 @@
 """What the voice tests share: espeak-ng audio of a sentence, and one listener per module
-(its grammars are generated once for the thesis house)."""
+(its grammars are generated once for the thesis house). A plugin (``pytest_plugins`` in
+tests/conftest.py), not a ``conftest.py`` of tests/voice: a second module named conftest
+shadows the shared one (``from conftest import run_homekb`` in other folders)."""
 
 from __future__ import annotations
 
@@ -13,8 +15,9 @@ from homekb.voice.audio import Audio, from_wav
 from homekb.voice.conversation import Listener
 from homekb.voice.speech import synthesize
 
-if shutil.which("espeak-ng") is None:  # pragma: no cover - setup.sh installs it
-    pytest.skip("espeak-ng is not installed (scripts/setup.sh installs it)", allow_module_level=True)
+def _need_espeak() -> None:
+    if shutil.which("espeak-ng") is None:  # pragma: no cover - setup.sh installs it
+        pytest.skip("espeak-ng is not installed (scripts/setup.sh installs it)")
 
 
 def spoken(text: str, voice: str = "en-us", speed: int = 160) -> Audio:
@@ -25,6 +28,7 @@ def spoken(text: str, voice: str = "en-us", speed: int = 160) -> Audio:
 @pytest.fixture(scope="session")
 def speak():
     """``spoken`` for tests: espeak-ng audio of a sentence."""
+    _need_espeak()
     return spoken
 
 
@@ -36,4 +40,5 @@ def house_kb(tmp_path_factory) -> Iterator[KnowledgeBase]:
 
 @pytest.fixture(scope="module")
 def listener(house_kb) -> Listener:
+    _need_espeak()
     return Listener(house_kb)
