@@ -84,6 +84,7 @@ def word_errors(ref: list[str], hyp: list[str]) -> int:
 class _Grammar:
     jsgf: str
     accepts: Callable[[str], bool]
+    automaton: object = None  # fsg.Automaton: whether a hearing ended where a sentence may
 
 
 @dataclass
@@ -147,7 +148,7 @@ class Recognizer:
                 d.add_fsg(name, fsg)
             except (ValueError, RuntimeError) as exc:
                 raise ValueError(f"PocketSphinx refused the recognition grammar {name!r}: {exc}") from None
-        self._grammars[name] = _Grammar(jsgf, accepts)
+        self._grammars[name] = _Grammar(jsgf, accepts, auto)
 
     def _prior(self, word: str) -> float:
         """How common ``word`` is in English: its unigram probability in the general model."""
@@ -188,7 +189,10 @@ class Recognizer:
             strict = self._decode(x, grammar, cmn)
             shifted = self._decode(Audio(x.samples[SHIFT:]), grammar, cmn)
             heard, source = strict, "grammar"
-            if not strict or not g.accepts(strict):
+            # a path PocketSphinx left mid-sentence ("deliver the bottle of water to the side"
+            # for "... sideboard") is no sentence of the grammar, even where the parser, which
+            # takes any word for a name, would read it
+            if not strict or not g.automaton.accepts(strict.split()) or not g.accepts(strict):
                 heard, source = "", "none"
                 if fallback:
                     general = self._decode(x, None, cmn)
