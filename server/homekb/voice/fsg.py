@@ -1,8 +1,8 @@
 """A JSGF grammar compiled into the word automaton PocketSphinx searches.
 
 PocketSphinx reads JSGF itself, but its compiler's time grows fast with the number of
-names a grammar holds (some 12 s for a house of 300 names on these cores), too slow to
-listen for a word right after it is learned. This compiler does the same in a fraction of
+names a grammar holds (3.9 s for 60 names on these cores), too slow to listen for a word
+right after it is learned, and its search over the result is slower too. This compiler does the same in a fraction of
 that: the grammar's rules expanded where they are used (a finite automaton has no stack:
 each use is a copy; a rule used inside itself, such as "the shelf in the bedroom" in a
 noun phrase, is unrolled ``MAX_DEPTH`` times), then made deterministic and minimal, so
