@@ -100,20 +100,26 @@ class Conversation:
         answerer = as_user(user, answers)
         self._outgoing.put(cmd.ClientTurn(say=cmd.Say(text=text, policy=pc.POLICIES[policy],
                                                        plan_acts=plan_acts)))
+
+        def answer(question: cmd.Question) -> None:
+            said = answerer.answer(pc.question(question))
+            self._outgoing.put(cmd.ClientTurn(answer=cmd.Answer(text=said) if said is not None else cmd.Answer()))
+
+        return self._until_result({"question": answer, "progress": on_progress})
+
+    def _until_result(self, on_turn: dict[str, Callable[[Any], None] | None]) -> Interpretation:
+        """Read the server's turns up to the result: a turn of each kind in ``on_turn`` goes to
+        its handler; the plan and the result make the Interpretation."""
         plan = cmd.Plan()
         try:
             for turn in self._responses:
                 which = turn.WhichOneof("turn")
-                if which == "question":
-                    said = answerer.answer(pc.question(turn.question))
-                    answer = cmd.Answer(text=said) if said is not None else cmd.Answer()
-                    self._outgoing.put(cmd.ClientTurn(answer=answer))
-                elif which == "plan":
+                if which == "plan":
                     plan = turn.plan
-                elif which == "progress" and on_progress is not None:
-                    on_progress(turn.progress)
                 elif which == "result":
                     return pc.interpretation(plan, turn.result)
+                elif on_turn.get(which) is not None:
+                    on_turn[which](getattr(turn, which))
         except grpc.RpcError as exc:
             self._closed = True
             raise self._client._error(exc) from None
@@ -147,24 +153,11 @@ class Conversation:
         self._outgoing.put(cmd.ClientTurn(say=cmd.Say(listen=True, speak=speak, policy=pc.POLICIES[policy],
                                                        plan_acts=plan_acts)))
         send(next_utterance(None))
-        plan = cmd.Plan()
-        try:
-            for turn in self._responses:
-                which = turn.WhichOneof("turn")
-                if which == "question":
-                    send(next_utterance(pc.question(turn.question)))
-                elif which == "heard" and on_heard is not None:
-                    on_heard(turn.heard)
-                elif which == "speech" and on_speech is not None:
-                    on_speech(turn.speech.text, turn.speech.wav)
-                elif which == "plan":
-                    plan = turn.plan
-                elif which == "result":
-                    return pc.interpretation(plan, turn.result)
-        except grpc.RpcError as exc:
-            self._closed = True
-            raise self._client._error(exc) from None
-        raise ServiceError(grpc.StatusCode.UNKNOWN, "the server ended the dialog without a result")
+        return self._until_result({
+            "question": lambda question: send(next_utterance(pc.question(question))),
+            "heard": on_heard,
+            "speech": (lambda speech: on_speech(speech.text, speech.wav)) if on_speech is not None else None,
+        })
 
     def close(self) -> None:
         """Half-close the stream and wait for the server to end it (cancel if it does not)."""
