@@ -69,6 +69,15 @@ def test_say_is_the_same_in_process_and_over_grpc(brain, remote, command, answer
     assert _shape(here) == _shape(there)
 
 
+def test_a_plans_fallback_places_cross_the_wire(brain, remote):
+    # the user names the kitchen; the KB believes the shelves: the find's fallback
+    here = brain.say("Bring me the book from the kitchen")
+    there = remote.say("Bring me the book from the kitchen")
+    find = next(s for s in here.plan if s.action == "find")
+    assert [p.name for p in find.fallback] == ["bedroom_shelf", "living_room_shelf"]
+    assert here.plan == there.plan
+
+
 def test_plan_acts_false_leaves_the_acts_to_the_executor(brain):
     full = brain.say("Bring me the book", answers=["in the bedroom"])
     bare = brain.say("Bring me the book", answers=["in the bedroom"], plan_acts=False)

@@ -321,13 +321,14 @@ def subtask_pb(s: Subtask) -> cmd.Subtask:
         m.x = s.x
     if s.y is not None:
         m.y = s.y
+    m.fallback.extend(entity_pb(e) for e in s.fallback)
     return m
 
 
 def subtask(m: cmd.Subtask) -> Subtask:
     return Subtask(action=m.action, target=maybe_entity(m, "target"), obj=maybe_entity(m, "object"),
                    x=m.x if m.HasField("x") else None, y=m.y if m.HasField("y") else None,
-                   room=maybe_entity(m, "room"))
+                   room=maybe_entity(m, "room"), fallback=tuple(entity(e) for e in m.fallback))
 
 
 def _keyword_pb(k: Keyword) -> cmd.Keyword:

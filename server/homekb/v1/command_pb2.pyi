@@ -71,7 +71,7 @@ class Question(_message.Message):
     def __init__(self, label: _Optional[str] = ..., text: _Optional[str] = ..., expects: _Optional[str] = ..., options: _Optional[_Iterable[str]] = ..., about: _Optional[str] = ...) -> None: ...
 
 class Subtask(_message.Message):
-    __slots__ = ("action", "target", "object", "x", "y", "room", "description")
+    __slots__ = ("action", "target", "object", "x", "y", "room", "description", "fallback")
     ACTION_FIELD_NUMBER: _ClassVar[int]
     TARGET_FIELD_NUMBER: _ClassVar[int]
     OBJECT_FIELD_NUMBER: _ClassVar[int]
@@ -79,6 +79,7 @@ class Subtask(_message.Message):
     Y_FIELD_NUMBER: _ClassVar[int]
     ROOM_FIELD_NUMBER: _ClassVar[int]
     DESCRIPTION_FIELD_NUMBER: _ClassVar[int]
+    FALLBACK_FIELD_NUMBER: _ClassVar[int]
     action: str
     target: _types_pb2.Entity
     object: _types_pb2.Entity
@@ -86,7 +87,8 @@ class Subtask(_message.Message):
     y: float
     room: _types_pb2.Entity
     description: str
-    def __init__(self, action: _Optional[str] = ..., target: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., object: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., description: _Optional[str] = ...) -> None: ...
+    fallback: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    def __init__(self, action: _Optional[str] = ..., target: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., object: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., description: _Optional[str] = ..., fallback: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
 
 class Plan(_message.Message):
     __slots__ = ("subtasks",)
