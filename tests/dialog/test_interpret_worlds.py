@@ -65,3 +65,31 @@ def test_bring_in_a_house_with_no_person_fails_with_a_message(tmp_path):
     assert not brought.ok
     assert brought.message == "I don't know where you are: this house has no person (the world file's 'person:')"
     assert found.ok, found.message
+
+
+FLURB_HOUSE = """\
+version: 2
+world: flurb_flat
+classes:
+  - {name: Flurb, parent: GraspableObject, labels: [flurb], plural: flurben}
+rooms:
+  - {id: den, class: LivingRoom}
+furniture:
+  - {id: den_table, class: Table, room: den, size: [1.0, 0.6, 0.7]}
+objects:
+  - {id: red_flurb, class: Flurb, on: den_table, colour: red}
+  - {id: blue_flurb, class: Flurb, on: den_table, colour: blue}
+person: {room: den}
+robot: {room: den}
+"""
+
+
+def test_a_plural_declared_in_the_world_file_is_understood(tmp_path):
+    # "flurben" is in no dictionary: only the world file's plural says it means flurbs
+    world = tmp_path / "flurbs.yaml"
+    world.write_text(FLURB_HOUSE)
+    with KnowledgeBase(tmp_path / "d", world=world) as kb:
+        result, asked, _ = run(kb, "Bring me the flurben")
+    assert result.ok, result.message
+    grasped = [s.obj.name for s in result.plan if s.action == "grasp"]
+    assert grasped == ["Flurb"]  # any flurb will do: the class, its member chosen where it is seen

@@ -72,6 +72,7 @@ class Grounder:
     facts: FactCache = None  # type: ignore[assignment]
     _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
     _supers: dict[str, set[str]] = field(default_factory=dict)
+    _plurals: dict[str, Entity] | None = None
 
     def __post_init__(self) -> None:
         if self.facts is None:
@@ -136,6 +137,10 @@ class Grounder:
         found = self._candidates(words)
         if found:
             return found, None
+        declared = self._declared_plural(words)
+        if declared is not None:  # a world file's plural: for words WordNet does not know
+            singular = declared.label or declared.name
+            return self._candidates(singular), singular
         from homekb.lang.wordnet import lemma  # WordNet loads only when a word is not found as said
 
         parts = words.split()
@@ -143,6 +148,13 @@ class Grounder:
         if singular != words:
             found = self._candidates(singular)
         return found, (singular if found else None)
+
+    def _declared_plural(self, words: str) -> Entity | None:
+        """The class whose ``home:plural`` (a world file's ``plural:``) the words are."""
+        if self._plurals is None:
+            self._plurals = {" ".join(v.value.lower().split()): e
+                             for e, v in self.kb.annotation_values(HOME_NS + "plural")}
+        return self._plurals.get(" ".join(words.lower().split()))
 
     def _candidates(self, words: str) -> list[tuple[Entity, str]]:
         return [(e, kind) for kind in ("individual", "class")
