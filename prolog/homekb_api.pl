@@ -128,13 +128,7 @@ error_dict(error(syntax_error(S), Ctx), _{error: _{code: invalid_argument, messa
     ;   format(string(Msg), "syntax error: ~w", [S])
     ).
 error_dict(E, _{error: _{code: internal, message: Msg}}) :-
-    message_to_codes(E, Msg).
-
-message_to_codes(E, Msg) :-
-    catch(message_to_codes_(E, Msg), _, format(string(Msg), "~q", [E])).
-message_to_codes_(E, Msg) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).
+    kb_message_text(E, Msg).
 
 		 /*******************************
 		 *           METHODS            *

@@ -13,6 +13,7 @@
             kb_export_turtle/2,     % +File, -Triples
             kb_sync/0,
             kb_version/1,           % -Version
+            kb_message_text/2,      % +Error, -Text
             kb_repair/1,            % -Report
             kb_schema_triple/3,     % +S, +P, +O
             kb_compact/0,
@@ -286,16 +287,19 @@ load_exception(_, error(existence_error(file, F), C)) :- !,
     throw(error(existence_error(file, F), C)).
 load_exception(Source, E) :-                 % any other refusal of the parser is the input's
     E = error(_, _), !,
-    message_to_codes(E, Msg),
+    kb_message_text(E, Text),
+    split_string(Text, "\n", " ", [Msg|_]),
     throw(homekb_error(invalid_argument, rdf_syntax(Source, Msg))).
 load_exception(_, E) :-
     throw(E).
 
-message_to_codes(E, Msg) :-
+%!  kb_message_text(+Error, -Text) is det.
+%
+%   The sentence SWI-Prolog prints for Error (its term, if it has none).
+kb_message_text(E, Text) :-
     catch(( '$messages':translate_message(E, Lines, []),
-            with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
-            split_string(Msg0, "\n", " ", [Msg|_]) ),
-          _, format(string(Msg), "~q", [E])).
+            with_output_to(string(Text), print_message_lines(current_output, '', Lines)) ),
+          _, format(string(Text), "~q", [E])).
 
 file_format(File, Format) :-
     file_name_extension(_, Ext0, File),

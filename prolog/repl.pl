@@ -457,14 +457,10 @@ where(Ctx, W) :-
 short_pi(PI, W) :- ( PI = _:PI1 -> true ; PI1 = PI ), format(atom(W), "~w", [PI1]).
 
 message_line(E, Line) :-
-    catch(( message_to_codes(E, Lines0),
+    catch(( kb_message_text(E, Lines0),
             split_string(Lines0, "\n", " \t", Parts), exclude(==(""), Parts, Ps),
             atomic_list_concat(Ps, ' ', A), atom_string(A, Line) ),
           _, format(string(Line), "~q", [E])).
-
-message_to_codes(E, S) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(S), print_message_lines(current_output, '', Lines)).
 
 repl_detail(repl(PI, needs_name(K)), Line) :- !,
     format(string(Line), "~w: argument ~w: a variable where a name is needed", [PI, K]).

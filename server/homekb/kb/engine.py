@@ -65,14 +65,14 @@ class PrologEngine:
 
     def _fsync_failed(self, why: str) -> None:
         """No later write may be acknowledged on a journal whose fsync failed."""
-        request = json.dumps({"m": "mark_read_only", "a": {"why": why}})
+        request = json.dumps({"m": "mark_read_only", "a": {"why": why}}).encode("utf-8")
         self._queue.put((request, Future(), False))
 
     def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
         """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
-        request = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
+        text = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
         try:
-            request.encode("utf-8")
+            request = text.encode("utf-8")  # once, here: the engine thread passes these bytes on
         except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
             raise errors.InvalidArgument(
                 f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
@@ -241,13 +241,12 @@ class _Durability:
         os.fsync(fd)
 
 
-def _utf8_string(text: str):
-    """``text`` as a Prolog string term, passed as UTF-8 (pyswip's own conversion of a
-    Python str is Latin-1, which cannot carry every character a user may type)."""
+def _utf8_string(data: bytes):
+    """UTF-8 ``data`` as a Prolog string term (pyswip's own conversion of a Python str is
+    Latin-1, which cannot carry every character a user may type)."""
     from pyswip.core import PL_new_term_ref, PL_put_chars
     from pyswip.easy import Term
 
-    data = text.encode("utf-8")
     ref = PL_new_term_ref()
     if not PL_put_chars(ref, _PL_STRING | _REP_UTF8, len(data), data):
         raise errors.EngineError("could not pass the request to Prolog")
