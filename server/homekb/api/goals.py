@@ -81,9 +81,14 @@ class Interpretation:
     ok: bool = False
     message: str = ""
     chosen: list[dict] = field(default_factory=list)
+    #: which reader of the conversation took the sentence: command | question | statement
+    kind: str = "command"
+    #: for a question about the home, the answer as data (a HomeAnswer; None otherwise)
+    answer: object | None = None
 
     def to_json(self) -> dict:
-        return {"command": self.command, "ok": self.ok, "message": self.message,
+        return {"command": self.command, "kind": self.kind, "ok": self.ok, "message": self.message,
+                **({"answer": self.answer.to_json()} if self.answer is not None else {}),
                 "goals": [g.to_json() for g in self.goals],
                 "chosen": self.chosen,
                 "plan": [s.to_json() for s in self.plan],

@@ -18,7 +18,8 @@ from homekb.api.goals import Goal, Interpretation
 from homekb.api.learned import LearnSummary, relation_of
 from homekb.api.protocol import declared_methods
 from homekb.api.robot import Answerer, as_user
-from homekb.dialog.interpret import Interpreter, parse_goals
+from homekb.dialog.conversation import Conversation
+from homekb.dialog.interpret import parse_goals
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.learner import Learner
 
@@ -32,6 +33,7 @@ class Brain:
     def __init__(self, kb: KnowledgeBase, *, learning_data: str | Path | None = None) -> None:
         self.kb = kb
         self.learning_data = learning_data
+        self._conversation = LocalConversation(kb)
 
     def __getattr__(self, name: str) -> Any:
         """Every declared knowledge method is the facade's own."""
@@ -41,7 +43,12 @@ class Brain:
 
     def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
             policy: str = "best", plan_acts: bool = True) -> Interpretation:
-        return Interpreter(self.kb, policy=policy, plan_acts=plan_acts).run(text, as_user(user, answers))
+        """A sentence in this Brain's own conversation (each ``say`` reads the ones before)."""
+        return self._conversation.say(text, answers=answers, user=user, policy=policy, plan_acts=plan_acts)
+
+    def conversation(self) -> LocalConversation:
+        """A new conversation: sentences in a row, read without this Brain's earlier ones."""
+        return LocalConversation(self.kb)
 
     def parse(self, text: str) -> list[Goal]:
         return parse_goals(self.kb, text)
@@ -62,6 +69,24 @@ class Brain:
         return LearnSummary(result.message, result.sense.synset if result.sense else None,
                             result.update.instance, placed.place.iri if placed else None,
                             relation_of(placed.property if placed else None), result.questions)
+
+
+class LocalConversation:
+    """Several sentences in a row in this process: the peer of the gRPC client's
+    ``Conversation`` (one Converse stream), with the same ``say``."""
+
+    def __init__(self, kb: KnowledgeBase) -> None:
+        self._conversation = Conversation(kb)
+
+    def say(self, text: str, *, answers: Sequence[str] | None = None, user: Answerer | None = None,
+            policy: str = "best", plan_acts: bool = True) -> Interpretation:
+        return self._conversation.say(text, as_user(user, answers), policy=policy, plan_acts=plan_acts)
+
+    def __enter__(self) -> LocalConversation:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
 
 
 @contextmanager

@@ -16,7 +16,8 @@ from homekb.api.goals import Interpretation
 from homekb.api.vocab import short_iri
 from homekb.cli.common import (EXIT_FAIL, EXIT_OK, Subparsers, add_common, add_remote, open_client, open_kb,
                                user_for)
-from homekb.dialog.interpret import Interpreter, parse_goals
+from homekb.dialog.conversation import Conversation
+from homekb.dialog.interpret import parse_goals
 
 
 def add_say(sub: Subparsers) -> None:
@@ -24,8 +25,10 @@ def add_say(sub: Subparsers) -> None:
                          description='Interpret a command such as "Bring me the book": the robot '
                                      "asks its questions on the terminal (or takes --answer in "
                                      "order), then prints the plan and the steps by kind.")
-    say.add_argument("text", metavar="COMMAND", nargs="?", default=None,
-                     help='what you say, e.g. "Bring me the book" (none with --listen or --microphone)')
+    say.add_argument("text", metavar="SENTENCE", nargs="*", default=[],
+                     help='what you say, e.g. "Bring me the book" or "Where is the book?"; several '
+                          'are one conversation ("Find the book" "Bring it to me"); none with --listen '
+                          "or --microphone")
     say.add_argument("--answer", action="append", default=[], metavar="TEXT",
                      help="an answer to the robot's next question (repeat for several); "
                           "with --answer no terminal is used")
@@ -59,9 +62,9 @@ def add_parse(sub: Subparsers) -> None:
 
 def _say(args: argparse.Namespace) -> int:
     spoken = bool(args.listen or args.microphone)
-    if spoken and args.text is not None:
+    if spoken and args.text:
         raise errors.InvalidArgument("give the command as text or by voice (--listen, --microphone), not both")
-    if not spoken and args.text is None:
+    if not spoken and not args.text:
         raise errors.InvalidArgument('say what the robot should do: homekb say "Bring me the book" '
                                      "(or --listen FILE.wav, --microphone)")
     if spoken or args.speak or args.speak_to:
@@ -70,17 +73,31 @@ def _say(args: argparse.Namespace) -> int:
         return say_spoken(args, format_interpretation)
     interactive = not args.answer
     user = user_for(args.answer, args.json)
+    results = []
     if args.server:
-        with open_client(args) as client:
-            result = client.say(args.text, user=user, policy=args.policy)
+        with open_client(args) as client, client.conversation() as conversation:
+            for text in args.text:
+                results.append(conversation.say(text, user=user, policy=args.policy))
+                _show(results[-1], args, interactive)
     else:
         with open_kb(args) as kb:
-            result = Interpreter(kb, policy=args.policy).run(args.text, user)
+            conversation = Conversation(kb)
+            for text in args.text:
+                results.append(conversation.say(text, user, policy=args.policy))
+                _show(results[-1], args, interactive)
+    if args.json:  # one sentence: its object; several: a list
+        out = [r.to_json() for r in results]
+        print(json.dumps(out[0] if len(out) == 1 else out, indent=2, ensure_ascii=False, default=str))
+    return EXIT_OK if all(r.ok for r in results) else EXIT_FAIL
+
+
+def _show(result: Interpretation, args: argparse.Namespace, interactive: bool) -> None:
+    """Print one sentence's result as it comes (JSON waits for the last)."""
     if args.json:
-        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
-    else:
-        print(format_interpretation(result, show_dialog=not interactive))
-    return EXIT_OK if result.ok else EXIT_FAIL
+        return
+    if len(args.text) > 1:
+        print(f"you: {result.command}")
+    print(format_interpretation(result, show_dialog=not interactive))
 
 
 def format_interpretation(result: Interpretation, show_dialog: bool = True) -> str:

@@ -16,7 +16,7 @@ from homekb.api import errors
 from homekb.api.goals import Interpretation
 from homekb.api.questions import Question, User
 from homekb.cli.common import EXIT_FAIL, EXIT_OK, open_client, open_kb, user_for
-from homekb.dialog.interpret import Interpreter
+from homekb.dialog.conversation import Conversation
 from homekb.voice.audio import AudioError, from_pcm, read_wav
 from homekb.voice.conversation import Listener, Utterances, VoiceDialog, run_spoken
 from homekb.voice.microphone import MicrophoneEars, MicrophoneError
@@ -67,8 +67,11 @@ def say_spoken(args: argparse.Namespace, format_interpretation: Callable[..., st
             ears = _ears(args)
             result, hearings = _run_heard(args, ears, speaker)
         else:
+            if len(args.text) > 1:
+                raise errors.InvalidArgument("--speak and --speak-to take one sentence; say the next "
+                                             "in another call")
             user = _SpeakingUser(user_for(args.answer, args.json), speaker)
-            result = _interpret(args, args.text, user)
+            result = _interpret(args, args.text[0], user)
             speaker.say(result.message or ("Done." if result.ok else "I cannot do that."))
             hearings = []
     except AudioError as exc:
@@ -95,7 +98,7 @@ def _interpret(args: argparse.Namespace, text: str, user: User) -> Interpretatio
         with open_client(args) as client:
             return client.say(text, user=user, policy=args.policy)
     with open_kb(args) as kb:
-        return Interpreter(kb, policy=args.policy).run(text, user)
+        return Conversation(kb).say(text, user, policy=args.policy)
 
 
 def _run_heard(args: argparse.Namespace, ears, speaker: Speaker | None):
@@ -106,5 +109,6 @@ def _run_heard(args: argparse.Namespace, ears, speaker: Speaker | None):
             return result, dialog.hearings
     with open_kb(args) as kb:
         dialog = VoiceDialog(Listener(kb), ears, speaker)
-        result = run_spoken(Interpreter(kb, policy=args.policy).run, dialog)
+        conversation = Conversation(kb)
+        result = run_spoken(lambda text, user: conversation.say(text, user, policy=args.policy), dialog)
         return result, dialog.hearings

@@ -13,13 +13,15 @@ is ``stream_session``'s, shared with the Learn service.
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 import grpc
 
 from homekb.rpc import protoconv as pc
-from homekb.api.questions import Question
-from homekb.dialog.interpret import Interpreter, parse_goals
+from homekb.api.goals import Interpretation
+from homekb.api.questions import Question, User
+from homekb.dialog.conversation import Conversation
+from homekb.dialog.interpret import parse_goals
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.rpc.errors import Abort, invalid
 from homekb.rpc.handlers import Limits, checked_text
@@ -40,6 +42,7 @@ class DialogSession(StreamSession):
     shutdown_message = "the homekb server is shutting down: the dialog is closed, nothing of it was kept"
 
     def work(self) -> None:
+        conversation = Conversation(self._service.kb)  # one stream, one conversation
         while True:
             message = self._next("command")
             if message is EOF:
@@ -57,17 +60,17 @@ class DialogSession(StreamSession):
             if message.say.listen:
                 if message.say.text:
                     raise invalid("a spoken Say (listen) has no text: its command follows as Audio")
-                result = self._spoken(Interpreter(self._service.kb, policy=policy, plan_acts=plan_acts),
-                                      message.say.speak)
+                result = self._spoken(
+                    lambda heard, user: conversation.say(heard, user, policy=policy, plan_acts=plan_acts),
+                    message.say.speak)
             else:
-                result = Interpreter(self._service.kb, policy=policy, plan_acts=plan_acts).run(
-                    text, StreamUser(self))
+                result = conversation.say(text, StreamUser(self), policy=policy, plan_acts=plan_acts)
             self._outbox.put(cmd.RobotTurn(plan=pc.plan_pb(result)))
             self._outbox.put(cmd.RobotTurn(result=pc.result_pb(result)))
 
     # ---------------------------------------------------------------- spoken dialogs
 
-    def _spoken(self, interpreter: Interpreter, speak: bool):
+    def _spoken(self, interpret: Callable[[str, User], Interpretation], speak: bool):
         """The command and answers heard from Audio turns; Heard, Question (and Speech) out."""
         try:
             listener = self._service.listener()
@@ -76,7 +79,7 @@ class DialogSession(StreamSession):
         dialog = VoiceDialog(listener, _StreamEars(self), _StreamSpeaker(self) if speak else None,
                              on_question=lambda q: self._outbox.put(cmd.RobotTurn(question=pc.question_pb(q))),
                              on_heard=lambda h: self._outbox.put(cmd.RobotTurn(heard=_heard_pb(h))))
-        return run_spoken(interpreter.run, dialog)
+        return run_spoken(interpret, dialog)
 
     def utterance(self) -> Audio | None:
         """The client's next utterance: Audio turns up to one whose end is set (None: the
