@@ -1,0 +1,684 @@
+"""Questions about the home, answered from the KB: the conversation's question reader.
+
+``read_question(conversation, turn)`` is one of the conversation's readers
+(``homekb.dialog.conversation.READERS``, before the command reader). It takes a sentence
+the question grammar parses (``homekb.lang.questions``), or one that opens like a question
+("where ...", "what ...", "how many ...") and says what it did not understand; any other
+sentence (a command: "Can you bring me the book?") it leaves to the next reader (None).
+
+The answer's things are grounded exactly as a command's (``homekb.lang.grounding``), and
+everything it says comes from the reasoner, through the facade: the facts of each thing
+(``KnowledgeBase.facts``: stated and observed places, default places by the class axioms),
+the things on or in a place, the class chain and the gloss. Each item of the answer says
+whether it is known (a fact), believed from a default rule, or unknown, and so does the
+sentence ("I don't know where the salad bowl is"), so nothing is invented. A subject that
+names several things ("Where is the cup?" with two cups) is answered for each, told
+apart by colour when their names are the same: an answer costs nothing to give whole,
+where a question back costs the user a turn.
+
+"Why the shelf?" is answered from the last plan of the same conversation: which subtask
+went where, and why that place: the fact the KB holds, the default-location rule of the
+object's class (and which class axiom's filler the place is), or the user's answer.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from homekb.api.goals import Interpretation, Referent
+from homekb.api.home_answer import AnswerItem, HomeAnswer
+from homekb.api.types import Entity, Facts
+from homekb.api.vocab import HOME_NS
+from homekb.dialog.home_words import (a, are, count_phrase, is_container, is_mass, is_plural, join_and, join_or_words, plural_of,
+                                      upper_first)
+from homekb.kb.knowledge import KnowledgeBase
+from homekb.lang.grounding import Grounder, GroundingError, UnknownWord, WrongType
+from homekb.lang.phrases import NounPhrase
+from homekb.lang.questions import ParsedQuestion, QuestionSyntaxError, looks_like_question, parse_question
+
+if TYPE_CHECKING:
+    from homekb.dialog.conversation import Conversation, Turn
+
+__all__ = ["HomeQuestions", "QuestionRefused", "read_question"]
+
+RDFS_COMMENT = "http://www.w3.org/2000/01/rdf-schema#comment"
+SENSE = HOME_NS + "wordnetSense"
+PERSON = "http://knowrob.org/kb/knowrob.owl#Person"
+TOP_CLASSES = {"http://www.w3.org/2002/07/owl#Thing", "http://knowrob.org/kb/knowrob.owl#SpatialThing"}
+PEOPLE_WORDS = frozenset("people person persons someone somebody anyone anybody everyone everybody "
+                         "man woman men women child children kid kids guest guests".split())
+#: at most this many things are named one by one in an answer
+MAX_NAMED = 8
+#: at most this many classes of the chain above a class are said
+MAX_CHAIN = 4
+
+
+class QuestionRefused(Exception):
+    """A question the robot understood but will not answer (people), with the reason."""
+
+
+def read_question(conversation: Conversation, turn: Turn) -> Interpretation | None:
+    """The conversation's question reader: an answered question, a question not
+    understood (ok False, saying where), or None for a sentence that is no question."""
+    try:
+        parsed = parse_question(turn.text)
+    except QuestionSyntaxError as exc:
+        if not turn.text.strip() or not looks_like_question(turn.text):
+            return None
+        return Interpretation(command=turn.text, kind="question", message=str(exc))
+    result = Interpretation(command=turn.text, kind="question")
+    try:
+        answer = HomeQuestions(conversation.kb, conversation.context.turns, result).answer(parsed)
+    except QuestionRefused as exc:
+        result.message = str(exc)
+        return result
+    result.answer = answer
+    result.ok = True
+    result.message = answer.text
+    return result
+
+
+@dataclass
+class HomeQuestions:
+    """Answers parsed questions over one KB, with the earlier turns of the conversation
+    ("where is it?", "why the shelf?") and the interpretation whose steps it records."""
+
+    kb: KnowledgeBase
+    turns: list[Interpretation] = field(default_factory=list)
+    result: Interpretation | None = None
+    grounder: Grounder = None  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        if self.grounder is None:
+            self.grounder = Grounder(self.kb)
+        if self.result is None:
+            self.result = Interpretation(command="", kind="question")
+
+    def answer(self, q: ParsedQuestion) -> HomeAnswer:
+        return {"where": self._where, "place_check": self._where, "usual_place": self._usual,
+                "contents": self._contents, "exists": self._exists, "count": self._exists,
+                "definition": self._definition, "why": self._why}[q.kind](q)
+
+    # ------------------------------------------------------------------ grounding
+
+    def _step(self, kind: str, text: str) -> None:
+        self.result.record.add(kind, text)
+
+    def _subject(self, q: ParsedQuestion, kind: str) -> tuple[Referent | None, HomeAnswer | None]:
+        """The subject's referent (its own place, if said, left out: the question's place
+        is filtered here, not by the grounder, which keeps a named thing said elsewhere),
+        or the answer that says the word is unknown."""
+        np = q.subject
+        assert np is not None
+        if np.pronoun:
+            ref = self._antecedent()
+            if ref is None:
+                raise QuestionRefused(f"'{np.text}' has nothing to refer to: say which thing, "
+                                      'for example "Where is the book?"')
+            return ref, None
+        if np.text in PEOPLE_WORDS:
+            raise QuestionRefused(_PEOPLE)
+        bare = dataclasses.replace(np, location=None)
+        try:
+            ref = self.grounder.ground(bare, "object")
+        except UnknownWord as exc:
+            return None, self._unknown(kind, exc.words)
+        except WrongType:
+            try:
+                ref = self.grounder.ground(bare, "location")
+            except GroundingError as exc:
+                if self._is_person(bare):
+                    raise QuestionRefused(_PEOPLE) from None
+                return None, HomeAnswer(kind, np.text, f"{upper_first(str(exc))}.")
+        self._step("check", f"Ground '{np.text}': " + (ref.entity.label if ref.kind == "individual"
+                                                        else f"{len(ref.members)} {plural_of(ref.words)}"))
+        return ref, None
+
+    def _is_person(self, np: NounPhrase) -> bool:
+        return any(self.kb.individual_belongs_to_class(e.iri, PERSON)
+                   for e in self.kb.candidates(np.text, kind="individual"))
+
+    def _place(self, np: NounPhrase) -> Referent | HomeAnswer:
+        try:
+            return self.grounder.ground(np, "location")
+        except UnknownWord as exc:
+            return HomeAnswer("contents", np.text, f"I don't know a place called the '{exc.words}'.")
+        except GroundingError as exc:
+            return HomeAnswer("contents", np.text, f"{upper_first(str(exc))}.")
+
+    def _antecedent(self) -> Referent | None:
+        """What "it" means: the subject of the last question, or the object of the last command."""
+        for turn in reversed(self.turns):
+            if turn.answer is not None and getattr(turn.answer, "subject_entity", None) is not None:
+                e = turn.answer.subject_entity
+                return self.grounder.ground(NounPhrase(e.label or e.name), "object") \
+                    if e.label else None
+            for goal in reversed(turn.goals):
+                if goal.object is not None:
+                    return goal.object.referent
+        return None
+
+    def _unknown(self, kind: str, words: str) -> HomeAnswer:
+        self._step("check", f"No concept for '{words}' in the KB")
+        text = (f"I don't know what {a(words)} is. You can teach me with a picture: "
+                f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
+        return HomeAnswer(kind, words, text, (AnswerItem(status="unknown"),))
+
+    # ------------------------------------------------------------------ naming things
+
+    def _names(self, members: tuple[Entity, ...]) -> dict[str, str]:
+        """How to name each thing: its label, with its colour where two share a label."""
+        labels = [m.label or m.name for m in members]
+        if len(set(labels)) < len(labels):
+            self.grounder.facts.prefetch(members)
+        out = {}
+        for m, label in zip(members, labels):
+            if labels.count(label) > 1:
+                colours = self.grounder.facts.of(m).colours
+                out[m.iri] = f"{colours[0]} {label}" if colours else label
+            else:
+                out[m.iri] = label
+        return out
+
+    def _where_text(self, item: AnswerItem, said_room: bool = True) -> str:
+        """"on the kitchen table in the kitchen", "in the fridge", "in the living room"."""
+        if item.place is None:
+            return ""
+        prep = {"isInside": "in", "locatedIn": "in", "inRoom": "in"}.get(item.relation, "on")
+        if item.relation == "hasDefaultLocation" and is_container(item.place.label):
+            prep = "in"
+        if item.relation == "" and item.place is not None and item.room is not None \
+                and item.place.iri == item.room.iri:
+            prep = "in"
+        text = f"{prep} the {item.place.label}"
+        if said_room and item.room is not None and item.room.iri != item.place.iri \
+                and item.room.label not in item.place.label:
+            text += f" in the {item.room.label}"
+        return text
+
+    # ------------------------------------------------------------------ where
+
+    def _located(self, obj: Entity, f: Facts) -> list[AnswerItem]:
+        """Where the KB knows ``obj`` is (one item per place), else where it usually is
+        (status default), else one unknown item."""
+        if f.known:
+            rels = {p.iri: prop.name for p, prop in self.kb.known_locations(obj.iri)}
+            self.grounder.facts.prefetch(f.known)
+            return [AnswerItem(obj, p, self._room_of(p), rels.get(p.iri, "isOn"), "known", 1) for p in f.known]
+        if f.room is not None:
+            return [AnswerItem(obj, f.room, f.room, "locatedIn", "known", 1)]
+        if f.defaults:
+            because = {c.place.iri: c.because.label if c.because else "" for c in self.kb.default_locations(obj.iri)}
+            return [AnswerItem(obj, p, room, "hasDefaultLocation", "default", 1, because.get(p.iri, ""))
+                    for p, room in f.defaults]
+        return [AnswerItem(obj, status="unknown", count=1)]
+
+    def _room_of(self, place: Entity) -> Entity | None:
+        f = self.grounder.facts.of(place)
+        return place if f.is_room else f.room
+
+    def _where(self, q: ParsedQuestion) -> HomeAnswer:
+        kind = "where"
+        ref, unknown = self._subject(q, kind)
+        if unknown is not None:
+            return unknown
+        assert ref is not None
+        if q.kind == "place_check" and q.place is not None:
+            return self._check_place(q, ref)
+        members = ref.members
+        if not members:
+            return HomeAnswer(kind, ref.words, f"I know of no {ref.words} in this house.",
+                              (AnswerItem(ref.entity, status="unknown"),), ref.entity)
+        facts = self.grounder.facts
+        facts.prefetch(members)
+        if all(facts.of(m).is_room or facts.of(m).is_furniture for m in members):
+            return self._where_place(ref)
+        names = self._names(members)
+        items: list[AnswerItem] = []
+        sentences = []
+        for m in members[:MAX_NAMED]:
+            found = self._located(m, facts.of(m))
+            items.extend(found)
+            sentences.append(self._where_sentence(names[m.iri], found))
+        self._step("check", "Check where " + join_and([f"the {names[m.iri]}" for m in members[:MAX_NAMED]])
+                   + f" {'is' if len(members) == 1 else 'are'}")
+        if len(members) > MAX_NAMED:
+            sentences.append(f"and {len(members) - MAX_NAMED} more.")
+        text = " ".join(sentences)
+        if len(members) > 1:
+            lead = f"There are {len(members)} {plural_of(ref.words)}" if not is_mass(ref.words) \
+                else f"There is {ref.words} in {len(members)} places"
+            text = lead + ": " + "; ".join(x[0].lower() + x[1:].rstrip(".") for x in sentences) + "."
+        return HomeAnswer(kind, ref.words, text, tuple(items), ref.entity)
+
+    def _where_sentence(self, name: str, items: list[AnswerItem]) -> str:
+        subject = f"The {name}"
+        if items[0].status == "known":
+            return f"{subject} {are(name)} " + join_and([self._where_text(i) for i in items]) + "."
+        if items[0].status == "default":
+            because = items[0].because
+            rule = f" ({plural_of(name) if not is_plural(name) and not is_mass(name) else name} usually go"
+            rule += f" on {a(because)})" if because else ")"
+            return (f"I don't know where the {name} {are(name)} now; it {'is' if not is_plural(name) else 'are'} "
+                    "usually " + join_or_words([self._where_text(i) for i in items]) + rule + ".") \
+                .replace(" it are ", " they are ")
+        return f"I don't know where the {name} {are(name)}: nobody has told me and I have not seen {_it(name)}."
+
+    def _where_place(self, ref: Referent) -> HomeAnswer:
+        """"Where is the sofa?": a piece of furniture is in a room; a room is a room."""
+        items, parts = [], []
+        for m in ref.members[:MAX_NAMED]:
+            f = self.grounder.facts.of(m)
+            if f.is_room:
+                items.append(AnswerItem(m, m, m, "", "known", 1))
+                parts.append(f"The {m.label} is a room of this house.")
+            elif f.room is not None:
+                items.append(AnswerItem(m, f.room, f.room, "locatedIn", "known", 1))
+                parts.append(f"The {m.label} {are(m.label)} in the {f.room.label}.")
+            else:
+                items.append(AnswerItem(m, status="unknown", count=1))
+                parts.append(f"I don't know which room the {m.label} is in.")
+        return HomeAnswer("where", ref.words, " ".join(dict.fromkeys(parts)), tuple(items), ref.entity)
+
+    def _check_place(self, q: ParsedQuestion, ref: Referent) -> HomeAnswer:
+        """"Is the milk in the fridge?": yes (known), probably (its default place), no (it is
+        known elsewhere: where), or I don't know."""
+        where = self._place(q.place.phrase)
+        if isinstance(where, HomeAnswer):
+            return dataclasses.replace(where, kind="where", subject=ref.words)
+        places = {p.iri for p in where.members}
+        facts = self.grounder.facts
+        facts.prefetch(ref.members)
+        items, yes, maybe = [], [], []
+        names = self._names(ref.members)
+        for m in ref.members:
+            found = self._located(m, facts.of(m))
+            items.extend(found)
+            at = [i for i in found if i.place is not None and (i.place.iri in places or
+                                                               (i.room is not None and i.room.iri in places))]
+            if at and at[0].status == "known":
+                yes.append(m)
+            elif at:
+                maybe.append(m)
+        said = where.describe() if where.kind == "individual" else f"the {where.words}"
+        prep = q.place.preposition
+        if yes:
+            text = f"Yes, the {names[yes[0].iri]} {are(names[yes[0].iri])} {prep} {said}."
+        elif maybe:
+            text = (f"Probably: I have not seen the {names[maybe[0].iri]} there, but "
+                    f"{'they are' if is_plural(names[maybe[0].iri]) else 'it is'} usually {prep} {said}.")
+        else:
+            known = [i for i in items if i.status == "known"]
+            if known:
+                text = f"No, as far as I know the {names[known[0].entity.iri]} {are(names[known[0].entity.iri])} " \
+                       + self._where_text(known[0]) + "."
+            else:
+                text = f"I don't know: I don't know where the {ref.words} {are(ref.words)}."
+        return HomeAnswer("where", ref.words, text, tuple(items), ref.entity, where.entity)
+
+    # ------------------------------------------------------------------ usual place
+
+    def _usual(self, q: ParsedQuestion) -> HomeAnswer:
+        kind = "usual_place"
+        ref, unknown = self._subject(q, kind)
+        if unknown is not None:
+            return unknown
+        assert ref is not None
+        facts = self.grounder.facts
+        facts.prefetch(ref.members)
+        items: list[AnswerItem] = []
+        for m in ref.members:
+            f = facts.of(m)
+            if f.defaults:
+                because = {c.place.iri: c.because.label if c.because else ""
+                           for c in self.kb.default_locations(m.iri)}
+                items.extend(AnswerItem(m, p, room, "hasDefaultLocation", "default", 1, because.get(p.iri, ""))
+                             for p, room in f.defaults)
+        self._step("infer", f"Infer where {ref.describe()} usually {'is' if ref.unique else 'are'}")
+        label = ref.entity.label or ref.words
+        if ref.kind == "individual":
+            subject, verb = f"The {label}", ("go" if is_plural(label) else "goes")
+        else:
+            label = ref.words
+            subject, verb = upper_first(label if is_mass(label) else plural_of(label)), \
+                ("goes" if is_mass(label) else "go")
+        if not items:
+            known = [i for m in ref.members[:MAX_NAMED] for i in self._located(m, facts.of(m)) if i.status == "known"]
+            text = f"I don't know of a usual place for {subject[0].lower() + subject[1:]}."
+            if known:
+                text += " Right now: " + join_and([f"the {self._names(ref.members)[i.entity.iri]} "
+                                                   f"{are(i.entity.label)} " + self._where_text(i) for i in known[:MAX_NAMED]]) + "."
+            return HomeAnswer(kind, ref.words, text, tuple(known) or (AnswerItem(ref.entity, status="unknown"),),
+                              ref.entity)
+        places = list(dict.fromkeys(self._where_text(i) for i in items))
+        because = list(dict.fromkeys(i.because for i in items if i.because))
+        text = f"{subject} usually {verb} " + join_or_words(places) + "."
+        if because:
+            text = text[:-1] + f" ({'its' if ref.kind == 'individual' and not is_plural(label) else 'their'} " \
+                "default location: " + join_or_words([a(b) for b in because]) + ")."
+        if ref.kind == "individual" and facts.of(ref.entity).known:
+            now = self._located(ref.entity, facts.of(ref.entity))
+            text += f" Right now it is {self._where_text(now[0])}."
+        return HomeAnswer(kind, ref.words, text, tuple(items), ref.entity)
+
+    # ------------------------------------------------------------------ contents
+
+    def _contents(self, q: ParsedQuestion) -> HomeAnswer:
+        assert q.place is not None
+        where = self._place(q.place.phrase)
+        if isinstance(where, HomeAnswer):
+            return where
+        items: list[AnswerItem] = []
+        parts = []
+        for p in where.members[:MAX_NAMED]:
+            f = self.grounder.facts.of(p)
+            things = self._things_at(p, f.is_room)
+            self._step("check", f"Check what is known to be {'in' if f.is_room else q.place.preposition} "
+                       f"the {p.label}: {len(things)} things")
+            room = p if f.is_room else f.room
+            for thing, rel in things:
+                items.append(AnswerItem(thing, p, room, rel, "known", 1))
+            names = self._names(tuple(t for t, _ in things))
+            prep = "in" if f.is_room or all(r == "isInside" for _, r in things) and things else q.place.preposition
+            said = f"the {p.label}" + (f" in the {room.label}" if len(where.members) > 1 and room is not None
+                                       and room.iri != p.iri and room.label not in p.label else "")
+            if not things:
+                parts.append(f"I know of nothing {prep} {said}.")
+                continue
+            listed = [a(names[t.iri]) for t, _ in things[:MAX_NAMED * 2]]
+            if len(things) > MAX_NAMED * 2:
+                listed.append(f"{len(things) - MAX_NAMED * 2} more things")
+            first = names[things[0][0].iri]
+            verb = "is" if len(things) == 1 and not is_plural(first) else "are"
+            parts.append(f"{upper_first(prep)} {said} there {verb} " + join_and(listed) + ".")
+        return HomeAnswer("contents", q.place.phrase.text, " ".join(parts), tuple(items), None, where.entity,
+                          len(items))
+
+    def _things_at(self, place: Entity, is_room: bool) -> list[tuple[Entity, str]]:
+        """The things the KB knows to be on or in a piece of furniture, or in a room."""
+        if is_room:
+            found = self.kb.ask(f"GraspableObject and (locatedIn value <{place.iri}>)").results
+            return [(e, "locatedIn") for e in found]
+        out: list[tuple[Entity, str]] = []
+        for prop in ("isOn", "isInside"):
+            rows = self.kb.query(f"triple(X, home:{prop}, <{place.iri}>)").rows
+            out.extend((r[0], prop) for r in rows if isinstance(r[0], Entity))
+        seen: dict[str, tuple[Entity, str]] = {}
+        for e, prop in out:
+            seen.setdefault(e.iri, (e, prop))
+        return sorted(seen.values(), key=lambda t: t[0].label)
+
+    # ------------------------------------------------------------------ exists / how many
+
+    def _exists(self, q: ParsedQuestion) -> HomeAnswer:
+        """"Is there any milk?", "How many cups are in the kitchen?": the things of the
+        subject's kind the KB knows, at the place asked about when one is; those believed
+        there by default are "probably"; those of unknown place are said to be unknown."""
+        kind = "exists" if q.kind == "exists" else "count"
+        ref, unknown = self._subject(q, kind)
+        if unknown is not None:
+            return unknown
+        assert ref is not None
+        located = q.place or (q.subject.location if q.subject is not None else None)
+        where = self._place(located.phrase) if located is not None else None
+        if isinstance(where, HomeAnswer):
+            return dataclasses.replace(where, kind=kind, subject=ref.words)
+        facts = self.grounder.facts
+        facts.prefetch(ref.members)
+        label = ref.words if ref.kind == "class" else (ref.entity.label or ref.words)
+        names = self._names(ref.members)
+        per = {m.iri: self._located(m, facts.of(m)) for m in ref.members}
+        first = {iri: found[0] for iri, found in per.items()}
+        if where is None:
+            said = ""
+            counted = list(ref.members)
+            maybe: list[Entity] = []
+        else:
+            places = {p.iri for p in where.members}
+
+            def at(i: AnswerItem) -> bool:
+                return i.place is not None and (i.place.iri in places or (i.room is not None and i.room.iri in places))
+            counted = [m for m in ref.members if per[m.iri][0].status == "known" and any(at(i) for i in per[m.iri])]
+            maybe = [m for m in ref.members if per[m.iri][0].status == "default" and any(at(i) for i in per[m.iri])]
+            said = f" {located.preposition} " + (where.describe() if where.kind == "individual" else f"the {where.words}")
+        n = len(counted)
+        self._step("check", f"Count {plural_of(ref.words)}{said}: {n}"
+                   + (f", {len(maybe)} more by their default place" if maybe else ""))
+        mass, many = is_mass(label), is_plural(label)
+
+        def described(m: Entity) -> str:
+            i = first[m.iri]
+            if i.status == "known":
+                return f"the {names[m.iri]} " + self._where_text(i, said_room=not said)
+            if i.status == "default":
+                return f"the {names[m.iri]}, whose place I don't know (usually " + self._where_text(i) + ")"
+            return f"the {names[m.iri]}, whose place I don't know"
+
+        if n:
+            items = tuple(i for m in counted for i in per[m.iri])
+            listing = join_and([described(m) for m in counted[:MAX_NAMED]])
+            if len(counted) > MAX_NAMED:
+                listing += f" and {len(counted) - MAX_NAMED} more"
+            if mass or many or n == 1:
+                thing = label if mass or many else (a(label) if kind == "exists" else count_phrase(1, label))
+                i = first[counted[0].iri]
+                where_said = said or (" " + self._where_text(i) if i.status == "known" else "")
+                head = f"there {'are' if many else 'is'} {thing}{where_said}"
+                text = ("Yes, " if kind == "exists" else "") + head
+                text = upper_first(text) + ("" if i.status == "known" or said else
+                                            ", but I don't know where" + (f" (usually {self._where_text(i)})"
+                                                                          if i.status == "default" else ""))
+                text += "."
+            else:
+                head = f"there are {count_phrase(n, label)}{said}"
+                text = upper_first(("Yes, " if kind == "exists" else "") + head) + f": {listing}."
+            return HomeAnswer(kind, ref.words, text, items, ref.entity,
+                              where.entity if where is not None else None, n)
+        if maybe:
+            places_said = join_or_words(list(dict.fromkeys(self._where_text(first[m.iri]) for m in maybe)))
+            what = label if mass or many else (a(label) if len(maybe) == 1 else count_phrase(len(maybe), label))
+            text = (f"Probably: I have not seen {what}{said}, but "
+                    f"{'it is' if len(maybe) == 1 and not many else 'they are'} usually {places_said}.")
+            items = tuple(i for m in maybe for i in per[m.iri])
+            return HomeAnswer(kind, ref.words, text, items, ref.entity, where.entity if where else None, 0)
+        none = f"there {'is' if mass else 'are'} {count_phrase(0, label)}{said}"
+        if not ref.members:
+            none += " in this house" if not said else ""
+        text = ("No, as far as I know " if kind == "exists" else "As far as I know ") + none + "."
+        elsewhere = [m for m in ref.members if first[m.iri].status == "known"]
+        if elsewhere:
+            text += " " + upper_first(join_and([f"the {names[m.iri]} {are(names[m.iri])} "
+                                                + self._where_text(first[m.iri]) for m in elsewhere[:MAX_NAMED]])) + "."
+        lost = [m for m in ref.members if first[m.iri].status != "known"]
+        if lost:
+            text += f" I don't know where the {names[lost[0].iri] if len(lost) == 1 else plural_of(label)} " \
+                    f"{are(names[lost[0].iri]) if len(lost) == 1 else 'are'}, though."
+        items = tuple(i for m in ref.members for i in per[m.iri]) or (AnswerItem(ref.entity, status="unknown"),)
+        return HomeAnswer(kind, ref.words, text, items, ref.entity, where.entity if where else None, 0)
+
+    # ------------------------------------------------------------------ what is a X
+
+    def _definition(self, q: ParsedQuestion) -> HomeAnswer:
+        kind = "definition"
+        np = q.subject
+        assert np is not None
+        if np.pronoun:
+            ref = self._antecedent()
+            if ref is None:
+                raise QuestionRefused(f"'{np.text}' has nothing to refer to: say which thing.")
+            words = ref.words
+        else:
+            words = np.text
+        found, singular = self.grounder._lookup(words)
+        if singular is not None:
+            words = singular
+        if not found:
+            if words in PEOPLE_WORDS:
+                raise QuestionRefused(_PEOPLE)
+            return self._unknown(kind, words)
+        classes = [e for e, k in found if k == "class"]
+        individuals = [e for e, k in found if k == "individual"]
+        definite = np.determiner in ("the", "my", "this", "that", "your", "our")
+        if individuals and (definite or not classes):
+            return self._what_individual(words, individuals)
+        cls = classes[0]
+        chain = self._chain(cls)
+        gloss, source = self._gloss(cls)
+        self._step("check", f"Look up the class {cls.label}: " + " < ".join(c.label for c in chain))
+        members = self.kb.ask(f"<{cls.iri}>").results
+        kinds = ", ".join(a(c.label) for c in chain[:MAX_CHAIN])
+        text = f"{upper_first(a(words))} is " + (f"a kind of {chain[0].label}" if chain else "a thing I know")
+        if len(chain) > 1:
+            text += " (" + ", ".join(c.label for c in chain[1:MAX_CHAIN]) + ")"
+        text += "."
+        if gloss:
+            text += f" {source}: {gloss}."
+        if members:
+            text += f" I know of {count_phrase(len(members), cls.label or words)} in this house." \
+                if not is_mass(cls.label or words) else " There is some in this house."
+        item = AnswerItem(cls, status="known", count=len(members), classes=tuple(chain), gloss=gloss,
+                          because=kinds)
+        return HomeAnswer(kind, words, text, (item,), cls, count=len(members))
+
+    def _what_individual(self, words: str, individuals: list[Entity]) -> HomeAnswer:
+        parts, items = [], []
+        for e in individuals[:MAX_NAMED]:
+            cls = self.kb.get_first_type_of_individual(e.iri, True) if hasattr(self.kb, "get_first_type_of_individual") else None
+            chain = ([cls] + self._chain(cls)) if cls is not None else []
+            gloss, source = self._gloss(cls) if cls is not None else ("", "")
+            what = a(cls.label) if cls is not None else "a thing"
+            parts.append(f"The {e.label} is {what}" + (f" ({source}: {gloss})" if gloss else "") + ".")
+            items.append(AnswerItem(e, status="known", count=1, classes=tuple(chain[:MAX_CHAIN + 1]), gloss=gloss))
+        return HomeAnswer("definition", words, " ".join(parts), tuple(items), individuals[0], count=len(individuals))
+
+    def _chain(self, cls: Entity) -> list[Entity]:
+        """The classes above ``cls``, nearest first (the first stated superclass each time),
+        up to a top class."""
+        chain: list[Entity] = []
+        seen = {cls.iri}
+        current = cls
+        for _ in range(MAX_CHAIN + 2):
+            ups = [s for s in self.kb.get_super_classes_of_class(f"<{current.iri}>", direct=True)
+                   if s.iri not in seen and s.iri not in TOP_CLASSES]
+            if not ups:
+                break
+            current = ups[0]
+            seen.add(current.iri)
+            chain.append(current)
+        return chain
+
+    def _gloss(self, cls: Entity) -> tuple[str, str]:
+        """The class's gloss and where it comes from: its rdfs:comment (a learned class keeps
+        its sense's gloss there), its WordNet sense, else WordNet's first sense of its label."""
+        rows = self.kb.query(f"triple(<{cls.iri}>, rdfs:comment, G)").rows
+        for row in rows:
+            value = getattr(row[0], "value", None)
+            if value:
+                return str(value), "WordNet" if self._sense(cls) else "In the ontology"
+        try:
+            from homekb.lang.wordnet import wordnet
+            wn = wordnet()
+            sense = self._sense(cls)
+            if sense:
+                return wn.synset(sense).definition(), "WordNet"
+            synsets = wn.synsets((cls.label or cls.name).replace(" ", "_"), pos="n")
+            if synsets:
+                return synsets[0].definition(), f"WordNet's first sense of '{cls.label}'"
+        except (RuntimeError, ValueError, LookupError):
+            pass
+        return "", ""
+
+    def _sense(self, cls: Entity) -> str | None:
+        rows = self.kb.query(f"triple(<{cls.iri}>, <{SENSE}>, S)").rows
+        for row in rows:
+            value = getattr(row[0], "value", None)
+            if value:
+                return str(value)
+        return None
+
+    # ------------------------------------------------------------------ why
+
+    def _why(self, q: ParsedQuestion) -> HomeAnswer:
+        kind = "why"
+        plan_turn = next((t for t in reversed(self.turns) if t.kind == "command" and t.plan), None)
+        if plan_turn is None:
+            return HomeAnswer(kind, q.subject.text if q.subject else "there",
+                              "I have not chosen any place in this conversation yet: ask me why after "
+                              "a command, for example \"Bring me the book\" and then \"Why the shelf?\".",
+                              (AnswerItem(status="unknown"),))
+        subs = [s for s in plan_turn.plan if s.action in ("find", "place") and s.target is not None]
+        if not subs:
+            subs = [s for s in plan_turn.plan if s.target is not None]
+        chosen = subs[-1:] if subs else []
+        said = "there"
+        np = q.subject
+        if np is not None and not np.pronoun and np.text not in ("one", "place", "that one"):
+            where = self._place(np)
+            if isinstance(where, HomeAnswer):
+                return dataclasses.replace(where, kind=kind)
+            places = {p.iri for p in where.members}
+            matching = [s for s in subs if s.target.iri in places or (s.room is not None and s.room.iri in places)]
+            said = f"the {where.words}"
+            if not matching:
+                went = join_and([f"the {s.target.label}" for s in subs]) or "nowhere"
+                return HomeAnswer(kind, where.words, f"I did not choose {said} for \"{plan_turn.command}\": "
+                                  f"I chose {went}.", (AnswerItem(where.entity, status="unknown"),))
+            chosen = matching[:1]
+        if not chosen:
+            return HomeAnswer(kind, said, f"The plan for \"{plan_turn.command}\" goes to no place I chose.",
+                              (AnswerItem(status="unknown"),))
+        sub = chosen[0]
+        return self._why_subtask(plan_turn, sub)
+
+    def _why_subtask(self, turn: Interpretation, sub) -> HomeAnswer:
+        place, obj = sub.target, sub.obj
+        room = sub.room
+        steps = [s.description for s in turn.record.steps if s.kind in ("check", "infer")
+                 and (obj is None or obj.label in s.description or place.label in s.description)]
+        told = [ex for ex in turn.record.transcript if ex.answer]
+        at = f"the {place.label}" + (f" in the {room.label}" if room is not None and room.iri != place.iri
+                                     and room.label not in place.label else "")
+        if sub.action == "place" or obj is None:
+            text = f"You asked me to {'put' if sub.action == 'place' else 'go to'} it there: \"{turn.command}\"."
+            if sub.action == "place" and obj is not None:
+                text = f"You asked me to put the {obj.label} on {at}: \"{turn.command}\"."
+            item = AnswerItem(obj, place, room, "", "known", 1, "your command")
+            return HomeAnswer("why", place.label, text, (item,), place)
+        f = self.grounder.facts.of(obj)
+        rels = {p.iri: prop.name for p, prop in self.kb.known_locations(obj.iri)} if f.known else {}
+        if place.iri in rels:
+            rel = rels[place.iri]
+            text = (f"Because I know the {obj.label} {are(obj.label)} {'in' if rel == 'isInside' else 'on'} {at}: "
+                    "it is a fact in my knowledge base (stated or seen).")
+            item = AnswerItem(obj, place, room, rel, "known", 1, f"{obj.name} {rel} {place.name}")
+        elif any(p.iri == place.iri for p, _ in f.defaults):
+            cands = [c for c in self.kb.default_locations(obj.iri) if c.place.iri == place.iri]
+            filler = cands[0].because.label if cands and cands[0].because else ""
+            cls = self.kb.get_first_type_of_individual(obj.iri, True)
+            kind_label = cls.label if cls is not None else obj.label
+            text = (f"Because I don't know where the {obj.label} {are(obj.label)} now, but {plural_of(kind_label)} "
+                    f"usually go on {a(filler) if filler else 'it'} (the default location of "
+                    f"{plural_of(kind_label)}), and {at} is {a(filler) if filler else 'such a place'}.")
+            if told:
+                text += f" You told me: \"{told[-1].answer}\"."
+            item = AnswerItem(obj, place, room, "hasDefaultLocation", "default", 1,
+                              f"{kind_label} hasDefaultLocation some {filler}" if filler else "default location")
+        elif told:
+            text = f"Because you told me: \"{told[-1].answer}\" (to \"{told[-1].question}\")."
+            item = AnswerItem(obj, place, room, "", "known", 1, f"you said: {told[-1].answer}")
+        else:
+            text = f"Because you asked me to look there: \"{turn.command}\"."
+            item = AnswerItem(obj, place, room, "", "known", 1, "your command")
+        if steps:
+            item = dataclasses.replace(item, because=item.because + " | steps: " + " / ".join(steps[:4]))
+        return HomeAnswer("why", place.label, text, (item,), place)
+
+
+def _it(name: str) -> str:
+    return "them" if is_plural(name) else "it"
+
+
+_PEOPLE = ("I can't answer questions about people: I only know the things in the house, their places "
+           "and what they are.")
