@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from homekb.api.goals import Interpretation
 from homekb.api.questions import User
+from homekb.dialog.home_questions import read_question
 from homekb.dialog.interpret import Interpreter
 from homekb.kb.knowledge import KnowledgeBase
 
@@ -60,7 +61,7 @@ def read_command(conversation: Conversation, turn: Turn) -> Interpretation:
 
 
 #: The readers, in the order a sentence is offered to them; read_command takes whatever is left.
-READERS: list[Reader] = [read_command]
+READERS: list[Reader] = [read_question, read_command]
 
 
 class Conversation:
