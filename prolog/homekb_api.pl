@@ -31,6 +31,7 @@ homekb.lang.manchester produces.
 :- use_module(consistency).
 :- use_module(home_knowledge).
 :- use_module(kb_query).
+:- use_module(kb_memory).
 
 %!  api(+Request, -Response) is det.
 %!  api(+Request, -Response, -Sync) is det.
@@ -96,7 +97,7 @@ budget(M, Args, Seconds, Inferences) :-
     Inferences is round(Inferences0 * Scale).
 
 write_size(M, Args, N) :-
-    memberchk(M-Key, [assert_triples-triples, retract_triples-triples, tell-statements]),
+    memberchk(M-Key, [assert_triples-triples, retract_triples-triples, tell-statements, remember-events]),
     get_dict(Key, Args, L), is_list(L), !,
     length(L, N).
 write_size(_, _, 0).
@@ -232,6 +233,55 @@ call_method(known_locations, A, R) :-
     findall(_{place: PE, property: PrE},
             ( known_location(O, P, Pr), entity(P, PE), entity(Pr, PrE) ), R).
 
+
+% Memory (kb_memory.pl): where things were, when, and who said so
+call_method(remember, A, R) :-
+    (   get_dict(events, A, L), is_list(L) -> true
+    ;   throw(error(existence_error(key, events, A), _))
+    ),
+    length(L, Len),
+    (   Len =< 10000 -> true
+    ;   format(string(Msg), "at most 10,000 memory events a write, not ~D", [Len]),
+        throw(homekb_error(invalid_argument, Msg))
+    ),
+    get_time(Now),
+    foldl(json_event(Now), L, Evs, 1, _),
+    memory_write_ops(Evs, Ops, NowTs),
+    (   Ops == [] -> true ; guarded_write(NowTs, Ops) ),
+    length(NowTs, Moved),
+    R = _{recorded: Len, moved: Moved}.
+call_method(beliefs, A, R) :-
+    ref_arg(A, object, individual, O), time_arg(A, now, Now),
+    memory_beliefs(O, Now, Ranked),
+    maplist([S-P, D]>>placement_dict(P, S, D), Ranked, R).
+call_method(where_was, A, R) :-
+    ref_arg(A, object, individual, O),
+    (   get_dict(at, A, T0), number(T0) -> T = T0
+    ;   throw(error(type_error(time, A.get(at, null)), at))
+    ),
+    memory_at(O, T, Ps), placement_dicts(Ps, R).
+call_method(last_seen, A, R) :-
+    ref_arg(A, object, individual, O),
+    memory_last_seen(O, Ps), placement_dicts(Ps, R).
+call_method(seen_at, A, R) :-
+    ref_arg(A, place, individual, P),
+    opt_time_arg(A, since, From), opt_time_arg(A, until, To),
+    memory_seen_at(P, From, To, Ps), placement_dicts(Ps, R).
+call_method(history, A, R) :-
+    ref_arg(A, object, individual, O),
+    (   get_dict(limit, A, Lim) -> true ; Lim = 100 ),
+    (   integer(Lim), between(1, 100000, Lim) -> true
+    ;   format(string(Msg), "limit must be a whole number from 1 to 100000, not ~q", [Lim]),
+        throw(homekb_error(invalid_argument, Msg))
+    ),
+    memory_history(O, Lim, Ps), placement_dicts(Ps, R).
+call_method(compact_history, A, R) :-
+    (   get_dict(before, A, B), number(B) -> true
+    ;   throw(error(type_error(time, A.get(before, null)), before))
+    ),
+    memory_compact_ops(B, Ops, r(Folded, Summaries)),
+    (   Ops == [] -> true ; kb_write(Ops) ),
+    R = _{folded: Folded, summaries: Summaries}.
 
 call_method(facts, A, R) :-
     (   get_dict(things, A, L), is_list(L) -> true
@@ -387,6 +437,71 @@ focus(Ts, Focus) :-
 		 /*******************************
 		 *          ARGUMENTS           *
 		 *******************************/
+
+%   json_event(+Now, +JSON, -Event, +I0, -I): one event of a remember request
+%   (the I-th, for the error), names resolved, values checked.
+json_event(Now, J, ev(O, Rel, Place, Src, Ag, C, T, L), I, I1) :-
+    I1 is I + 1,
+    (   is_dict(J) -> true ; event_error(I, "not an object") ),
+    ref_arg(J, object, individual, O),
+    (   get_dict(source, J, S0) -> true ; S0 = "saw" ),
+    (   text(S0), atom_string(Src, S0), memberchk(Src, [saw, said, imported]) -> true
+    ;   event_error(I, "source must be saw, said or imported")
+    ),
+    (   get_dict(place, J, PJ), PJ \== null -> ref_arg(J, place, individual, Place) ; Place = none ),
+    (   get_dict(relation, J, R0), R0 \== null -> true ; R0 = "on" ),
+    (   text(R0), atom_string(RA, R0), relation_iri(RA, Place, Rel) -> true
+    ;   event_error(I, "relation must be on, in or room (with a place), or gone (without one)")
+    ),
+    (   Place == none, Src \== saw, Rel \== gone
+    ->  event_error(I, "a claim without a place must say relation gone")
+    ;   true
+    ),
+    (   get_dict(agent, J, A0), A0 \== null
+    ->  (   text(A0), atom_string(Ag, A0), atom_length(Ag, AL), AL =< 200 -> true
+        ;   event_error(I, "agent must be a name of at most 200 characters")
+        )
+    ;   Src == saw -> Ag = robot
+    ;   Ag = user
+    ),
+    (   get_dict(confidence, J, C0), C0 \== null
+    ->  (   number(C0), C0 >= 0, C0 =< 1 -> C = C0
+        ;   event_error(I, "confidence must be a number from 0 to 1")
+        )
+    ;   kb_memory_confidence(Src, C)
+    ),
+    (   get_dict(at, J, T0), T0 \== null
+    ->  (   number(T0), T0 >= 0, T0 =< 1.0e11 -> T = T0
+        ;   event_error(I, "at must be seconds since the epoch")
+        )
+    ;   T = Now
+    ),
+    (   get_dict(label, J, L0), L0 \== null
+    ->  (   text(L0), atom_string(L, L0), atom_length(L, LL), LL =< 200 -> true
+        ;   event_error(I, "label must be text of at most 200 characters")
+        )
+    ;   L = none
+    ).
+
+event_error(I, Text) :-
+    format(string(Msg), "memory event ~w: ~w", [I, Text]),
+    throw(homekb_error(invalid_argument, Msg)).
+
+relation_iri(gone, none, gone) :- !.
+relation_iri(R, Place, P) :- Place \== none, now_property(R, P).
+
+kb_memory_confidence(saw, 1.0).
+kb_memory_confidence(said, 0.8).
+kb_memory_confidence(imported, 0.7).
+
+time_arg(A, K, T) :-
+    (   get_dict(K, A, T0), number(T0) -> T = T0 ; get_time(T) ).
+
+opt_time_arg(A, K, T) :-
+    (   get_dict(K, A, T0), T0 \== null
+    ->  ( number(T0) -> T = T0 ; throw(error(type_error(time, T0), K)) )
+    ;   T = none
+    ).
 
 text_arg(A, K, V) :-
     (   get_dict(K, A, S)
@@ -612,15 +727,42 @@ class_valued(P) :- rdf_equal(P, owl:disjointWith).
 
 entities(Is, R) :- maplist(entity, Is, R).
 
+placement_dicts(Ps, R) :- maplist([P, D]>>placement_dict(P, null, D), Ps, R).
+
+%   A placement as JSON: the object and place as entities, the relation as
+%   on / in / room / gone, times as seconds or null.
+placement_dict(pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label), Score,
+               _{object: OE, relation: RJ, place: PE, source: Src, agent: AJ, confidence: C,
+                 since: SJ, until: UJ, last_seen: LJ, count: Count, label: LbJ, score: Score}) :-
+    entity(O, OE),
+    ( Rel == gone -> RJ = gone ; now_property(RJ, Rel) -> true ; RJ = on ),
+    ( Place == none -> PE = null ; entity(Place, PE) ),
+    maplist(null_none, [Ag, Since, Until, Last, Label], [AJ0, SJ, UJ, LJ, LbJ0]),
+    ( AJ0 == null -> AJ = null ; atom_string(AJ0, AJ) ),
+    ( LbJ0 == null -> LbJ = null ; atom_string(LbJ0, LbJ) ).
+
+null_none(none, null) :- !.
+null_none(X, X).
+
 % facts(+IRI, -Dict): what the dialog needs to know of one thing, in one go.
 thing_facts(I, _{iri: I, label: L, name: N, is: Is, room: RoomE, known: Known,
-                 defaults: Defaults, colours: Colours, x: X, y: Y}) :-
+                 defaults: Defaults, colours: Colours, x: X, y: Y,
+                 beliefs: Beliefs, elsewhere: Elsewhere}) :-
     entity(I, _{iri: _, name: N, label: L}),
     findall(K, ( member(K-Local, [graspable-'GraspableObject', furniture-'Furniture',
                                   room-'Room']),
                  home_iri(Local, C), instance_of(I, C) ), Is),
     (   room_of(I, Rm) -> entity(Rm, RoomE) ; RoomE = null ),
-    findall(PE, ( known_location(I, P, _), entity(P, PE) ), Known0), list_to_set(Known0, Known),
+    % Known places best belief first (kb_memory.pl's ranking), then any other
+    % place the reasoner infers; where else to look, from the history.
+    get_time(Now),
+    memory_beliefs(I, Now, Ranked),
+    findall(P, ( member(_-pl(_, _, _, P, _, _, _, _, _, _, _, _), Ranked), P \== none ), Believed),
+    findall(P, known_location(I, P, _), Inferred),
+    append(Believed, Inferred, KnownIs0), list_to_set(KnownIs0, KnownIs),
+    maplist(entity, KnownIs, Known),
+    maplist([S-P, D]>>placement_dict(P, S, D), Ranked, Beliefs),
+    memory_elsewhere(I, Now, KnownIs, ElseIs), entities(ElseIs, Elsewhere),
     findall(_{place: PE, room: RE},
             ( default_location(I, P, _), entity(P, PE),
               ( room_of(P, R) -> entity(R, RE) ; RE = null ) ), Defaults),

@@ -32,7 +32,8 @@
 :- use_module(consistency).
 :- use_module(home_knowledge).
 :- use_module(kb_query).
-:- use_module(homekb_api, [checked_assert/3]).
+:- use_module(homekb_api, [checked_assert/3, api_call/3]).
+:- use_module(kb_memory).
 
 :- rdf_portray_as(prefix:id).
 
@@ -172,6 +173,20 @@ help_line('label(+X, -L)',             'the label of an entity',
           'label(hw:bottle_of_water, L).').
 help_line('named(+Text, -IRI)',        'the entity a name denotes',
           'named("bottle of water", IRI).').
+help_line('saw(+O, +Place)',           'the robot saw O on Place now (memory, journaled)',
+          'saw(hw:soda, hw:dining_table).').
+help_line('said(+O, +Place, +Who)',    'Who says O is on Place now (a claim, kept apart)',
+          'said(hw:soda, hw:coffee_table, "Ana").').
+help_line('beliefs(+O, -Bs)',          'what is believed of O now, best first: Score-Source-Place',
+          'beliefs(hw:soda, Bs).').
+help_line('where_was(+O, +Time, -Ps)', 'where O was at Time (seconds since the epoch): Source-Place',
+          'get_time(T), where_was(hw:soda, T, Ps).').
+help_line('last_seen(+O, -P, -Time)',  'where and when the robot last saw O',
+          'last_seen(hw:soda, P, T).').
+help_line('seen_at(+Place, -Os)',      'what the robot saw at Place: Object-Time pairs',
+          'seen_at(hw:dining_table, Os).').
+help_line('history(+O, -Ps)',          'O\'s placements by time: Source-Place-Since-Until',
+          'history(hw:soda, Ps).').
 help_line('check',                     'print the consistency report',
           'check.').
 help_line('export(+File)',             'write the KB as Turtle',
@@ -370,6 +385,39 @@ label(X0, L) :-
 named(Text, IRI) :-
     kb_sync, need(named/2, 1, Text),
     in(named/2, ( repl_arg([], Text, Ref), kb_query_resolve(any, Ref, IRI) )).
+% Memory (kb_memory.pl): writes go through the API's remember (checked, journaled).
+saw(O0, P0) :- remember(saw/2, O0, P0, saw, robot).
+said(O0, P0, Who) :- need(said/3, 3, Who), remember(said/3, O0, P0, said, Who).
+
+remember(PI, O0, P0, Src, Who) :-
+    kb_sync, need(PI, 1, O0), need(PI, 2, P0),
+    in(PI, ( iri(individual, O0, O), iri(individual, P0, P) )),
+    atom_string(Src, SrcS), format(string(WhoS), "~w", [Who]),
+    in(PI, api_call(remember, _{events: [_{object: _{iri: O}, place: _{iri: P}, source: SrcS, agent: WhoS}]}, _)),
+    format("remembered: ~p ~w ~p~n", [O, Src, P]).
+
+beliefs(O0, Bs) :-
+    kb_sync, need(beliefs/2, 1, O0), in(beliefs/2, iri(individual, O0, O)),
+    get_time(Now), memory_beliefs(O, Now, Ranked),
+    findall(S-Src-P, ( member(S0-pl(_, _, _, P, Src, _, _, _, _, _, _, _), Ranked), S is round(S0 * 1000) / 1000 ), Bs).
+where_was(O0, T, Ps) :-
+    kb_sync, need(where_was/3, 1, O0), need(where_was/3, 2, T),
+    in(where_was/3, iri(individual, O0, O)),
+    memory_at(O, T, Pls),
+    findall(Src-P, member(pl(_, _, _, P, Src, _, _, _, _, _, _, _), Pls), Ps).
+last_seen(O0, P, T) :-
+    kb_sync, need(last_seen/3, 1, O0), in(last_seen/3, iri(individual, O0, O)),
+    memory_last_seen(O, [pl(_, _, _, P, _, _, _, Since, _, Last, _, _)]),
+    ( Last \== none -> T = Last ; T = Since ).
+seen_at(P0, Os) :-
+    kb_sync, need(seen_at/2, 1, P0), in(seen_at/2, iri(individual, P0, P)),
+    memory_seen_at(P, none, none, Pls),
+    findall(O-T, ( member(pl(_, O, _, _, _, _, _, S, _, L, _, _), Pls), ( L \== none -> T = L ; T = S ) ), Os).
+history(O0, Ps) :-
+    kb_sync, need(history/2, 1, O0), in(history/2, iri(individual, O0, O)),
+    memory_history(O, 100000, Pls),
+    findall(Src-P-S-U, member(pl(_, _, _, P, Src, _, _, S, U, _, _, _), Pls), Ps).
+
 check :-
     kb_sync, kb_violations(Vs),
     (   Vs == []

@@ -18,12 +18,14 @@ from homekb.api import errors
 from homekb.api.errors import PlaceNotUnderstood
 from homekb.api.goals import Interpretation
 from homekb.api.learned import LearnReport
+from homekb.api.memory import PlaceEvent
 from homekb.api.questions import User
 from homekb.api.robot import RobotAPI
 from homekb.api.types import Place
-from homekb.api.vocab import HOME_NS, OBSERVATIONS_GRAPH
+from homekb.api.vocab import HOME_NS
 
-#: How an observed relation is stated: on a furniture, inside one, on the floor of a room.
+#: How an observed relation is stated: on a furniture, inside one, on the floor of a room
+#: (the now triple prolog/kb_memory.pl keeps for the best belief).
 PROPERTIES = {"on": HOME_NS + "isOn", "in": HOME_NS + "isInside", "room": HOME_NS + "inRoom"}
 
 #: What a learn step did (its message, sense, new instance and where the KB believes it is).
@@ -62,25 +64,26 @@ def members_of(kb: RobotAPI, iri: str) -> frozenset[str]:
 
 
 def write_observations(store: RobotAPI, observations: Sequence[Observation],
-                       known_of: Callable[[str], list[str]]) -> list[BeliefChange]:
-    """What the camera saw, into the KB: each object seen somewhere new loses its old
-    places and gains the seen one (in the observations graph); one not seen where the KB
-    had it loses that place. ``known_of(object IRI)``: its places as believed."""
-    retract, state, changes = [], [], []
+                       known_of: Callable[[str], list[str]], at: float | None = None,
+                       label: str | None = None) -> list[BeliefChange]:
+    """What the camera saw, into the KB's memory (``RobotAPI.remember``, source "saw"): each
+    object seen somewhere new has its old placement closed (kept in history) and the seen
+    one opened, which becomes its now place; one not seen where the KB had it has its
+    placements closed. ``known_of(object IRI)``: its places as believed. ``at``: the time
+    of the sighting (None: now); ``label``: the time point's name (an episode step)."""
+    events, changes = [], []
     for o in observations:
         known = known_of(o.object)
         if o.place is not None and o.place in known:
+            events.append(PlaceEvent(f"<{o.object}>", f"<{o.place}>", o.relation, "saw", at=at, label=label))
+            continue                      # seen where believed: the sighting is refreshed
+        if o.place is None and not known:
             continue
-        for old in known:
-            retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
-        if o.place is not None:
-            state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
-        if known or o.place is not None:
-            changes.append(BeliefChange(o.object, tuple(known), o.place))
-    if retract:
-        store.retract_triples(retract)
-    if state:
-        store.assert_triples(state, graph=OBSERVATIONS_GRAPH)
+        events.append(PlaceEvent(f"<{o.object}>", f"<{o.place}>" if o.place is not None else None,
+                                 o.relation, "saw", at=at, label=label))
+        changes.append(BeliefChange(o.object, tuple(known), o.place))
+    if events:
+        store.remember(events)
     return changes
 
 

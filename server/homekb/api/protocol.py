@@ -42,8 +42,9 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Protocol, TypeVar, runtime_checkable
 
+from homekb.api.memory import PlaceEvent
 from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate,
-                              QueryAnswer, Stats, Value, Violation)
+                              Placement, QueryAnswer, Stats, Value, Violation)
 from homekb.api.vocab import OBSERVATIONS_GRAPH
 
 _F = TypeVar("_F", bound=Callable[..., Any])
@@ -398,6 +399,47 @@ class KnowledgeAPI(Protocol):
         """Where the KB believes an object is now (stated or observed)."""
         ...
 
+    # ------------------------------------------------------------------ memory (prolog/kb_memory.pl)
+
+    @api(rpc="Remember", prolog="remember", read_only=False, custom=True)
+    def remember(self, events: Iterable[PlaceEvent]) -> int:
+        """Record sightings and claims of where things are (``homekb.api.memory.PlaceEvent``), in
+        order, as one journaled, all-or-nothing write; returns how many. Each object's old
+        placement is closed, never deleted, and its "now" place (what DL queries and plans read)
+        becomes its best-ranked belief. Raises InvalidArgument (what and which event), NotFound."""
+        ...
+
+    @api(rpc="Beliefs", prolog="beliefs", read_only=True, fields={"obj": "individual"})
+    def beliefs(self, obj: str) -> list[Placement]:
+        """What is believed of an object now and why, best first: its open placements (the
+        robot's last sighting, each user's last claim) and a place the world file states, each
+        with its source, time and ``score`` (confidence decayed by age; ``kb_memory.pl``)."""
+        ...
+
+    @api(rpc="WhereWas", prolog="where_was", read_only=True, fields={"obj": "individual"})
+    def where_was(self, obj: str, at: float) -> list[Placement]:
+        """Where an object was at a time (seconds since the epoch): the placements that held
+        then, by sighting and by claim; empty when memory has nothing of that time."""
+        ...
+
+    @api(rpc="LastSeen", prolog="last_seen", read_only=True, fields={"obj": "individual"})
+    def last_seen(self, obj: str) -> list[Placement]:
+        """The robot's latest sighting of an object (its ``last_seen`` time and place); empty
+        when it never saw it."""
+        ...
+
+    @api(rpc="SeenAt", prolog="seen_at", read_only=True, fields={"place": "individual"})
+    def seen_at(self, place: str, since: float | None = None, until: float | None = None) -> list[Placement]:
+        """What the robot saw at a place (a furniture or a room), by time; ``since`` and
+        ``until`` bound the stretch of time asked about."""
+        ...
+
+    @api(rpc="History", prolog="history", read_only=True, fields={"obj": "individual"})
+    def history(self, obj: str, limit: int = 100) -> list[Placement]:
+        """An object's placements by time, its last ``limit`` (1 to 100,000), summaries of
+        compacted history included."""
+        ...
+
     # ------------------------------------------------------------------ the store
 
     @api(rpc="Check", prolog="check", read_only=True, custom=True)
@@ -444,6 +486,7 @@ FACADE_ONLY: Mapping[str, str] = MappingProxyType({
     "drop_graph": "removes a whole graph, the source graphs included: kept off the network",
     "repair": "makes a damaged local store writable again (homekb kb repair)",
     "compact": "folds the local journal into a new snapshot (homekb kb compact)",
+    "compact_history": "folds old placements of the local memory into summaries (bench/bench_memory.py)",
 })
 
 #: public methods and properties of the client that are no part of the API
@@ -473,6 +516,7 @@ ENGINE_METHODS: Mapping[str, bool] = MappingProxyType({
     "drop_graph": False,
     "open": False, "close": False, "sync": False,   # the store's lifecycle
     "repair": False, "compact": False,              # homekb kb repair / compact
+    "compact_history": False,                       # memory's summaries (KnowledgeBase.compact_history)
     "mark_read_only": False,                        # after a failed fsync (kb/engine.py)
 })
 

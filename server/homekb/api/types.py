@@ -190,6 +190,50 @@ class Place:
 
 
 @dataclass(frozen=True)
+class Placement:
+    """One stretch of an object's history: ``relation`` ``place`` from ``since`` (None: before
+    memory began, e.g. the world file's place) to ``until`` (None: still believed), told by
+    ``source`` (saw, said, imported, stated = the world file) and ``agent``. ``last_seen``:
+    the last sighting that confirmed it; ``count`` > 1: a summary of that many placements
+    (compaction); ``score``: its ranking as a belief now (None outside ``beliefs``)."""
+
+    object: Entity
+    relation: str
+    place: Entity | None
+    source: str
+    agent: str | None
+    confidence: float
+    since: float | None
+    until: float | None
+    last_seen: float | None = None
+    count: int = 1
+    label: str | None = None
+    score: float | None = None
+
+    @property
+    def is_open(self) -> bool:
+        return self.until is None
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Placement:
+        return cls(object=Entity.from_json(d["object"]), relation=d["relation"],
+                   place=Entity.from_json(d["place"]) if d.get("place") else None,
+                   source=d["source"], agent=d.get("agent"), confidence=float(d["confidence"]),
+                   since=_num(d.get("since")), until=_num(d.get("until")), last_seen=_num(d.get("last_seen")),
+                   count=int(d.get("count", 1)), label=d.get("label"), score=_num(d.get("score")))
+
+    def to_json(self) -> dict[str, Any]:
+        return {"object": self.object.__dict__, "relation": self.relation,
+                "place": self.place.__dict__ if self.place else None, "source": self.source,
+                "agent": self.agent, "confidence": self.confidence, "since": self.since, "until": self.until,
+                "last_seen": self.last_seen, "count": self.count, "label": self.label, "score": self.score}
+
+
+def _num(v: Any) -> float | None:
+    return None if v is None else float(v)
+
+
+@dataclass(frozen=True)
 class Facts:
     """What the dialog needs to know of one thing, fetched in one call: its types
     (graspable / furniture / room), room, known places, default places (with rooms),
@@ -205,6 +249,9 @@ class Facts:
     colours: tuple[str, ...]
     x: float | None
     y: float | None
+    #: what is believed of it now, best first (homekb.api.memory), and where else it has been
+    beliefs: tuple[Placement, ...] = ()
+    elsewhere: tuple[Entity, ...] = ()
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> Facts:
@@ -216,7 +263,9 @@ class Facts:
                                    Entity.from_json(p["room"]) if p["room"] else None)
                                   for p in d["defaults"]),
                    colours=tuple(c.lower() for c in d["colours"]),
-                   x=d["x"], y=d["y"])
+                   x=d["x"], y=d["y"],
+                   beliefs=tuple(Placement.from_json(b) for b in d.get("beliefs", ())),
+                   elsewhere=tuple(Entity.from_json(e) for e in d.get("elsewhere", ())))
 
 
 @dataclass(frozen=True)

@@ -23,8 +23,9 @@ from pathlib import Path
 from typing import Any
 
 from homekb.api import errors
+from homekb.api.memory import HistoryCompaction, PlaceEvent
 from homekb.api.types import (DLAnswer, Entity, Facts, FactTriple, GraphInfo, LiteralValue, Place, PlaceCandidate,
-                              QueryAnswer, Stats, Value, Violation, value_from_json)
+                              Placement, QueryAnswer, Stats, Value, Violation, value_from_json)
 from homekb.api.vocab import HOME_NS, KNOWROB_NS, OBSERVATIONS_GRAPH, ONTOLOGY_GRAPH, WORLD_GRAPH
 from homekb.kb.engine import PrologEngine, get_engine
 from homekb.kb.input_limits import check_rdf
@@ -65,6 +66,13 @@ def ref(text: str) -> dict[str, str]:
         prefix, local = text.split(":", 1)
         return {"prefix": prefix, "local": local}
     return {"name": text}
+
+
+def _seconds(value: object, what: str) -> float:
+    """A time argument: seconds since the epoch, a finite number."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value <= 1e11:
+        raise errors.InvalidArgument(f"{what} must be a time in seconds since the epoch, not {value!r}")
+    return float(value)
 
 
 def _file_digest(path: Path) -> str:
@@ -534,6 +542,56 @@ class KnowledgeBase:
             f = grounder.facts.of(e)
             out.append(Place(e.iri, e.label, f.is_room, f.room.label if f.room and not f.is_room else None))
         return out
+
+    # ------------------------------------------------------------------ memory
+
+    def remember(self, events: Iterable[PlaceEvent]) -> int:
+        """Record sightings and claims of where things are, in order, as one journaled write
+        (``prolog/kb_memory.pl``): old placements closed, never deleted; each object's now
+        place moved to its best belief."""
+        events = list(events)
+        if not events:
+            return 0
+        for i, e in enumerate(events, 1):
+            if not isinstance(e, PlaceEvent):
+                raise errors.InvalidArgument(f"memory event {i}: expected a PlaceEvent, not {type(e).__name__}")
+        return int(self._call("remember", events=[e.to_json(ref) for e in events])["recorded"])
+
+    def beliefs(self, obj: str) -> list[Placement]:
+        """What is believed of an object now and why, best first, with each belief's score."""
+        return self._placements("beliefs", object=ref(obj))
+
+    def where_was(self, obj: str, at: float) -> list[Placement]:
+        """Where an object was at a time (seconds since the epoch), by sighting and by claim."""
+        return self._placements("where_was", object=ref(obj), at=_seconds(at, "at"))
+
+    def last_seen(self, obj: str) -> list[Placement]:
+        """The robot's latest sighting of an object; empty when it never saw it."""
+        return self._placements("last_seen", object=ref(obj))
+
+    def seen_at(self, place: str, since: float | None = None, until: float | None = None) -> list[Placement]:
+        """What the robot saw at a place, by time, within ``since`` .. ``until`` when given."""
+        args: dict[str, Any] = {"place": ref(place)}
+        for key, value in (("since", since), ("until", until)):
+            if value is not None:
+                args[key] = _seconds(value, key)
+        return self._placements("seen_at", **args)
+
+    def history(self, obj: str, limit: int = 100) -> list[Placement]:
+        """An object's placements by time (its last ``limit``), summaries included."""
+        if isinstance(limit, bool) or not isinstance(limit, int) or not 1 <= limit <= 100_000:
+            raise errors.InvalidArgument(f"limit must be a whole number from 1 to 100000, not {limit!r}")
+        return self._placements("history", object=ref(obj), limit=limit)
+
+    def compact_history(self, before: float) -> HistoryCompaction:
+        """Fold the placements that ended before ``before`` into one summary per object, place
+        and source (their count, first and last time): history stays bounded, "where was it"
+        still answers (with the summary's span), nothing about now changes."""
+        d = self._call("compact_history", before=_seconds(before, "before"))
+        return HistoryCompaction(folded=int(d["folded"]), summaries=int(d["summaries"]))
+
+    def _placements(self, method: str, **args: Any) -> list[Placement]:
+        return [Placement.from_json(d) for d in self._call(method, **args)]
 
     # ------------------------------------------------------------------ store
 

@@ -36,6 +36,7 @@ from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation
 from homekb.api.protocol import Declared, Text, fill_uniform
 from homekb.api.learned import relation_of
+from homekb.api.memory import PlaceEvent
 from homekb.api.questions import Question
 from homekb.api.robot import Answerer, as_user
 from homekb.api.types import DLAnswer, FactTriple, LiteralValue, Stats, Violation
@@ -349,6 +350,13 @@ class HomekbClient:
         if not outcome.accepted:
             raise errors.Inconsistent(outcome.refusal)
         return outcome.count
+
+    def remember(self, events: Iterable[PlaceEvent]) -> int:
+        """As ``KnowledgeBase.remember``: sightings and claims, in order, as one journaled write."""
+        events = list(events)
+        if not events:
+            return 0
+        return self._call("Remember", kn.RememberRequest(events=[pc.place_event_pb(e) for e in events])).recorded
 
     def check(self) -> list[Violation]:
         """The consistency report: empty when consistent."""

@@ -185,6 +185,29 @@ class KnowledgeService:
         facts = self._facts(req.facts)
         return self._written(lambda: self.kb.assert_triples(facts, graph=graph))
 
+    def Remember(self, req: kn.RememberRequest, ctx) -> kn.RememberResult:
+        """Sightings and claims, each name checked; the reasoner checks the rest (source,
+        relation, confidence, time) and names the event it refuses."""
+        if len(req.events) > self.limits.max_facts:
+            raise invalid(f"{len(req.events)} memory events in one request; at most {self.limits.max_facts} "
+                          "are accepted")
+        events = []
+        for i, m in enumerate(req.events, 1):
+            e = pc.place_event(m)
+            self._name(e.object, f"event {i}: object")
+            if e.place is not None:
+                self._name(e.place, f"event {i}: place")
+            for what in ("agent", "label"):
+                if getattr(e, what) is not None:
+                    checked_text(getattr(e, what), f"event {i}: {what}", self.limits.max_name_chars,
+                                 required=False)
+            events.append(e)
+        count = self.kb.remember(events)
+        with self._report_lock:
+            if self._violations:
+                self._violations = None
+        return kn.RememberResult(recorded=count)
+
     def RetractFacts(self, req: kn.RetractRequest, ctx) -> kn.WriteResult:
         graph = self._graph(req.graph, default=None)
         facts = self._facts(req.facts)

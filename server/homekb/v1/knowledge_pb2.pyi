@@ -233,7 +233,7 @@ class KnownLocationList(_message.Message):
     def __init__(self, locations: _Optional[_Iterable[_Union[KnownLocation, _Mapping]]] = ...) -> None: ...
 
 class ThingFacts(_message.Message):
-    __slots__ = ("entity", "is_graspable", "is_furniture", "is_room", "room", "known", "defaults", "colours", "x", "y")
+    __slots__ = ("entity", "is_graspable", "is_furniture", "is_room", "room", "known", "defaults", "colours", "x", "y", "beliefs", "elsewhere")
     ENTITY_FIELD_NUMBER: _ClassVar[int]
     IS_GRASPABLE_FIELD_NUMBER: _ClassVar[int]
     IS_FURNITURE_FIELD_NUMBER: _ClassVar[int]
@@ -244,6 +244,8 @@ class ThingFacts(_message.Message):
     COLOURS_FIELD_NUMBER: _ClassVar[int]
     X_FIELD_NUMBER: _ClassVar[int]
     Y_FIELD_NUMBER: _ClassVar[int]
+    BELIEFS_FIELD_NUMBER: _ClassVar[int]
+    ELSEWHERE_FIELD_NUMBER: _ClassVar[int]
     entity: _types_pb2.Entity
     is_graspable: bool
     is_furniture: bool
@@ -254,7 +256,9 @@ class ThingFacts(_message.Message):
     colours: _containers.RepeatedScalarFieldContainer[str]
     x: float
     y: float
-    def __init__(self, entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., is_graspable: _Optional[bool] = ..., is_furniture: _Optional[bool] = ..., is_room: _Optional[bool] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., known: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., defaults: _Optional[_Iterable[_Union[Place, _Mapping]]] = ..., colours: _Optional[_Iterable[str]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ...) -> None: ...
+    beliefs: _containers.RepeatedCompositeFieldContainer[Placement]
+    elsewhere: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    def __init__(self, entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., is_graspable: _Optional[bool] = ..., is_furniture: _Optional[bool] = ..., is_room: _Optional[bool] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., known: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., defaults: _Optional[_Iterable[_Union[Place, _Mapping]]] = ..., colours: _Optional[_Iterable[str]] = ..., x: _Optional[float] = ..., y: _Optional[float] = ..., beliefs: _Optional[_Iterable[_Union[Placement, _Mapping]]] = ..., elsewhere: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
 
 class FactsList(_message.Message):
     __slots__ = ("facts",)
@@ -403,3 +407,95 @@ class KBInfo(_message.Message):
     graphs: _containers.RepeatedCompositeFieldContainer[GraphInfo]
     data_dir: str
     def __init__(self, triples: _Optional[int] = ..., graphs: _Optional[_Iterable[_Union[GraphInfo, _Mapping]]] = ..., data_dir: _Optional[str] = ...) -> None: ...
+
+class PlaceEvent(_message.Message):
+    __slots__ = ("object", "place", "relation", "source", "agent", "confidence", "at", "label")
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    RELATION_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
+    AGENT_FIELD_NUMBER: _ClassVar[int]
+    CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
+    AT_FIELD_NUMBER: _ClassVar[int]
+    LABEL_FIELD_NUMBER: _ClassVar[int]
+    object: str
+    place: str
+    relation: str
+    source: str
+    agent: str
+    confidence: float
+    at: float
+    label: str
+    def __init__(self, object: _Optional[str] = ..., place: _Optional[str] = ..., relation: _Optional[str] = ..., source: _Optional[str] = ..., agent: _Optional[str] = ..., confidence: _Optional[float] = ..., at: _Optional[float] = ..., label: _Optional[str] = ...) -> None: ...
+
+class RememberRequest(_message.Message):
+    __slots__ = ("events",)
+    EVENTS_FIELD_NUMBER: _ClassVar[int]
+    events: _containers.RepeatedCompositeFieldContainer[PlaceEvent]
+    def __init__(self, events: _Optional[_Iterable[_Union[PlaceEvent, _Mapping]]] = ...) -> None: ...
+
+class RememberResult(_message.Message):
+    __slots__ = ("recorded",)
+    RECORDED_FIELD_NUMBER: _ClassVar[int]
+    recorded: int
+    def __init__(self, recorded: _Optional[int] = ...) -> None: ...
+
+class Placement(_message.Message):
+    __slots__ = ("object", "relation", "place", "source", "agent", "confidence", "since", "until", "last_seen", "count", "label", "score")
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    RELATION_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
+    AGENT_FIELD_NUMBER: _ClassVar[int]
+    CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
+    SINCE_FIELD_NUMBER: _ClassVar[int]
+    UNTIL_FIELD_NUMBER: _ClassVar[int]
+    LAST_SEEN_FIELD_NUMBER: _ClassVar[int]
+    COUNT_FIELD_NUMBER: _ClassVar[int]
+    LABEL_FIELD_NUMBER: _ClassVar[int]
+    SCORE_FIELD_NUMBER: _ClassVar[int]
+    object: _types_pb2.Entity
+    relation: str
+    place: _types_pb2.Entity
+    source: str
+    agent: str
+    confidence: float
+    since: float
+    until: float
+    last_seen: float
+    count: int
+    label: str
+    score: float
+    def __init__(self, object: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., relation: _Optional[str] = ..., place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., source: _Optional[str] = ..., agent: _Optional[str] = ..., confidence: _Optional[float] = ..., since: _Optional[float] = ..., until: _Optional[float] = ..., last_seen: _Optional[float] = ..., count: _Optional[int] = ..., label: _Optional[str] = ..., score: _Optional[float] = ...) -> None: ...
+
+class Placements(_message.Message):
+    __slots__ = ("placements",)
+    PLACEMENTS_FIELD_NUMBER: _ClassVar[int]
+    placements: _containers.RepeatedCompositeFieldContainer[Placement]
+    def __init__(self, placements: _Optional[_Iterable[_Union[Placement, _Mapping]]] = ...) -> None: ...
+
+class WhereWasRequest(_message.Message):
+    __slots__ = ("individual", "at")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    AT_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    at: float
+    def __init__(self, individual: _Optional[str] = ..., at: _Optional[float] = ...) -> None: ...
+
+class SeenAtRequest(_message.Message):
+    __slots__ = ("individual", "since", "until")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    SINCE_FIELD_NUMBER: _ClassVar[int]
+    UNTIL_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    since: float
+    until: float
+    def __init__(self, individual: _Optional[str] = ..., since: _Optional[float] = ..., until: _Optional[float] = ...) -> None: ...
+
+class HistoryRequest(_message.Message):
+    __slots__ = ("individual", "limit")
+    INDIVIDUAL_FIELD_NUMBER: _ClassVar[int]
+    LIMIT_FIELD_NUMBER: _ClassVar[int]
+    individual: str
+    limit: int
+    def __init__(self, individual: _Optional[str] = ..., limit: _Optional[int] = ...) -> None: ...

@@ -272,6 +272,36 @@ class KnowledgeStub:
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
                 response_deserializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
                 _registered_method=True)
+        self.Remember = channel.unary_unary(
+                '/homekb.v1.Knowledge/Remember',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.RememberRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.RememberResult.FromString,
+                _registered_method=True)
+        self.Beliefs = channel.unary_unary(
+                '/homekb.v1.Knowledge/Beliefs',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+                _registered_method=True)
+        self.WhereWas = channel.unary_unary(
+                '/homekb.v1.Knowledge/WhereWas',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.WhereWasRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+                _registered_method=True)
+        self.LastSeen = channel.unary_unary(
+                '/homekb.v1.Knowledge/LastSeen',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+                _registered_method=True)
+        self.SeenAt = channel.unary_unary(
+                '/homekb.v1.Knowledge/SeenAt',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.SeenAtRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+                _registered_method=True)
+        self.History = channel.unary_unary(
+                '/homekb.v1.Knowledge/History',
+                request_serializer=homekb_dot_v1_dot_knowledge__pb2.HistoryRequest.SerializeToString,
+                response_deserializer=homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+                _registered_method=True)
         self.AssertFacts = channel.unary_unary(
                 '/homekb.v1.Knowledge/AssertFacts',
                 request_serializer=homekb_dot_v1_dot_knowledge__pb2.AssertRequest.SerializeToString,
@@ -641,6 +671,51 @@ class KnowledgeServicer:
         context.set_details('Method not implemented!')
         raise NotImplementedError('Method not implemented!')
 
+    def Remember(self, request, context):
+        """---- memory: where things were, when, and who said so (prolog/kb_memory.pl) ----------
+
+        Record sightings and claims in order, as one journaled, all-or-nothing write: old
+        placements are closed, never deleted; each object's now place becomes its best belief.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def Beliefs(self, request, context):
+        """What is believed of an object now and why, best first, each with its score.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def WhereWas(self, request, context):
+        """Where an object was at a time (seconds since the epoch).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def LastSeen(self, request, context):
+        """The robot's latest sighting of an object (none: never seen).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def SeenAt(self, request, context):
+        """What the robot saw at a place, within since .. until when set.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
+    def History(self, request, context):
+        """An object's placements by time, its last `limit` (unset: 100).
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
     def AssertFacts(self, request, context):
         """---- the store ------------------------------------------------------------------------
 
@@ -923,6 +998,36 @@ def add_KnowledgeServicer_to_server(servicer, server):
                     servicer.KnownPlaces,
                     request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
                     response_serializer=homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.SerializeToString,
+            ),
+            'Remember': grpc.unary_unary_rpc_method_handler(
+                    servicer.Remember,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.RememberRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.RememberResult.SerializeToString,
+            ),
+            'Beliefs': grpc.unary_unary_rpc_method_handler(
+                    servicer.Beliefs,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Placements.SerializeToString,
+            ),
+            'WhereWas': grpc.unary_unary_rpc_method_handler(
+                    servicer.WhereWas,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.WhereWasRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Placements.SerializeToString,
+            ),
+            'LastSeen': grpc.unary_unary_rpc_method_handler(
+                    servicer.LastSeen,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Placements.SerializeToString,
+            ),
+            'SeenAt': grpc.unary_unary_rpc_method_handler(
+                    servicer.SeenAt,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.SeenAtRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Placements.SerializeToString,
+            ),
+            'History': grpc.unary_unary_rpc_method_handler(
+                    servicer.History,
+                    request_deserializer=homekb_dot_v1_dot_knowledge__pb2.HistoryRequest.FromString,
+                    response_serializer=homekb_dot_v1_dot_knowledge__pb2.Placements.SerializeToString,
             ),
             'AssertFacts': grpc.unary_unary_rpc_method_handler(
                     servicer.AssertFacts,
@@ -2225,6 +2330,168 @@ class Knowledge:
             '/homekb.v1.Knowledge/KnownPlaces',
             homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
             homekb_dot_v1_dot_knowledge__pb2.PlaceInfos.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Remember(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Remember',
+            homekb_dot_v1_dot_knowledge__pb2.RememberRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.RememberResult.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def Beliefs(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/Beliefs',
+            homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def WhereWas(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/WhereWas',
+            homekb_dot_v1_dot_knowledge__pb2.WhereWasRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def LastSeen(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/LastSeen',
+            homekb_dot_v1_dot_knowledge__pb2.IndividualRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def SeenAt(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/SeenAt',
+            homekb_dot_v1_dot_knowledge__pb2.SeenAtRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def History(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/homekb.v1.Knowledge/History',
+            homekb_dot_v1_dot_knowledge__pb2.HistoryRequest.SerializeToString,
+            homekb_dot_v1_dot_knowledge__pb2.Placements.FromString,
             options,
             channel_credentials,
             insecure,

@@ -1,0 +1,444 @@
+:- module(kb_memory,
+          [ memory_write_ops/3,     % +Events, -Ops, -NowTriples
+            memory_placements/2,    % +Object, -Placements
+            memory_beliefs/3,       % +Object, +Now, -Beliefs
+            memory_at/3,            % +Object, +Time, -Placements
+            memory_last_seen/2,     % +Object, -Placements
+            memory_seen_at/4,       % +Place, +From, +To, -Placements
+            memory_history/3,       % +Object, +Limit, -Placements
+            memory_elsewhere/4,     % +Object, +Now, +Known, -Places
+            memory_compact_ops/3,   % +Before, -Ops, -Report
+            belief_score/3,         % +Placement, +Now, -Score
+            memory_graph/1,         % -Graph
+            memory_iri/2,           % +Local, -IRI
+            now_property/2          % ?Relation, ?PropertyIRI
+          ]).
+/** <module> Memory: where things were, when, and who said so
+
+Every fact about where a thing is becomes a *placement*, a node of the
+`memory` graph (never an individual: it has no rdf:type):
+
+    _:p mem:object hw:soda ; mem:relation home:isOn ; mem:place hw:dining_table ;
+        mem:source mem:saw ; mem:agent "robot" ; mem:confidence 1.0 ;
+        mem:since 1765962000.0 ; mem:lastSeen 1765962600.0 ; mem:until 1765966200.0 ;
+        mem:timeLabel "episode 2, step 3" .
+
+`since` is when it became true (absent: before memory began, e.g. the world
+file's place), `until` when it stopped being known to hold (absent: it is
+open, a belief now), `lastSeen` the last sighting that confirmed it. Sources:
+`saw` (the robot's camera), `said` (a user, named by `agent`), `imported`
+(another system), `stated` (the world file's place, kept when first
+overwritten). `relation` is home:isOn / home:isInside / home:inRoom, or
+mem:gone ("the milk is finished": no place).
+
+Perspectives are kept apart. A sighting closes every open placement of the
+object (what the robot sees now overrides what anyone said); a claim closes
+only the same agent's earlier claim and the world file's place, so a claim
+and a sighting that disagree are both open, and the dialog can use the
+difference. The "now" triple that DL queries and plans read (the object
+isOn/isInside/inRoom its place, in the observations graph) is the place of
+the best-ranked open placement; the old one is retracted, never forgotten.
+
+Ranking (belief_score/3): confidence x 2^(-age / H), age from the last
+sighting (saw) or the claim (said); H is 6 hours for a graspable object and
+infinite for anything else (furniture does not wander). One half-life for
+every source keeps the order of two beliefs the same at any later time (the
+now triple stays right without rewrites); the score falls below a default
+location's (0.25) after two half-lives for a sighting, so an old belief
+counts for less as it ages and is never deleted. Summaries (compaction) keep
+the count and the first and last time of each object-place-source run.
+
+Times are seconds since the epoch (floats); the caller names "now".
+*/
+
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(uuid)).
+:- use_module(kb_store).
+:- use_module(owl_reasoner).
+
+:- rdf_register_prefix(mem, 'https://w3id.org/homekb/memory#', [force(true)]).
+
+%!  memory_graph(-Graph) is det.
+memory_graph(memory).
+
+%!  memory_iri(+Local, -IRI) is det.
+memory_iri(Local, IRI) :- atom_concat('https://w3id.org/homekb/memory#', Local, IRI).
+
+home(Local, IRI) :- atom_concat('https://w3id.org/homekb/ontology#', Local, IRI).
+
+%!  now_property(?Relation, ?Property) is nondet.
+%
+%   The relations a placement may state now: on, in, room.
+now_property(on, P) :- home(isOn, P).
+now_property(in, P) :- home(isInside, P).
+now_property(room, P) :- home(inRoom, P).
+
+%   Confidence of a source when the caller gives none.
+default_confidence(saw, 1.0).
+default_confidence(said, 0.8).
+default_confidence(imported, 0.7).
+default_confidence(stated, 0.5).
+
+half_life_movable(21600.0).             % 6 hours
+
+		 /*******************************
+		 *          PLACEMENTS          *
+		 *******************************/
+
+%   pl(Node, Object, Relation, Place, Source, Agent, Confidence, Since, Until,
+%      LastSeen, Count, Label): one placement. Node is an IRI, or new(Id) for one
+%   not stored yet; Place, Agent, Since, Until, LastSeen, Label may be `none`;
+%   Relation is a property IRI or `gone`; Count is 1 but for summaries.
+
+%!  memory_placements(+Object, -Placements) is det.
+%
+%   Every placement of Object, by time (those from before memory began first).
+memory_placements(O, Ps) :-
+    findall(P, ( rdf(N, mem:object, O), node_placement(N, O, P) ), Ps0),
+    sort_by_time(Ps0, Ps).
+
+sort_by_time(Ps0, Ps) :-
+    map_list_to_pairs(time_key, Ps0, Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Ps).
+
+time_key(pl(_, _, _, _, _, _, _, Since, _, _, _, _), K) :-
+    ( Since == none -> K = -1.0e300 ; K = Since ).
+
+node_placement(N, O, pl(N, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label)) :-
+    rdf(N, mem:relation, Rel0),
+    ( rdf_equal(Rel0, mem:gone) -> Rel = gone ; Rel = Rel0 ),
+    ( rdf(N, mem:place, Place0) -> Place = Place0 ; Place = none ),
+    ( rdf(N, mem:source, SrcI), memory_iri(Src, SrcI) -> true ; Src = imported ),
+    ( rdf(N, mem:agent, literal(Ag0)) -> literal_atom(Ag0, Ag) ; Ag = none ),
+    opt_num(N, mem:confidence, C0), ( C0 == none -> default_confidence(Src, C) ; C = C0 ),
+    opt_num(N, mem:since, Since),
+    opt_num(N, mem:until, Until),
+    opt_num(N, mem:lastSeen, Last),
+    opt_num(N, mem:count, Count0), ( Count0 == none -> Count = 1 ; Count = Count0 ),
+    ( rdf(N, mem:timeLabel, literal(L0)) -> literal_atom(L0, Label) ; Label = none ).
+
+:- rdf_meta opt_num(r, r, -).
+opt_num(N, P, V) :-
+    (   rdf(N, P, literal(L))
+    ->  literal_atom(L, A),
+        ( atom_number(A, V0) -> V = V0 ; V = none )
+    ;   V = none
+    ).
+
+literal_atom(type(_, V), A) :- !, to_atom(V, A).
+literal_atom(lang(_, V), A) :- !, to_atom(V, A).
+literal_atom(V, A) :- to_atom(V, A).
+
+to_atom(V, A) :- ( atom(V) -> A = V ; format(atom(A), '~w', [V]) ).
+
+open_placement(pl(_, _, _, _, _, _, _, _, none, _, 1, _)).
+
+%!  belief_score(+Placement, +Now, -Score) is det.
+belief_score(pl(_, O, _, _, Src, _, C, Since, _, Last, _, _), Now, S) :-
+    (   Src == stated
+    ->  S = C
+    ;   ( Last \== none -> T = Last ; Since \== none -> T = Since ; T = Now ),
+        Age is max(0.0, Now - T),
+        (   movable(O), half_life_movable(H)
+        ->  S is C * 2 ** (-Age / H)
+        ;   S = C
+        )
+    ).
+
+movable(O) :- home('GraspableObject', G), instance_of(O, G), !.
+
+		 /*******************************
+		 *            QUERIES           *
+		 *******************************/
+
+%!  memory_beliefs(+Object, +Now, -Beliefs) is det.
+%
+%   What is believed of Object now, best first, as Score-Placement pairs: its
+%   open placements, and a place the world file states that memory has not
+%   seen replaced (source `stated`).
+memory_beliefs(O, Now, Ranked) :-
+    open_state(O, Open),
+    findall(S-P, ( member(P, Open), belief_score(P, Now, S) ), Pairs),
+    rank(Pairs, Ranked).
+
+% Best score first; on a tie, the later placement first.
+rank(Pairs, Ranked) :-
+    findall(k(NS, NT)-(S-P),
+            ( member(S-P, Pairs), NS is -S, time_key(P, T), NT is -T ), Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Ranked).
+
+%   open_state(+O, -Open): the open placements of O, with its now triples that
+%   no open placement accounts for as virtual `stated` ones (Node new(stated)).
+open_state(O, Open) :-
+    findall(P, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _),
+                 node_placement(N, O, P), open_placement(P) ), Stored),
+    findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
+            ( now_triple(O, Rel, Place),
+              \+ memberchk(pl(_, _, Rel, Place, _, _, _, _, _, _, _, _), Stored),
+              default_confidence(stated, C) ),
+            Virtual0),
+    sort(Virtual0, Virtual),
+    append(Stored, Virtual, Open).
+
+now_triple(O, Rel, Place) :-
+    now_property(_, Rel),
+    rdf(O, Rel, Place),
+    atom(Place).
+
+%!  memory_at(+Object, +Time, -Placements) is det.
+%
+%   Where Object was at Time: the placements whose interval holds it (a
+%   summary holds it when Time lies between its first and last time). When
+%   memory has nothing of Object at all, its stated place.
+memory_at(O, T, Ps) :-
+    memory_placements(O, All),
+    (   All == []
+    ->  open_state(O, Ps)
+    ;   include(covers(T), All, Ps)
+    ).
+
+covers(T, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
+    ( Since == none -> true ; Since =< T ),
+    ( Until == none -> true ; T < Until ).
+
+%!  memory_last_seen(+Object, -Placements) is det.
+%
+%   The sighting of Object with the latest time ([] when never seen).
+memory_last_seen(O, Ps) :-
+    findall(K-P, ( rdf(N, mem:object, O), rdf(N, mem:source, mem:saw),
+                   node_placement(N, O, P), seen_time(P, K) ), Pairs),
+    (   Pairs == []
+    ->  Ps = []
+    ;   max_member(_-Best, Pairs), Ps = [Best]
+    ).
+
+seen_time(pl(_, _, _, _, _, _, _, Since, Until, Last, _, _), K) :-
+    (   Last \== none -> K = Last
+    ;   Until \== none, Since == none -> K = Until
+    ;   Since \== none -> K = Since
+    ;   K = 0.0
+    ).
+
+%!  memory_seen_at(+Place, +From, +To, -Placements) is det.
+%
+%   What the robot saw at Place in [From, To] (`none`: unbounded), by time:
+%   each sighting placement whose interval meets it.
+memory_seen_at(Place, From, To, Ps) :-
+    findall(P, ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw),
+                 rdf(N, mem:object, O), node_placement(N, O, P),
+                 meets(From, To, P) ), Ps0),
+    sort_by_time(Ps0, Ps).
+
+meets(From, To, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
+    ( From == none -> true ; Until == none -> true ; Until >= From ),
+    ( To == none -> true ; Since == none -> true ; Since =< To ).
+
+%!  memory_history(+Object, +Limit, -Placements) is det.
+%
+%   Object's placements by time, the last Limit of them.
+memory_history(O, Limit, Ps) :-
+    memory_placements(O, All),
+    length(All, N),
+    (   N =< Limit -> Ps = All
+    ;   Skip is N - Limit, length(Front, Skip), append(Front, Ps, All)
+    ).
+
+%!  memory_elsewhere(+Object, +Now, +Known, -Places) is det.
+%
+%   Where else to look for Object, best first: the places of its closed
+%   placements (not in Known), each ranked by its latest one's score taken
+%   from when it ended, and by how often it was there.
+memory_elsewhere(O, Now, Known, Places) :-
+    findall(Place-P, ( rdf(N, mem:object, O), rdf(N, mem:until, _),
+                       rdf(N, mem:place, Place), \+ memberchk(Place, Known),
+                       node_placement(N, O, P) ), Pairs),
+    findall(S-Place,
+            ( setof(P, member(Place-P, Pairs), Ps),
+              aggregate_all(sum(C), member(pl(_, _, _, _, _, _, _, _, _, _, C, _), Ps), Count),
+              aggregate_all(max(S0), ( member(P1, Ps), ended_score(P1, Now, S0) ), Best),
+              S is Best * (1 - 0.5 ** Count) ),
+            Scored),
+    sort(1, @>=, Scored, Sorted),
+    pairs_values(Sorted, Places).
+
+ended_score(pl(N, O, R, Pl, Src, Ag, C, Since, Until, _, K, L), Now, S) :-
+    belief_score(pl(N, O, R, Pl, Src, Ag, C, Since, none, Until, K, L), Now, S).
+
+		 /*******************************
+		 *            WRITES            *
+		 *******************************/
+
+%!  memory_write_ops(+Events, -Ops, -NowTriples) is det.
+%
+%   The one write that records Events, in order: each
+%   ev(Object, Relation, Place, Source, Agent, Confidence, Time, Label)
+%   (Relation a property IRI or `gone`, Place an IRI or `none`). Ops are
+%   kb_journal.pl's a/d operations: placements opened, closed and refreshed,
+%   and each object's now triple moved to its best open placement's place.
+%   NowTriples (t/3) are the now triples added, for the consistency check.
+%   An event older than a placement it would close is refused.
+memory_write_ops(Events, Ops, NowTriples) :-
+    findall(O, member(ev(O, _, _, _, _, _, _, _), Events), Os0),
+    list_to_set(Os0, Os),
+    foldl(object_ops(Events), Os, []-[], Ops-NowTriples).
+
+object_ops(Events, O, Ops0-Now0, Ops-Now) :-
+    include([ev(X, _, _, _, _, _, _, _)]>>(X == O), Events, Mine),
+    open_state(O, Open0),
+    foldl(apply_event, Mine, s(Open0, [], [], 0)-none, s(Open, Closed, Edits, _)-LastT),
+    emit(Open, Closed, Edits, PlOps),
+    now_ops(O, Open, LastT, NowOps, Added),
+    append([Ops0, PlOps, NowOps], Ops),
+    append(Now0, Added, Now).
+
+% apply_event(+Event, +State-LastTime, -State-LastTime)
+%   State s(Open, Closed, Edits, NextId): Open placements, Closed ones (with
+%   their until), Edits (stored nodes: until(N, T), seen(N, T)).
+apply_event(ev(O, Rel, Place, saw, Ag, C, T, L), S0-_, S-T) :- !,
+    S0 = s(Open0, Closed0, Edits0, Id0),
+    (   Place \== none,
+        select(pl(N, O, Rel, Place, saw, _, _, Since, none, _, 1, _), Open0, Rest),
+        \+ later(Since, T)
+    ->  close_all(Rest, T, Closed0, Closed, Edits0, Edits1),
+        refresh(pl(N, O, Rel, Place, saw, Ag, C, Since, none, T, 1, L), Edits1, Edits, Kept),
+        S = s([Kept], Closed, Edits, Id0)
+    ;   close_all(Open0, T, Closed0, Closed, Edits0, Edits),
+        (   Place == none
+        ->  S = s([], Closed, Edits, Id0)
+        ;   Id is Id0 + 1,
+            S = s([pl(new(Id), O, Rel, Place, saw, Ag, C, T, none, T, 1, L)], Closed, Edits, Id)
+        )
+    ).
+apply_event(ev(O, Rel, Place, Src, Ag, C, T, L), S0-_, S-T) :-
+    S0 = s(Open0, Closed0, Edits0, Id0),
+    partition(superseded_by_claim(Src, Ag), Open0, Old, Keep),
+    close_all(Old, T, Closed0, Closed, Edits0, Edits),
+    Id is Id0 + 1,
+    New = pl(new(Id), O, Rel, Place, Src, Ag, C, T, none, none, 1, L),
+    S = s([New|Keep], Closed, Edits, Id).
+
+% A claim replaces the same agent's earlier claim (of the same source), the
+% world file's place, and what anyone said is gone.
+superseded_by_claim(Src, Ag, pl(_, _, Rel, _, S, A, _, _, _, _, _, _)) :-
+    (   S == Src, A == Ag -> true
+    ;   S == stated -> true
+    ;   Rel == gone, S \== saw
+    ).
+
+later(Since, T) :- Since \== none, Since > T.
+
+close_all([], _, C, C, E, E).
+close_all([P|Ps], T, C0, C, E0, E) :-
+    P = pl(N, O, Rel, Place, Src, Ag, Conf, Since, _, Last, K, L),
+    (   later(Since, T)
+    ->  format(string(Msg), "an event at ~w is older than the place it would replace (known since ~w)",
+               [T, Since]),
+        throw(homekb_error(invalid_argument, Msg))
+    ;   true
+    ),
+    (   N = new(_)
+    ->  C1 = [pl(N, O, Rel, Place, Src, Ag, Conf, Since, T, Last, K, L)|C0], E1 = E0
+    ;   C1 = C0, E1 = [until(N, T)|E0]
+    ),
+    close_all(Ps, T, C1, C, E1, E).
+
+refresh(P0, E0, E, P0) :-
+    P0 = pl(N, _, _, _, _, _, _, _, _, T, _, _),
+    (   N = new(_) -> E = E0 ; E = [seen(N, T)|E0] ).
+
+emit(Open, Closed, Edits, Ops) :-
+    memory_graph(G),
+    findall(Op, ( member(P, Open), P = pl(new(_), _, _, _, _, _, _, _, _, _, _, _),
+                  placement_ops(P, G, Ops1), member(Op, Ops1) ), A1),
+    findall(Op, ( member(P, Closed), placement_ops(P, G, Ops1), member(Op, Ops1) ), A2),
+    findall(Op, ( member(E, Edits), edit_ops(E, G, Ops1), member(Op, Ops1) ), A3),
+    append([A1, A2, A3], Ops).
+
+edit_ops(until(N, T), G, [a(N, U, L, G)]) :- rdf_equal(U, mem:until), num_literal(T, L).
+edit_ops(seen(N, T), G, [d(N, S, _, G), a(N, S, L, G)]) :- rdf_equal(S, mem:lastSeen), num_literal(T, L).
+
+%!  placement_ops(+Placement, +Graph, -Ops) is det.
+placement_ops(pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label), G, Ops) :-
+    uuid(U, [version(4)]),
+    atom_concat('p-', U, Local), memory_iri(Local, N),
+    ( Rel == gone -> rdf_equal(RelI, mem:gone) ; RelI = Rel ),
+    memory_iri(Src, SrcI),
+    num_literal(C, CL),
+    rdf_equal(PObj, mem:object), rdf_equal(PRel, mem:relation), rdf_equal(PSrc, mem:source),
+    rdf_equal(PConf, mem:confidence),
+    Base = [a(N, PObj, O, G), a(N, PRel, RelI, G), a(N, PSrc, SrcI, G), a(N, PConf, CL, G)],
+    findall(Op, optional_op(N, G, Place, Ag, Since, Until, Last, Count, Label, Op), More),
+    append(Base, More, Ops).
+
+optional_op(N, G, Place, _, _, _, _, _, _, a(N, P, Place, G)) :- Place \== none, rdf_equal(P, mem:place).
+optional_op(N, G, _, Ag, _, _, _, _, _, a(N, P, literal(Ag), G)) :- Ag \== none, rdf_equal(P, mem:agent).
+optional_op(N, G, _, _, T, _, _, _, _, a(N, P, L, G)) :- T \== none, rdf_equal(P, mem:since), num_literal(T, L).
+optional_op(N, G, _, _, _, T, _, _, _, a(N, P, L, G)) :- T \== none, rdf_equal(P, mem:until), num_literal(T, L).
+optional_op(N, G, _, _, _, _, T, _, _, a(N, P, L, G)) :- T \== none, rdf_equal(P, mem:lastSeen), num_literal(T, L).
+optional_op(N, G, _, _, _, _, _, K, _, a(N, P, literal(type(I, A)), G)) :-
+    K \== 1, rdf_equal(P, mem:count), rdf_equal(I, xsd:integer), atom_number(A, K).
+optional_op(N, G, _, _, _, _, _, _, L, a(N, P, literal(L), G)) :- L \== none, rdf_equal(P, mem:timeLabel).
+
+num_literal(X, literal(type(D, A))) :-
+    rdf_equal(D, xsd:double),
+    Y is float(X),
+    format(atom(A), '~w', [Y]).
+
+%   now_ops(+O, +Open, +Now, -Ops, -Added): the now triples of O made to be
+%   the best open placement's.
+now_ops(O, Open, Now, Ops, Added) :-
+    findall(S-P, ( member(P, Open), P = pl(_, _, Rel, Place, _, _, _, _, _, _, _, _),
+                   Rel \== gone, Place \== none, belief_score(P, Now, S) ), Pairs),
+    rank(Pairs, Ranked),
+    (   Ranked = [_-pl(_, _, Rel, Place, _, _, _, _, _, _, _, _)|_]
+    ->  Want = [t(O, Rel, Place)]
+    ;   Want = []
+    ),
+    findall(t(O, R, P), now_triple(O, R, P), Have0), sort(Have0, Have),
+    findall(d(O, R, P, _), ( member(t(O, R, P), Have), \+ memberchk(t(O, R, P), Want) ), Dels),
+    findall(a(O, R, P, observations), ( member(t(O, R, P), Want), \+ memberchk(t(O, R, P), Have) ), Adds),
+    findall(t(O, R, P), member(a(O, R, P, _), Adds), Added),
+    append(Dels, Adds, Ops).
+
+		 /*******************************
+		 *          COMPACTION          *
+		 *******************************/
+
+%!  memory_compact_ops(+Before, -Ops, -Report) is det.
+%
+%   Fold the closed placements that ended before Before into one summary per
+%   object, relation, place, source and agent (count, first since, last until,
+%   last sighting), merged with an earlier summary of the same run. Report is
+%   r(PlacementsFolded, SummariesWritten).
+memory_compact_ops(Before, Ops, r(NFolded, NSummaries)) :-
+    memory_graph(G),
+    findall(k(O, Rel, Place, Src, Ag)-P,
+            ( rdf(N, mem:until, literal(UL)), literal_atom(UL, UA), atom_number(UA, U), U < Before,
+              rdf(N, mem:object, O), node_placement(N, O, P),
+              P = pl(_, O, Rel, Place, Src, Ag, _, _, _, _, _, _) ),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups0),
+    include([_-Ps]>>(Ps = [_, _|_]), Groups0, Groups),     % a run of one stays as it is
+    findall(Op, ( member(_-Ps, Groups), member(pl(N, _, _, _, _, _, _, _, _, _, _, _), Ps),
+                  Op = d(N, _, _, G) ), Dels),
+    findall(Op, ( member(_-Ps, Groups), summary(Ps, S), placement_ops(S, G, SOps), member(Op, SOps) ), Adds),
+    append(Dels, Adds, Ops),
+    length(Pairs, _),
+    aggregate_all(count, ( member(_-Ps, Groups), member(_, Ps) ), NFolded),
+    length(Groups, NSummaries).
+
+summary(Ps, pl(new(s), O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, none)) :-
+    Ps = [pl(_, O, Rel, Place, Src, Ag, _, _, _, _, _, _)|_],
+    aggregate_all(sum(K), member(pl(_, _, _, _, _, _, _, _, _, _, K, _), Ps), Count),
+    aggregate_all(max(X), member(pl(_, _, _, _, _, _, X, _, _, _, _, _), Ps), C),
+    findall(S, ( member(pl(_, _, _, _, _, _, _, S, _, _, _, _), Ps), S \== none ), Ss),
+    ( Ss == [] -> Since = none ; min_list(Ss, Since) ),
+    findall(U, member(pl(_, _, _, _, _, _, _, _, U, _, _, _), Ps), Us), max_list(Us, Until),
+    findall(L, ( member(pl(_, _, _, _, _, _, _, _, _, L, _, _), Ps), L \== none ), Ls),
+    ( Ls == [] -> Last = none ; max_list(Ls, Last) ).
