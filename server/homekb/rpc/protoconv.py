@@ -21,8 +21,9 @@ from homekb.api.plan import Subtask
 from homekb.api.protocol import Declared
 from homekb.api.questions import Question
 from homekb.api.steps import Exchange, Record, Step
-from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, QueryAnswer,
-                              Triple, Value, Violation)
+from homekb.api.memory import PlaceEvent
+from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, Placement,
+                              QueryAnswer, Triple, Value, Violation)
 from homekb.v1 import command_pb2 as cmd
 from homekb.v1 import knowledge_pb2 as kn
 from homekb.v1 import types_pb2 as ty
@@ -124,11 +125,49 @@ def place(m: kn.Place) -> PlaceCandidate:
                           because=maybe_entity(m, "because"))
 
 
+def placement_pb(p: Placement) -> kn.Placement:
+    m = kn.Placement(object=entity_pb(p.object), relation=p.relation, source=p.source,
+                     confidence=p.confidence, count=p.count)
+    if p.place is not None:
+        m.place.CopyFrom(entity_pb(p.place))
+    for name in ("agent", "since", "until", "last_seen", "label", "score"):
+        if getattr(p, name) is not None:
+            setattr(m, name, getattr(p, name))
+    return m
+
+
+def placement(m: kn.Placement) -> Placement:
+    def opt(name: str) -> Any:
+        return getattr(m, name) if m.HasField(name) else None
+
+    return Placement(object=entity(m.object), relation=m.relation, place=maybe_entity(m, "place"),
+                     source=m.source, agent=opt("agent"), confidence=m.confidence, since=opt("since"),
+                     until=opt("until"), last_seen=opt("last_seen"), count=m.count or 1, label=opt("label"),
+                     score=opt("score"))
+
+
+def place_event_pb(e: PlaceEvent) -> kn.PlaceEvent:
+    m = kn.PlaceEvent(object=e.object, relation=e.relation, source=e.source)
+    for name in ("place", "agent", "confidence", "at", "label"):
+        if getattr(e, name) is not None:
+            setattr(m, name, getattr(e, name))
+    return m
+
+
+def place_event(m: kn.PlaceEvent) -> PlaceEvent:
+    def opt(name: str) -> Any:
+        return getattr(m, name) if m.HasField(name) else None
+
+    return PlaceEvent(object=m.object, place=opt("place"), relation=m.relation or "on", source=m.source or "saw",
+                      agent=opt("agent"), confidence=opt("confidence"), at=opt("at"), label=opt("label"))
+
+
 def facts_pb(f: Facts) -> kn.ThingFacts:
     m = kn.ThingFacts(entity=entity_pb(f.entity), is_graspable=f.is_graspable, is_furniture=f.is_furniture,
                       is_room=f.is_room, known=[entity_pb(k) for k in f.known],
                       defaults=[place_pb(PlaceCandidate(p, r, None)) for p, r in f.defaults],
-                      colours=list(f.colours))
+                      colours=list(f.colours), beliefs=[placement_pb(b) for b in f.beliefs],
+                      elsewhere=[entity_pb(e) for e in f.elsewhere])
     if f.room is not None:
         m.room.CopyFrom(entity_pb(f.room))
     if f.x is not None:
@@ -143,7 +182,8 @@ def facts(m: kn.ThingFacts) -> Facts:
                  is_room=m.is_room, room=maybe_entity(m, "room"), known=tuple(entity(k) for k in m.known),
                  defaults=tuple((entity(p.place), maybe_entity(p, "room")) for p in m.defaults),
                  colours=tuple(m.colours), x=m.x if m.HasField("x") else None,
-                 y=m.y if m.HasField("y") else None)
+                 y=m.y if m.HasField("y") else None, beliefs=tuple(placement(b) for b in m.beliefs),
+                 elsewhere=tuple(entity(e) for e in m.elsewhere))
 
 
 def place_info_pb(p: Place) -> kn.PlaceInfo:
@@ -221,6 +261,8 @@ REPLIES: Mapping[Any, Codec] = {
     list[Place]: Codec(kn.PlaceInfos, lambda v: kn.PlaceInfos(places=[place_info_pb(p) for p in v]),
                        lambda m: [place_info(p) for p in m.places]),
     QueryAnswer: Codec(kn.QueryAnswer, query_answer_pb, query_answer),
+    list[Placement]: Codec(kn.Placements, lambda v: kn.Placements(placements=[placement_pb(p) for p in v]),
+                           lambda m: [placement(p) for p in m.placements]),
     list[GraphInfo]: Codec(kn.GraphList,
                            lambda v: kn.GraphList(graphs=[kn.GraphInfo(graph=g.graph, triples=g.triples) for g in v]),
                            lambda m: [GraphInfo(graph=g.graph, triples=g.triples) for g in m.graphs]),
