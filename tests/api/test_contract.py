@@ -81,6 +81,11 @@ READS: dict[str, list[tuple[tuple[Any, ...], dict[str, Any]]]] = {
     "known_places": [(("bottle of water",), {}), ((HW + "mug",), {})],
     "check": [((), {})],
     "graphs": [((), {})],
+    "beliefs": [(("bottle of water",), {}), (("hammer",), {})],
+    "where_was": [(("bottle of water", 1.0e9), {})],
+    "last_seen": [(("bottle of water",), {})],
+    "seen_at": [(("kitchen",), {}), (("dining table",), {"since": 1.0e9, "until": 2.0e9})],
+    "history": [(("bottle of water",), {}), (("bottle of water",), {"limit": 1})],
 }
 
 #: read methods whose answer names the machine it runs on: compared on the rest
