@@ -543,8 +543,9 @@ def test_trailing_garbage():
     assert e.found == "the" and e.column == 19
     e = refuse("go to the kitchen and")
     assert e.found == "the end of the command" and any("verb" in x for x in e.expected)
-    e = refuse("find the cup and the plate")
-    assert e.found == "the" and e.column == 18
+    # "find the cup and the plate" is two finds now (issue 14); one place to go is one
+    e = refuse("go to the kitchen and the bedroom")
+    assert e.found == "the" and e.column == 23
 
 
 def test_sentences_that_are_not_commands():

@@ -6,40 +6,104 @@
          -> plan (subtasks with coordinates from the KB)
 
 Everything is recorded as steps (ask / check / infer / act) and a transcript.
+
+Before refinement, two things may need the user or the conversation:
+
+* a word the KB does not have but is close to one it has ("the bottel of wine") is asked
+  about ("Did you mean the bottle of wine?", question type ``did_you_mean``): yes goes on
+  with the KB's word, no refuses saying which word is not known. Never a silent correction.
+* a pronoun with nothing before it in the command ("Bring it to me") refers to the thing
+  the conversation's last turn was about (``earlier``: the conversation's turns).
+
+A sentence about people (taking, following, guiding or counting them) is refused saying
+so (``homekb.lang.scope``), never with a suggestion to teach a name as an object.
 """
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from homekb.api import errors
-from homekb.api.goals import Goal, Interpretation, Keyword
-from homekb.api.questions import User
+from homekb.api.goals import Goal, Interpretation, Keyword, Referent
+from homekb.api.questions import User, did_you_mean
+from homekb.api.steps import Exchange
+from homekb.api.types import Entity
 from homekb.dialog.actions import ACTIONS, Planner
 from homekb.dialog.refine import Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
-from homekb.lang.commands import Clause, CommandSyntaxError, NounPhrase, parse_command, resolve_pronouns
-from homekb.lang.grounding import Grounder, GroundingError
+from homekb.lang import scope
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
+from homekb.lang.commands import (Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, parse_command,
+                                  resolve_pronouns)
+from homekb.lang.grounding import Grounder, GroundingError, UnknownUse, UnknownWord, WrongType
+
+#: asks the user whether ``said`` meant ``suggestion``: True for yes
+Confirm = Callable[[str, str], bool]
 
 
 class CommandRefused(errors.InvalidArgument):
     """A sentence the robot does not understand, or whose words it cannot ground."""
 
 
-def parse_goals(kb: KnowledgeBase, text: str, grounder: Grounder | None = None) -> list[Goal]:
-    """The goals of a command, grounded, before refinement. Raises CommandRefused."""
-    try:
-        parsed = resolve_pronouns(parse_command(text))
-    except CommandSyntaxError as exc:
-        raise CommandRefused(str(exc)) from None
+def parse_goals(kb: KnowledgeBase, text: str, grounder: Grounder | None = None,
+                confirm: Confirm | None = None, earlier: Sequence[Interpretation] = ()) -> list[Goal]:
+    """The goals of a command, grounded, before refinement. Raises CommandRefused.
+
+    ``confirm`` is asked about a word close to one the KB knows (without it the refusal
+    says "Did you mean ...?"); ``earlier`` are the conversation's turns, for a pronoun
+    with nothing before it in the command."""
     grounder = grounder or Grounder(kb)
+    try:
+        parsed = parse_command(text, open_pronouns=bool(earlier))
+    except CommandSyntaxError as exc:
+        raise CommandRefused(_refusal(text, str(exc), exc)) from None
+    parsed = resolve_pronouns(parsed, keep_open=True)
+    antecedents = _antecedents(earlier)
     goals = []
-    for clause in parsed.clauses:
-        goals.append(_goal(grounder, clause))
+    for clause in _expand_them(parsed, antecedents):
+        goals.append(_goal(grounder, clause, parsed, confirm, antecedents))
     return goals
 
 
-def _goal(grounder: Grounder, clause: Clause) -> Goal:
+def _refusal(text: str, message: str, exc: Exception | None = None) -> str:
+    """The message for a sentence the robot cannot take: about people, said so plainly."""
+    reason = scope.sentence_reason(text)
+    return reason if reason is not None else message
+
+
+def _antecedents(earlier: Sequence[Interpretation]) -> tuple[Referent, ...]:
+    """What "it" / "them" may mean from the conversation's turns: the things the last turn
+    that was about things acted on (its plan's objects), or else the things its goals named."""
+    for turn in reversed(earlier):
+        objs: list[Entity] = []
+        for sub in turn.plan:
+            if sub.obj is not None and sub.obj.iri not in {o.iri for o in objs}:
+                objs.append(sub.obj)
+        if objs:
+            return tuple(Referent(o.label, "individual", o, (o,), "object") for o in objs)
+        refs = [g.object.referent for g in turn.goals if g.object is not None]
+        if refs:
+            return tuple(refs)
+    return ()
+
+
+def _expand_them(parsed: ParsedCommand, antecedents: tuple[Referent, ...]) -> list[Clause]:
+    """ "Bring them to me" after "Find the keys and the wallet": one clause per thing."""
+    out: list[Clause] = []
+    for clause in parsed.clauses:
+        obj = clause.object
+        if obj is not None and obj.pronoun and obj.text == "them" and len(antecedents) > 1:
+            out.extend(dataclasses.replace(clause, object=dataclasses.replace(obj, text=f"them#{i}"))
+                       for i in range(len(antecedents)))
+        else:
+            out.append(clause)
+    return out
+
+
+def _goal(grounder: Grounder, clause: Clause, parsed: ParsedCommand, confirm: Confirm | None,
+          antecedents: tuple[Referent, ...]) -> Goal:
     roles = ACTIONS[clause.action].roles
     kws = {}
     for slot in ("object", "source", "destination"):
@@ -47,12 +111,69 @@ def _goal(grounder: Grounder, clause: Clause) -> Goal:
         if np is None:
             continue
         role = roles.get(slot, "location")
-        try:
-            kws[slot] = Keyword(_said(np), grounder.ground(np, role))
-        except GroundingError as exc:
-            raise CommandRefused(f"{exc}") from None
+        if np.pronoun:  # nothing before it in this command: the conversation's last thing
+            kws[slot] = Keyword(np.text.split("#")[0], _earlier_referent(np, antecedents, parsed.text))
+            continue
+        kws[slot] = Keyword(_said(np), _ground(grounder, np, role, parsed.text, confirm))
     return Goal(clause.action, clause.verb, clause.text, kws.get("object"), kws.get("source"),
                 kws.get("destination"), pronoun=bool(clause.object and clause.object.pronoun))
+
+
+def _earlier_referent(np: NounPhrase, antecedents: tuple[Referent, ...], text: str) -> Referent:
+    if not antecedents:
+        raise CommandRefused(str(CommandSyntaxError(
+            f"'{np.text}' has nothing to refer to: say which thing, for example \"take the cup\"",
+            text=text, column=np.span[0] + 1, expected=["the name of a thing"], found=np.text)))
+    if "#" in np.text:
+        return antecedents[int(np.text.split("#")[1])]
+    return antecedents[-1]
+
+
+def _ground(grounder: Grounder, np: NounPhrase, role: str, text: str, confirm: Confirm | None) -> Referent:
+    """Ground ``np``; a word the KB does not have but is close to one it has is asked about."""
+    try:
+        return grounder.ground(np, role)
+    except UnknownWord as exc:
+        said = text[np.span[0]:np.span[1]]
+        first = not text[:np.span[0]].strip(" ,.!?").split()
+        if exc.role == "object" and scope.is_person(exc.words, _said_words(said, exc.words), first):
+            raise CommandRefused(scope.PEOPLE) from None
+        suggestion = None if isinstance(exc, UnknownUse) else grounder.suggest(exc.words, exc.role)
+        if suggestion is None:
+            raise CommandRefused(_refusal(text, str(exc))) from None
+        if confirm is None:
+            raise CommandRefused(f"{exc} Did you mean the {suggestion}?") from None
+        if not confirm(exc.words, suggestion):
+            raise CommandRefused(_not_meant(exc)) from None
+        return _ground(grounder, _replace_words(np, exc.words, suggestion), role, text, confirm)
+    except WrongType as exc:
+        if role == "object" and scope.is_person(np.text):
+            raise CommandRefused(scope.PEOPLE) from None
+        raise CommandRefused(_refusal(text, str(exc))) from None
+    except GroundingError as exc:
+        raise CommandRefused(_refusal(text, str(exc))) from None
+
+
+def _said_words(said: str, words: str) -> str:
+    """The words of the phrase as typed (their case), without the determiner."""
+    parts = said.split()
+    n = len(words.split())
+    return " ".join(parts[-n:]) if len(parts) >= n else said
+
+
+def _not_meant(exc: UnknownWord) -> str:
+    """ "No" to "Did you mean ...?": what the robot does not know, and nothing else."""
+    return str(exc)
+
+
+def _replace_words(np: NounPhrase, old: str, new: str) -> NounPhrase:
+    """``np`` with the phrase whose words are ``old`` (itself or one it is located at) said as ``new``."""
+    if np.text == old:
+        return dataclasses.replace(np, text=new, use=None)
+    if np.location is not None:
+        inner = _replace_words(np.location.phrase, old, new)
+        return dataclasses.replace(np, location=Located(np.location.preposition, inner))
+    return np
 
 
 def _said(np: NounPhrase) -> str:
@@ -72,13 +193,18 @@ class Interpreter:
     policy: str = "best"
     plan_acts: bool = True
 
-    def run(self, text: str, user: User) -> Interpretation:
-        """Interpret ``text``, asking ``user`` when needed. Never raises for bad input:
-        a refused or failed command comes back with ok False and a message."""
+    def run(self, text: str, user: User, earlier: Sequence[Interpretation] = ()) -> Interpretation:
+        """Interpret ``text``, asking ``user`` when needed; ``earlier`` are the turns of the
+        conversation before it (what "it" may mean). Never raises for bad input: a refused
+        or failed command comes back with ok False and a message."""
         result = Interpretation(command=text)
         grounder = Grounder(self.kb)
+
+        def confirm(said: str, suggestion: str) -> bool:
+            return _confirm(user, result, said, suggestion)
+
         try:
-            result.goals = parse_goals(self.kb, text, grounder)
+            result.goals = parse_goals(self.kb, text, grounder, confirm, earlier)
         except CommandRefused as exc:
             result.message = str(exc)
             return result
@@ -95,5 +221,29 @@ class Interpreter:
             for sub in result.plan:
                 result.record.add("act", sub.describe())
         result.ok = True
-        result.message = "Done: " + "; ".join(g.text for g in result.goals)
+        result.message = "Done: " + "; ".join(dict.fromkeys(g.text for g in result.goals))
         return result
+
+
+def _confirm(user: User, result: Interpretation, said: str, suggestion: str) -> bool:
+    """Ask "Did you mean the <suggestion>?" (once more, saying yes or no, when the answer was
+    neither); True only for a yes."""
+    question = did_you_mean.ask(said, suggestion)
+    for attempt in range(2):
+        text = user.answer(question)
+        result.record.transcript.append(Exchange(question.label, question.text, text))
+        result.record.add("ask", f'Ask "{question.text}" Answer: "{text}"' if text is not None
+                          else f'Ask "{question.text}" (no answer)')
+        if text is None:
+            return False
+        try:
+            answer = parse_answer(text, expects="yes_no")
+        except AnswerSyntaxError:
+            answer = None
+        if answer is not None and answer.kind in ("yes", "no"):
+            return answer.kind == "yes"
+        if answer is not None and answer.phrase is not None and answer.phrase.text == suggestion:
+            return True  # "yes, the bottle of wine" / "the bottle of wine"
+        question = dataclasses.replace(question, text=f'Please say yes or no: did you mean the {suggestion}, '
+                                       f'not the "{said}"?')
+    return False

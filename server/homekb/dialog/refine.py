@@ -20,13 +20,17 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, options_pos, restate,
-                                  specific_pos)
+from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, numbered, options_pos,
+                                  restate, specific_pos)
+import dataclasses
+
 from homekb.lang.answers import Answer, AnswerSyntaxError, parse_answer
+from homekb.lang.phrases import NounPhrase
 from homekb.lang.grounding import Grounder, GroundingError, plural
 from homekb.api.goals import Referent
 from homekb.api.types import Entity
 from homekb.kb.knowledge import KnowledgeBase
+from homekb.dialog.memory_plans import settle
 from homekb.api.steps import Exchange, Record
 
 MAX_REASKS = 2
@@ -126,9 +130,12 @@ class Refiner:
         for obj in ref.members:
             f = facts.of(obj)
             if f.known:
-                facts.prefetch(f.known)
-                for place in f.known:
+                places, after = settle(self, obj, f)   # memory: a claim against a sighting asks
+                facts.prefetch(places)
+                for place in places:
                     hyps.append(Hyp(obj, place, self._room(place), "known"))
+                if after and obj.iri not in self.fallbacks:
+                    self.fallbacks[obj.iri] = after
                 known_any.append(obj)
             elif f.defaults:
                 for place, room in f.defaults:
@@ -349,13 +356,29 @@ class Refiner:
                 if attempt == MAX_REASKS:
                     raise TaskFailed(f"I cannot complete the task: I could not understand "
                                      f"{_wanted(question)} ({exc}).") from None
-                current = self._restructure(question, hyps, about)
+                current = self._restructure(current, hyps, about)
                 continue
             self.answered[current.text] = text
             return new
         raise AssertionError("unreachable")
 
     def _apply(self, q: Question, a: Answer, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
+        if a.negated:  # "not the bedroom one", "not in the kitchen": all but those
+            meant = _dedupe(self._apply(q, dataclasses.replace(a, negated=False, polarity=None),
+                                        hyps, ref, about))
+            rest = [h for h in hyps if h not in meant]
+            if not rest:
+                raise _NoFit("that leaves nothing")
+            return rest
+        if a.kind == "other":
+            raise _NoFit("you did not say which one you mean")
+        if a.kind == "neither" and q.options and q.label in ("options_pos", "class"):
+            # None of the offered: ask openly where it is (a different question).
+            offered = {h.place.iri for h in hyps if h.place is not None}
+            self.record.add("infer", f"Not at {_places(hyps)}: I need to ask where {about} is")
+            return _dedupe([Hyp(h.obj, None, None, "unknown") for h in hyps
+                            if h.place is None or h.place.iri in offered]) if q.label == "options_pos" \
+                else self._neither_thing(hyps)
         if a.kind == "unknown":
             placed = [h for h in hyps if h.place is not None]
             if q.label in ("general_pos", "options_pos", "specific_pos", "where_else") and placed:
@@ -368,7 +391,7 @@ class Refiner:
             self.record.add("infer", f"Any will do: choose the {first.obj.label}")
             return [h for h in hyps if h.obj.iri == first.obj.iri]
         if a.kind == "ordinal" and q.options:
-            i = int(a.value) - 1
+            i = len(q.options) - 1 if int(a.value) == -1 else int(a.value) - 1
             if not 0 <= i < len(q.options):
                 raise _NoFit(f"there is no option {a.value}")
             return self._apply(q, parse_answer(q.options[i], expects=q.expects), hyps, ref, about)
@@ -376,7 +399,8 @@ class Refiner:
             colour = (a.value or "").lower()
             kept = [h for h in hyps if colour in self._colour(h.obj)]
             if not kept:
-                raise _NoFit(f"nothing here is {colour}")
+                # "the bedroom one", "the kitchen one": the words name a place
+                return self._one_by_words(colour, q, hyps, ref, about)
             return kept
         if a.kind in ("yes", "no", "neither"):
             raise _NoFit(f"'{a.text}' does not answer it")
@@ -384,7 +408,27 @@ class Refiner:
             raise _NoFit("no object or place in the answer")
         if a.kind == "thing" and q.expects == "thing":
             return self._apply_thing(a, hyps)
-        return self._apply_place(a, hyps, q, about, ref)
+        try:
+            return self._apply_place(a, hyps, q, about, ref)
+        except GroundingError:
+            if a.preposition is not None or len(_unique_objs(hyps)) < 2:
+                raise
+            return self._apply_thing(a, hyps)  # "the novel" to "Is it on the shelf ...?"
+
+    def _one_by_words(self, words: str, q: Question, hyps: list[Hyp], ref: Referent, about: str) -> list[Hyp]:
+        """ "the bedroom one": the one at the place (or of the name) the words say."""
+        phrase = NounPhrase(words, "the")
+        try:
+            return self._apply_place(Answer("place", phrase, None, None, words), hyps, q, about, ref)
+        except (GroundingError, _NoFit):
+            pass
+        try:
+            return self._apply_thing(Answer("thing", phrase, None, None, words), hyps)
+        except GroundingError:
+            raise _NoFit(f"nothing here is {words}") from None
+
+    def _neither_thing(self, hyps: list[Hyp]) -> list[Hyp]:
+        raise _NoFit("none of them is the one you want")
 
     def _apply_thing(self, a: Answer, hyps: list[Hyp]) -> list[Hyp]:
         said = self.grounder.ground(a.phrase, "object")
@@ -429,7 +473,14 @@ class Refiner:
         raise _NoFit("that is not a place")
 
     def _restructure(self, q: Question, hyps: list[Hyp], about: str) -> Question:
-        """The question again, with the options spelled out."""
+        """The question again, with the options spelled out; by number when they were
+        spelled out already (the follow-up never repeats the question that failed)."""
+        new = self._spelled_out(q, hyps, about)
+        if new.text == q.text or (new.options and new.options == q.options):
+            return numbered(new) if new.options else restate(q)
+        return new
+
+    def _spelled_out(self, q: Question, hyps: list[Hyp], about: str) -> Question:
         if q.label == "class":
             return class_.ask(q.about, [o.label for o in _unique_objs(hyps)])
         if q.label == "aspect":

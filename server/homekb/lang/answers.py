@@ -52,7 +52,7 @@ __all__ = [
 MAX_ANSWER_LENGTH = 1_000
 """Longest answer accepted, in characters."""
 
-KINDS = ("place", "thing", "property", "yes", "no", "unknown", "neither", "any", "ordinal")
+KINDS = ("place", "thing", "property", "yes", "no", "unknown", "neither", "any", "ordinal", "other")
 
 
 _START_FOR = {
@@ -72,7 +72,7 @@ EXPECTS = tuple(k for k in _START_FOR if k is not None)
 RESERVED_WORDS = frozenset(
     """
     in inside into on onto at near under beside behind next to of
-    the an a some my your our this that these those one
+    the an a some my your our this that these those one other
     first second third fourth fifth sixth seventh eighth ninth tenth last
     it it's its is isn't isnt they they're theyre are not i i'm im i'd am do does
     don't dont doesn't doesnt
@@ -118,7 +118,10 @@ class Answer:
     as "the red one", the property words ("red"), with ``phrase`` None; for ordinal, the
     position as a string ("1", "2", ...; "-1" for "the last one"). ``text``: the answer
     as parsed (Unicode NFC). ``polarity``: "yes" or "no" when the answer said so, also
-    in front of a content answer ("no, in the bedroom" is a place with polarity "no").
+    in front of a content answer ("no, in the bedroom" is a place with polarity "no"),
+    and for a content answer said to be wrong: "not the bedroom one", "not in the
+    kitchen" (``negated``). ``kind`` "other": "the other one", "not that one": not the
+    one meant, without saying which is.
     """
 
     kind: str
@@ -127,6 +130,7 @@ class Answer:
     value: str | None
     text: str
     polarity: str | None = None
+    negated: bool = False
 
 
 class AnswerSyntaxError(ValueError):
@@ -171,6 +175,7 @@ class _Partial:
     preposition: str | None = None
     value: str | None = None
     polarity: str | None = None
+    negated: bool = False
 
 
 @dataclass(frozen=True)
@@ -239,8 +244,16 @@ class _ToAnswer(PhraseBuilder):
         elif said in _ORDINALS:
             n = _ORDINALS[said]
         else:
-            n = int(said[:-2])
+            n = int(said.rstrip("stndrh"))
         return _Partial("ordinal", value=str(n))
+
+    def negated(self, c: list[Any]) -> _Partial:
+        """ "not the bedroom one": the content, said to be wrong (polarity "no")."""
+        part = next(x for x in c if isinstance(x, _Partial))
+        return _Partial(part.kind, part.phrase, part.preposition, part.value, "no", negated=True)
+
+    def other(self, c: list[Any]) -> _Partial:
+        return _Partial("other", polarity="no")
 
     def unknown(self, c: list[Any]) -> _Partial:
         return _Partial("unknown")
@@ -267,7 +280,7 @@ def _attach_polarity(c: list[Any]) -> _Partial:
     part = next(x for x in c if isinstance(x, _Partial))
     pol = next((x.value for x in c if isinstance(x, _Polarity)), None)
     if pol is not None and part.polarity is None:
-        part = _Partial(part.kind, part.phrase, part.preposition, part.value, pol)
+        part = _Partial(part.kind, part.phrase, part.preposition, part.value, pol, part.negated)
     return part
 
 
@@ -356,4 +369,4 @@ def parse_answer(text: str, expects: str | None = None) -> Answer:
             part = parser.parse(norm, start="answer")
         except UnexpectedInput as e:
             raise _answer_error(e, norm, "answer", expects) from None
-    return Answer(part.kind, part.phrase, part.preposition, part.value, norm, part.polarity)
+    return Answer(part.kind, part.phrase, part.preposition, part.value, norm, part.polarity, part.negated)

@@ -46,11 +46,12 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable
 
 from lark import Lark, Token
-from lark.exceptions import UnexpectedInput
+from lark.exceptions import UnexpectedInput, UnexpectedToken
 
 from homekb.lang.lalr import lalr_parser_of
 from homekb.lang.phrases import (Located, NounPhrase, PhraseBuilder, analyse, join, normalise, shown,
@@ -88,6 +89,7 @@ FUNCTION_WORDS = tuple(
     """
     me up for to from of in inside into on onto at near under beside behind
     the an a some any my your our this that these those it them and then please
+    something anything with
     """.split()
 )
 """The keywords of ``grammar/command.lark`` that are not verbs (but for "robot" and
@@ -238,7 +240,29 @@ def _current_verb(tokens: list[Token]) -> str | None:
     return None
 
 
+_VERB_EXPECTED = "a verb (such as 'bring', 'find' or 'go')"
+
+
+def _after_also(e: UnexpectedInput, text: str) -> CommandSyntaxError | None:
+    """An "and" read as joining two things where the clause takes one ("go to the kitchen
+    and dance"): it joins two clauses, so what follows it should be a verb."""
+    if not (isinstance(e, UnexpectedToken) and e.token.type == "ALSO"):
+        return None
+    m = re.compile(r"\s*([^\W_]+(?:['’-][^\W_]+)*)").match(text, e.token.end_pos)
+    if m is None:
+        return None
+    said, column = m.group(1), m.start(1) + 1
+    if said.lower() in FUNCTION_WORDS:
+        reason = f"expected {_VERB_EXPECTED}, found '{said}'"
+    else:
+        reason = f"I don't know the verb '{said}'"
+    return CommandSyntaxError(reason, text=text, column=column, expected=[_VERB_EXPECTED], found=said)
+
+
 def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
+    also = _after_also(e, text)
+    if also is not None:
+        return also
     f = analyse(_parser(), e, text, end=END)
     tokens = stack_tokens(f.stack)
     expected = _describe_command_expected(f.accepts, tokens)
@@ -261,9 +285,21 @@ def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
 
 def _word_terminal() -> str:
     """WORD: a word of a name, never a reserved word (verbs first, as in the table)."""
-    reserved = [*dict.fromkeys([*(v.words.split()[0] for v in VERBS), *FUNCTION_WORDS])]
+    verbs = [w for v in VERBS if v.reserved for w in (v.words.split()[0], v.gerund)]
+    reserved = [*dict.fromkeys([*verbs, *FUNCTION_WORDS])]
     return ("WORD: /(?!(?:" + "|".join(reserved) + r")(?![^\W_]|['’-][^\W_]))"
             r"[^\W_]+(?:['’-][^\W_]+)*/i" + "\n")
+
+
+def _also_terminal() -> str:
+    """ALSO: the "and" (or ", and" / ",") between two things of one clause ("a book and a
+    cup", "the keys, the wallet and the phone"), told from the "and" between two clauses
+    by the word after it: a verb, "then", "please" or "can you" starts a clause."""
+    verbs = sorted({w for v in VERBS for w in (v.words.split()[0], v.gerund)})
+    clause_start = "|".join([*verbs, "and", "then", "please", "thanks", "thank", "cheers", "i", "it", "them", "robot",
+                             r"(?:can|could|would|will|do)\s+you"])
+    after = rf"(?=\s*(?!(?:{clause_start})(?![^\W_]|['’-][^\W_]))[^\W\d_])"
+    return "ALSO.3: /(?:," + r"\s*and(?=\s)|and(?=\s)|,)" + after + "/i\n"
 
 
 def command_grammar() -> str:
@@ -284,6 +320,7 @@ def command_grammar() -> str:
     parts.append("?clause: " + " | ".join(ACTIONS) + "\n")
     parts.append(grammar_rules())
     parts.append(_word_terminal())
+    parts.append(_also_terminal())
     return "\n".join(parts)
 
 
@@ -339,43 +376,73 @@ class _ToCommand(PhraseBuilder):
     def to_me(self, c: list[Token]) -> _Slot:
         return _Slot("recipient", "to", None, (c[0].start_pos, c[1].end_pos))
 
+    # several things said in one clause, a thing said by its use, "for me"
+    def np_list(self, c: list[Any]) -> _Many:
+        return _Many(tuple(x for x in c if isinstance(x, NounPhrase)))
+
+    np_plain_list = np_list
+
+    def use(self, c: list[Any]) -> NounPhrase:
+        toks = [t for t in c if isinstance(t, Token)]
+        said = " ".join(["something", *(word(t) for t in toks[1:])])
+        det = "any" if word(toks[0]) == "anything" else "some"
+        return NounPhrase(said, det, span=(toks[0].start_pos, toks[-1].end_pos), use=word(toks[2]))
+
+    def for_me(self, c: list[Token]) -> _ForMe:
+        return _ForMe()
+
+    def want(self, c: list[Any]) -> tuple[Clause, ...]:
+        return _clauses("bring", "want", c, recipient="me")
+
+    def deliver(self, c: list[Any]) -> tuple[Clause, ...]:
+        if any(isinstance(s, _Slot) and s.role == "recipient" for s in c):
+            return _clauses("bring", _verb(c), c, recipient="me")  # "deliver it to me"
+        return _clauses("deliver", _verb(c), c)
+
     # clauses that mean more than their slots say
-    def bring_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", _verb(c), c, recipient="me")
+    def bring_me(self, c: list[Any]) -> tuple[Clause, ...]:
+        return _clauses("bring", _verb(c), c, recipient="me")
 
-    def bring_plain(self, c: list[Any]) -> Clause:
+    def bring_plain(self, c: list[Any]) -> tuple[Clause, ...]:
         return _bring_or_deliver(_verb(c), c)
 
-    def give_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", _verb(c) + " me", c, recipient="me")
+    def give_me(self, c: list[Any]) -> tuple[Clause, ...]:
+        return _clauses("bring", _verb(c) + " me", c, recipient="me")
 
-    def give_plain(self, c: list[Any]) -> Clause:
+    def give_plain(self, c: list[Any]) -> tuple[Clause, ...]:
         return _bring_or_deliver(_verb(c), c)
 
-    def get_me(self, c: list[Any]) -> Clause:
-        return _clause("bring", _verb(c) + " me", c, recipient="me")
+    def get_me(self, c: list[Any]) -> tuple[Clause, ...]:
+        return _clauses("bring", _verb(c) + " me", c, recipient="me")
 
-    def take(self, c: list[Any]) -> Clause:
+    def take(self, c: list[Any]) -> tuple[Clause, ...]:
         slots = {s.role for s in c if isinstance(s, _Slot)}
+        if "recipient" in slots:  # "take it to me", "carry the book to me"
+            return _clauses("bring", _verb(c), c, recipient="me")
         action = "deliver" if slots == {"destination"} else "get"
-        return _clause(action, _verb(c), c)
+        return _clauses(action, _verb(c), c)
 
-    def go(self, c: list[Any]) -> Clause:
+    def go(self, c: list[Any]) -> tuple[Clause, ...]:
         toks = [t for t in c if isinstance(t, Token)]
         phrase = c[-1]
         prep = word(toks[1]) if len(toks) > 1 else None
         dest = _Slot("destination", prep, phrase, phrase.span)
-        return _clause("go", _verb(c), [*toks, dest])
+        return _clauses("go", _verb(c), [*toks, dest])
 
     # every other clause: its action is its rule's name
     def __default__(self, data: Any, children: list[Any], meta: Any) -> Any:
         if data in ACTIONS:
-            return _clause(str(data), _verb(children), children)
+            return _clauses(str(data), _verb(children), children)
         return super().__default__(data, children, meta)
 
     # the command
     def start(self, c: list[Any]) -> tuple[Clause, ...]:
-        return tuple(x for x in c if isinstance(x, Clause))
+        clauses = [x for part in c if isinstance(part, tuple) for x in part if isinstance(x, Clause)]
+        if any(isinstance(x, _ForMe) for x in c) and clauses and clauses[-1].action == "get" \
+                and clauses[-1].destination is None:
+            # "get the milk for me": the speaker wants it, a bring
+            clauses[-1] = dataclasses.replace(clauses[-1], action="bring", recipient="me")
+        return tuple(clauses)
 
 
 def _verb(c: list[Any]) -> str:
@@ -383,12 +450,39 @@ def _verb(c: list[Any]) -> str:
     return BY_TERMINAL[c[0].type].words
 
 
-def _bring_or_deliver(verb: str, c: list[Any]) -> Clause:
+def _bring_or_deliver(verb: str, c: list[Any]) -> tuple[Clause, ...]:
     """"bring/give the X [to me]" is a bring; "bring/give the X to the F" a deliver."""
     if any(isinstance(s, _Slot) and s.role == "destination" for s in c):
-        return _clause("deliver", verb, c)
+        return _clauses("deliver", verb, c)
     recipient = "me" if any(isinstance(s, _Slot) and s.role == "recipient" for s in c) else None
-    return _clause("bring", verb, c, recipient=recipient)
+    return _clauses("bring", verb, c, recipient=recipient)
+
+
+class _Many:
+    """Several things of one clause while the tree is built: "a book and a cup"."""
+
+    __slots__ = ("phrases",)
+
+    def __init__(self, phrases: tuple[NounPhrase, ...]) -> None:
+        self.phrases = phrases
+
+
+class _ForMe:
+    """ "... for me" at the end of a command."""
+
+
+def _clauses(action: str, verb: str, c: list[Any], recipient: str | None = None) -> tuple[Clause, ...]:
+    """One clause, or one per thing when several were said ("bring me a book and a cup":
+    two brings, so two trips for a robot with one hand). The clauses share the text said."""
+    many = next((x for x in c if isinstance(x, _Many)), None)
+    if many is None:
+        return (_clause(action, verb, c, recipient),)
+    span = _span_of([*c, *many.phrases])
+    out = []
+    for phrase in many.phrases:
+        parts = [phrase if x is many else x for x in c]
+        out.append(dataclasses.replace(_clause(action, verb, parts, recipient), span=span))
+    return tuple(out)
 
 
 def _clause(action: str, verb: str, c: list[Any], recipient: str | None = None) -> Clause:
@@ -447,12 +541,13 @@ def _check_pronouns(text: str, clauses: tuple[Clause, ...]) -> None:
             has_antecedent = True
 
 
-def parse_command(text: str) -> ParsedCommand:
+def parse_command(text: str, open_pronouns: bool = False) -> ParsedCommand:
     """Parse a spoken command into clauses (one per action) with keyword slots.
 
     Raises CommandSyntaxError (a ValueError) for empty or whitespace-only text, text
-    longer than MAX_COMMAND_LENGTH characters, a pronoun with nothing to refer to, and
-    anything the grammar does not accept, saying where and what was not understood.
+    longer than MAX_COMMAND_LENGTH characters, a pronoun with nothing to refer to (unless
+    ``open_pronouns``: in a conversation, "it" may be what an earlier sentence was about),
+    and anything the grammar does not accept, saying where and what was not understood.
     """
     if not isinstance(text, str):
         raise TypeError(f"a command must be a str, not {type(text).__name__}")
@@ -471,25 +566,29 @@ def parse_command(text: str) -> ParsedCommand:
     except UnexpectedInput as e:
         raise _command_error(e, norm) from None
     clauses = tuple(dataclasses.replace(c, text=norm[c.span[0]:c.span[1]]) for c in clauses)
-    _check_pronouns(norm, clauses)
+    if not open_pronouns:
+        _check_pronouns(norm, clauses)
     return ParsedCommand(norm, clauses)
 
 
-def _resolve(phrase: NounPhrase | None, antecedent: NounPhrase | None) -> NounPhrase | None:
+def _resolve(phrase: NounPhrase | None, antecedent: NounPhrase | None,
+             keep_open: bool = False) -> NounPhrase | None:
     if phrase is None:
         return None
     if phrase.pronoun:
         if antecedent is None:
+            if keep_open:
+                return phrase
             raise ValueError(f"'{phrase.text}' has nothing to refer to")
         return dataclasses.replace(antecedent, span=phrase.span)
     if phrase.location is not None:
-        inner = _resolve(phrase.location.phrase, antecedent)
+        inner = _resolve(phrase.location.phrase, antecedent, keep_open)
         if inner is not phrase.location.phrase:
             return dataclasses.replace(phrase, location=Located(phrase.location.preposition, inner))
     return phrase
 
 
-def resolve_pronouns(cmd: ParsedCommand) -> ParsedCommand:
+def resolve_pronouns(cmd: ParsedCommand, keep_open: bool = False) -> ParsedCommand:
     """The command with every pronoun replaced by its antecedent.
 
     The antecedent of a pronoun is the object of the nearest earlier clause that has
@@ -497,16 +596,17 @@ def resolve_pronouns(cmd: ParsedCommand) -> ParsedCommand:
     on the coffee table", "it" becomes the soda. The replacement is a copy of the
     antecedent's NounPhrase (``pronoun=False``) whose ``span`` is the pronoun's, so it
     still points at what was said; clause texts and spans are unchanged. Raises
-    ValueError for a pronoun with no antecedent (``parse_command`` never returns one).
+    ValueError for a pronoun with no antecedent (``parse_command`` never returns one),
+    unless ``keep_open``: then it stays a pronoun, for the conversation to resolve.
     """
     antecedent: NounPhrase | None = None
     out = []
     for clause in cmd.clauses:
         resolved = dataclasses.replace(
             clause,
-            object=_resolve(clause.object, antecedent),
-            source=_resolve(clause.source, antecedent),
-            destination=_resolve(clause.destination, antecedent),
+            object=_resolve(clause.object, antecedent, keep_open),
+            source=_resolve(clause.source, antecedent, keep_open),
+            destination=_resolve(clause.destination, antecedent, keep_open),
         )
         out.append(resolved)
         if resolved.object is not None:

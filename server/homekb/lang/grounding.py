@@ -45,13 +45,25 @@ class GroundingError(errors.KBError):
 
 
 class UnknownWord(GroundingError):
-    """The KB has no concept for the words; they can be taught."""
+    """The KB has no concept for the words; a thing can be taught from a picture.
+    ``role`` is what the phrase had to name (the slot's role)."""
 
-    def __init__(self, words: str):
+    def __init__(self, words: str, role: str = "object", message: str | None = None):
         article = "an" if words[:1] in "aeiou" else "a"
-        super().__init__(f"I don't know what {article} '{words}' is. You can teach me with "
+        super().__init__(message or f"I don't know what {article} '{words}' is. You can teach me with "
                          f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
         self.words = words
+        self.role = role
+
+
+class UnknownPlace(UnknownWord):
+    """A room or piece of furniture the house does not have: the house's places come from
+    its world file, so this is not something to teach with a picture (learning makes
+    objects, not rooms)."""
+
+
+class UnknownUse(UnknownWord):
+    """ "something to wear": no class of the ontology is named for that use."""
 
 
 class WrongType(GroundingError):
@@ -73,23 +85,27 @@ class Grounder:
     _type_cache: dict[tuple[str, str], bool] = field(default_factory=dict)
     _supers: dict[str, set[str]] = field(default_factory=dict)
     _plurals: dict[str, Entity] | None = None
+    _lexicon: list[tuple[str, str, str]] | None = None
 
     def __post_init__(self) -> None:
         if self.facts is None:
             self.facts = FactCache(self.kb)
 
     def ground(self, np: NounPhrase, role: str) -> Referent:
-        """The referent of ``np`` in ``role``; raises UnknownWord or WrongType."""
+        """The referent of ``np`` in ``role``; raises UnknownWord (UnknownPlace for a place,
+        UnknownUse for "something to <verb>") or WrongType."""
         located = None
         if np.location is not None:
             located = self.ground(np.location.phrase, "location")
         words = np.text
-        entities, singular = self._lookup(words)
+        entities, singular = self._lookup(words) if np.use is None else (self._candidates(words), None)
         plural = singular is not None
         if plural:
             words = singular
         if not entities:
-            raise UnknownWord(words)
+            raise self._unknown(np, role)
+        if np.use is not None:  # said as the robot says the class: "a drink", not "a something to drink"
+            words = entities[0][0].label or words
         allowed, what = ROLE_TYPES[role]
         individuals = [e for e, kind in entities if kind == "individual"]
         classes = [e for e, kind in entities if kind == "class"]
@@ -129,6 +145,58 @@ class Grounder:
         thing = (individuals or classes)[0]
         raise WrongType(f"the {words} is not {what}" if individuals
                         else f"{plural(words)} are not {what}", details=thing)
+
+    # ------------------------------------------------------------------ unknown words
+
+    def _unknown(self, np: NounPhrase, role: str) -> UnknownWord:
+        """The error for words the KB has no name like: a use, a place or a thing."""
+        words = np.text
+        if np.use is not None:
+            uses = sorted({key for key, _iri, kind in self.lexicon() if kind == "class"
+                           and key.startswith("something to ") and " or " not in key})
+            known = join_and([u.removeprefix("something ") for u in uses])
+            return UnknownUse(words, role, f"I don't know anything {words.removeprefix('something ')}: "
+                              f"no kind of thing in my ontology is for that. I know things {known}."
+                              if known else f"I don't know anything {words.removeprefix('something ')}.")
+        if role in ("location", "furniture", "room", "goal"):
+            rooms = sorted({r.label for r in self.kb.ask(f"<{ROOM}>").results})
+            what = "room or piece of furniture" if role != "room" else "room"
+            return UnknownPlace(words, role, f"This house has no {words}: there is no {what} of "
+                                f"that name here, and I learn things, not places, from pictures. "
+                                f"Its rooms are {join_and(['the ' + r for r in rooms])}.")
+        return UnknownWord(words, role)
+
+    def lexicon(self) -> list[tuple[str, str, str]]:
+        """The KB's names (normalised name, IRI, kind), read once per grounder."""
+        if self._lexicon is None:
+            self._lexicon = self.kb.lexicon()
+        return self._lexicon
+
+    def suggest(self, words: str, role: str) -> str | None:
+        """The name of the KB's lexicon nearest to ``words`` (a misspelling, a near miss:
+        "bottel of wine" -> "bottle of wine") that names something of the ``role``'s type,
+        or None. Nearness is the edit distance with transpositions (NLTK), at most one
+        edit for a short word and two for a longer one; ties go to the closer length."""
+        from nltk.metrics.distance import edit_distance
+
+        said = " ".join(words.lower().split())
+        limit = 1 if len(said) <= 6 else 2
+        if len(said) < 4:
+            return None
+        scored: list[tuple[int, int, str]] = []
+        for key in {k for k, _iri, _kind in self.lexicon()}:
+            if abs(len(key) - len(said)) > limit or key == said:
+                continue
+            d = edit_distance(said, key, transpositions=True)
+            if d <= limit:
+                scored.append((d, abs(len(key) - len(said)), key))
+        for _d, _len, key in sorted(scored):
+            try:
+                self.ground(NounPhrase(key, "the"), role)
+            except GroundingError:
+                continue
+            return key
+        return None
 
     # ------------------------------------------------------------------ helpers
 
@@ -200,6 +268,13 @@ class Grounder:
             if places & at:
                 kept.append(m)
         return tuple(kept)
+
+
+def join_and(items: list[str]) -> str:
+    """ "a", "a and b", "a, b and c" """
+    if len(items) <= 1:
+        return "".join(items)
+    return ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def plural(words: str) -> str:

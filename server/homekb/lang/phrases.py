@@ -52,6 +52,8 @@ class NounPhrase:
     location: "Located | None" = None
     span: tuple[int, int] = field(default=(0, 0), compare=False)
     pronoun: bool = False
+    #: for a thing said by its use ("something to drink"): the verb of the use ("drink")
+    use: str | None = None
 
 
 @dataclass(frozen=True)

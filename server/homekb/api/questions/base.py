@@ -41,6 +41,15 @@ def restate(q: Question) -> Question:
                     q.expects, q.options, q.about)
 
 
+def numbered(q: Question) -> Question:
+    """The question once more, its options by number ("1. the shelf in the bedroom; 2. ..."):
+    the follow-up when the options said in words did not get an answer understood, so it
+    differs from the question that failed. An answer "the second", "2nd" picks by number."""
+    opts = "; ".join(f"{i}. {o}" for i, o in enumerate(q.options, 1))
+    return Question(q.label, f"Sorry, I did not get that. Which is it: {opts}? You can say the number.",
+                    q.expects, q.options, q.about)
+
+
 @dataclass(frozen=True)
 class Truth:
     """What a user who wants one object and knows the house knows about it: its ``label``

@@ -1,0 +1,91 @@
+"""What the robot cannot do, told from the words: people, and doing things with people.
+
+The robot fetches, finds, carries and puts away things, and goes to places; it cannot
+take a person somewhere, follow or guide anyone, or count people (thesis 2.1.2: the
+commands are about household objects). A sentence about people must be refused saying
+so, not answered with "I don't know what a 'michael' is, teach me with a picture".
+
+Two checks, both on words only (nothing here reads the KB):
+
+* ``sentence_reason(text)``: a verb of accompanying people ("follow me", "guide the guest
+  to the door") or counting people ("how many people are in the kitchen?");
+* ``is_person(words, said)``: a phrase that names a person, by WordNet (the noun's senses
+  fall under person.n.01: "guest", "grandma", "kids"; or a name whose sense is an
+  instance of one: "Mary") or, for a name WordNet does not know, a capital letter where
+  it was said in the middle of the sentence ("Take Michael to the exit").
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+
+__all__ = ["PEOPLE", "sentence_reason", "is_person"]
+
+PEOPLE = ("I can't do things with people (take, follow, guide or count people): "
+          "I fetch, find, carry and put away things, and go to places.")
+"""The refusal for a sentence about people."""
+
+#: verbs of going along with someone: never a verb of the command grammar
+_ACCOMPANY = re.compile(
+    r"(?:^\W*|\b(?:please|you|to|and|then|robot|now)\W+|[,;.!]\s*)(?:follow|following|guide|guiding|escort|escorting|accompany|accompanying|lead|leading"
+    r"|show\s+(?:\w+\s+){0,3}the\s+way|walk\s+(?:me|him|her|them|us)|come\s+with\s+me"
+    r"|greet|greeting|welcome|introduce|call|carry\s+(?:me|him|her|us))\b", re.I)
+_COUNT = re.compile(r"\bhow\s+many\s+(\w+)", re.I)
+_WORD = re.compile(r"[^\W\d_]+(?:['’-][^\W\d_]+)*")
+_PERSON_PRONOUNS = frozenset("him her us everyone everybody someone somebody anyone anybody "
+                             "people persons person".split())
+
+
+def sentence_reason(text: str) -> str | None:
+    """The reason to refuse a sentence about people (following, guiding, counting), or None."""
+    if _ACCOMPANY.search(text):
+        return PEOPLE
+    m = _COUNT.search(text)
+    if m and (m.group(1).lower() in _PERSON_PRONOUNS or _names_person(m.group(1).lower())):
+        return PEOPLE
+    return None
+
+
+def is_person(words: str, said: str = "", first: bool = False) -> bool:
+    """Whether the phrase ``words`` (lower-cased) names a person; ``said`` is the phrase as
+    typed (its case), ``first`` whether it began the sentence (a capital there proves
+    nothing)."""
+    last = words.split()[-1] if words.split() else ""
+    if last in _PERSON_PRONOUNS or _names_person(last):
+        return True
+    said_words = _WORD.findall(said)
+    if said_words and not first:
+        # A name WordNet does not know, said with a capital: "Michael", "Dr Smith".
+        return all(w[:1].isupper() for w in said_words) and not _is_common_noun(last)
+    return False
+
+
+@functools.lru_cache(maxsize=4096)
+def _names_person(word: str) -> bool:
+    """WordNet: a noun sense of ``word`` (or its lemma) under person.n.01, or an instance
+    of such a sense (the first names WordNet has)."""
+    from homekb.lang.wordnet import wordnet
+
+    wn = wordnet()
+    person = wn.synset("person.n.01")
+    senses = wn.synsets(word, pos="n")
+    things = {"noun.artifact", "noun.food", "noun.object", "noun.substance", "noun.plant"}
+    if senses and senses[0].lexname() == "noun.person" and not any(
+            s.lexname() in things for s in senses[:3]):  # "michael", "plumber"; not "sponge"
+        return True
+    for sense in senses[:3]:
+        if sense == person:
+            return True
+        tops = set(sense.closure(lambda s: s.hypernyms() + s.instance_hypernyms()))
+        if person in tops:
+            return True
+    return False
+
+
+@functools.lru_cache(maxsize=4096)
+def _is_common_noun(word: str) -> bool:
+    """Whether WordNet knows ``word`` as a common noun (not only as an instance: a name)."""
+    from homekb.lang.wordnet import wordnet
+
+    return any(not s.instance_hypernyms() for s in wordnet().synsets(word, pos="n"))
