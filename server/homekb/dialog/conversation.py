@@ -57,7 +57,8 @@ Reader = Callable[["Conversation", Turn], "Interpretation | None"]
 
 def read_command(conversation: Conversation, turn: Turn) -> Interpretation:
     """The last reader: a command, planned, or refused with the reason."""
-    return Interpreter(conversation.kb, policy=turn.policy, plan_acts=turn.plan_acts).run(turn.text, turn.user)
+    return Interpreter(conversation.kb, policy=turn.policy, plan_acts=turn.plan_acts).run(
+        turn.text, turn.user, conversation.context.turns)
 
 
 #: The readers, in the order a sentence is offered to them; read_command takes whatever is left.
