@@ -11,6 +11,7 @@ bad input, 1 for everything else.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Callable, Sequence
 from importlib.metadata import entry_points
@@ -61,6 +62,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """The command; its exit status. A closed stdout (``| head``) ends it quietly."""
+    try:
+        try:
+            status = _main(argv)
+        finally:  # also for argparse's --help and usage errors (SystemExit)
+            sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit
+        return status
+    except BrokenPipeError:
+        return _stdout_closed()
+
+
+def _main(argv: Sequence[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command is None:
@@ -82,6 +95,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_FAIL
     except KeyboardInterrupt:
         return 130
+
+
+#: the exit status of a command whose reader went away (128 + SIGPIPE, as the shell's)
+EXIT_PIPE = 128 + 13
+
+
+def _stdout_closed() -> int:
+    """``homekb say ... | head``: the reader closed the pipe, so nothing more is to be said.
+    As the Python documentation's note on SIGPIPE says: point stdout at /dev/null, so the
+    interpreter's own flush at exit does not fail again, and exit quietly."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    return EXIT_PIPE
 
 
 if __name__ == "__main__":  # pragma: no cover
