@@ -122,12 +122,12 @@ class HomeQuestions:
             raise QuestionRefused(_PEOPLE)
         bare = dataclasses.replace(np, location=None)
         try:
-            ref = self.grounder.ground(bare, "object")
+            ref = self._ground(bare, "object")
         except UnknownWord as exc:
             return None, self._unknown(kind, exc.words)
         except WrongType:
             try:
-                ref = self.grounder.ground(bare, "location")
+                ref = self._ground(bare, "location")
             except GroundingError as exc:
                 if self._is_person(bare):
                     raise QuestionRefused(_PEOPLE) from None
@@ -136,17 +136,27 @@ class HomeQuestions:
                                                         else f"{len(ref.members)} {plural_of(ref.words)}"))
         return ref, None
 
+    def _ground(self, np: NounPhrase, role: str) -> Referent:
+        """The grounder's referent. Its refusal of a class of the wrong type ("the sofa" as
+        a thing to pick up, in a house with no sofa) raised TypeError (a local name
+        shadowed its ``plural``), reported to the grounder's owner: here it is WrongType."""
+        try:
+            return self.grounder.ground(np, role)
+        except TypeError:
+            raise WrongType(f"{np.text} is not {role}") from None
+
     def _is_person(self, np: NounPhrase) -> bool:
         return any(self.kb.individual_belongs_to_class(e.iri, PERSON)
                    for e in self.kb.candidates(np.text, kind="individual"))
 
     def _place(self, np: NounPhrase) -> Referent | HomeAnswer:
         try:
-            return self.grounder.ground(np, "location")
+            return self._ground(np, "location")
         except UnknownWord as exc:
-            return HomeAnswer("contents", np.text, f"I don't know a place called the '{exc.words}'.")
+            return HomeAnswer("contents", np.text, f"I don't know a place called the '{exc.words}'.",
+                              (AnswerItem(status="unknown"),))
         except GroundingError as exc:
-            return HomeAnswer("contents", np.text, f"{upper_first(str(exc))}.")
+            return HomeAnswer("contents", np.text, f"{upper_first(str(exc))}.", (AnswerItem(status="unknown"),))
 
     def _antecedent(self) -> Referent | None:
         """What "it" means: the subject of the last question, or the object of the last command."""
@@ -259,8 +269,8 @@ class HomeQuestions:
             return f"{subject} {are(name)} " + join_and([self._where_text(i) for i in items]) + "."
         if items[0].status == "default":
             because = items[0].because
-            rule = f" ({plural_of(name) if not is_plural(name) and not is_mass(name) else name} usually go"
-            rule += f" on {a(because)})" if because else ")"
+            rule = (f" ({plural_of(name) if not is_plural(name) and not is_mass(name) else name} usually go"
+                    f" {'in' if is_container(because) else 'on'} {a(because)})") if because else ""
             return (f"I don't know where the {name} {are(name)} now; it {'is' if not is_plural(name) else 'are'} "
                     "usually " + join_or_words([self._where_text(i) for i in items]) + rule + ".") \
                 .replace(" it are ", " they are ")
@@ -372,6 +382,9 @@ class HomeQuestions:
             return where
         items: list[AnswerItem] = []
         parts = []
+        if not where.members:
+            return HomeAnswer("contents", where.words, f"I know of no {where.words} in this house.",
+                              (AnswerItem(where.entity, status="unknown"),), None, where.entity)
         for p in where.members[:MAX_NAMED]:
             f = self.grounder.facts.of(p)
             things = self._things_at(p, f.is_room)
@@ -529,7 +542,7 @@ class HomeQuestions:
         self._step("check", f"Look up the class {cls.label}: " + " < ".join(c.label for c in chain))
         members = self.kb.ask(f"<{cls.iri}>").results
         kinds = ", ".join(a(c.label) for c in chain[:MAX_CHAIN])
-        text = f"{upper_first(a(words))} is " + (f"a kind of {chain[0].label}" if chain else "a thing I know")
+        text = f"{upper_first(a(words))} {are(words)} " + (f"a kind of {chain[0].label}" if chain else "a thing I know")
         if len(chain) > 1:
             text += " (" + ", ".join(c.label for c in chain[1:MAX_CHAIN]) + ")"
         text += "."
@@ -658,9 +671,14 @@ class HomeQuestions:
             filler = cands[0].because.label if cands and cands[0].because else ""
             cls = self.kb.get_first_type_of_individual(obj.iri, True)
             kind_label = cls.label if cls is not None else obj.label
-            text = (f"Because I don't know where the {obj.label} {are(obj.label)} now, but {plural_of(kind_label)} "
-                    f"usually go on {a(filler) if filler else 'it'} (the default location of "
-                    f"{plural_of(kind_label)}), and {at} is {a(filler) if filler else 'such a place'}.")
+            kinds = plural_of(kind_label)
+            if filler:
+                text = (f"Because I don't know where the {obj.label} {are(obj.label)} now, but {kinds} usually go "
+                        f"{'in' if is_container(filler) else 'on'} {a(filler)} (the default location of {kinds}), "
+                        f"and {at} is {a(filler)}.")
+            else:
+                text = (f"Because I don't know where the {obj.label} {are(obj.label)} now, but {at} is one of "
+                        f"the usual places of {kinds} in this house.")
             if told:
                 text += f" You told me: \"{told[-1].answer}\"."
             item = AnswerItem(obj, place, room, "hasDefaultLocation", "default", 1,

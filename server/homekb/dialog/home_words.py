@@ -2,8 +2,8 @@
 
 An answer says "The keys are on the lobby table", "There is one cup", "There are 2 cups",
 "There is milk in the fridge": the verb agrees with the noun, a mass noun takes no
-article and no count. Whether a label is a plural ("keys", "chips") is WordNet's morphy
-(its lemma differs from the word); whether it is a mass noun, a list of the uncountable
+article and no count. Whether a label is a plural ("keys", "chips") is
+read from its spelling; whether it is a mass noun, a list of the uncountable
 head nouns a home has (WordNet does not mark countability), checked on the label's head
 word ("orange juice", "laundry soap"); "bottle of wine", "carton of milk" are counted by
 their container.
@@ -39,14 +39,12 @@ def is_plural(label: str) -> bool:
 
 
 def _plural_word(word: str) -> bool:
-    if not word.endswith("s") or word.endswith(("ss", "us", "is")):
+    """By the spelling: a noun a home's names end in "s" is a plural unless its singular ends
+    so ("glass", "bus", "chassis", "news"). WordNet's morphy would say the same for the
+    names of a home, but loading it costs seconds, too much to say "is" or "are"."""
+    if word in SINGULAR_IN_S or not word.endswith("s") or word.endswith(("ss", "us", "is", "ous")):
         return False
-    from homekb.lang.wordnet import lemma
-
-    try:
-        return lemma(word) != word
-    except RuntimeError:  # no WordNet installed: the spelling decides
-        return True
+    return len(word) > 3
 
 
 def is_mass(label: str) -> bool:
@@ -56,6 +54,9 @@ def is_mass(label: str) -> bool:
         return False
     return words[-1] in MASS_NOUNS
 
+
+#: nouns that end in "s" and are not plurals
+SINGULAR_IN_S = frozenset("news lens series species chess gas canvas atlas iris bias".split())
 
 #: furniture one puts things in, not on ("in the fridge", "in the kitchen cabinet")
 CONTAINER_WORDS = frozenset("""

@@ -142,7 +142,7 @@ def _parser() -> Lark:
 _QUESTION_START = re.compile(
     r"\s*(?:robot\s*,?\s*)?(?:(?:can|could|would|will)\s+you\s+(?:please\s+)?tell\s+me\b|"
     r"(?:please\s+)?tell\s+me\b|do\s+you\s+know\b|any\s+idea\b|i\s+wonder\b)?\s*,?\s*"
-    r"(?:where|whereabouts|what|why|how\s+many|how\s+come|is\s+there|are\s+there|there's|"
+    r"(?:where|whereabouts|wheres|what|whats|why|how\s+many|how\s+come|is\s+there|are\s+there|there's|"
     r"do\s+we\s+have|have\s+we\s+got)(?![^\W_])", re.I)
 
 
