@@ -22,6 +22,7 @@ import yaml
 
 from homekb.api.goals import Goal, Interpretation
 from homekb.paths import ROOT, WORLDS_DIR as WORLD_DIR
+from homekb.testing.question_checks import check_question
 
 SENTENCE_DIR = ROOT / "tests" / "dialog" / "sentences"
 KINDS = ("command", "question", "answer", "statement", "out_of_scope")
@@ -148,6 +149,7 @@ CHECKERS: dict[str, Checker] = {
     "command": check_command,
     "answer": check_command,
     "out_of_scope": check_refusal,
+    "question": check_question,
 }
 
 
