@@ -17,6 +17,7 @@ from google.protobuf.descriptor import FieldDescriptor, MethodDescriptor
 from google.protobuf.message import Message
 
 from homekb.api.goals import Goal, Interpretation, Keyword, Referent
+from homekb.api.home_answer import AnswerItem, HomeAnswer
 from homekb.api.plan import Subtask
 from homekb.api.protocol import Declared
 from homekb.api.questions import Question
@@ -437,7 +438,36 @@ def result_pb(result: Interpretation) -> cmd.Result:
         goals=[goal_pb(g) for g in result.goals], chosen=[_choice_pb(c) for c in result.chosen],
         steps=[cmd.Step(kind=s.kind, description=s.description) for s in result.record.steps],
         transcript=[_exchange_pb(e) for e in result.record.transcript],
-        counts=cmd.StepCounts(**counts))
+        counts=cmd.StepCounts(**counts), kind=result.kind,
+        answer=home_answer_pb(result.answer) if isinstance(result.answer, HomeAnswer) else None)
+
+
+def _set_entity(m, field: str, e: Entity | None) -> None:
+    if e is not None:
+        getattr(m, field).CopyFrom(entity_pb(e))
+
+
+def home_answer_pb(a: HomeAnswer) -> cmd.HomeAnswer:
+    """A question's answer as its message (every field: the client's HomeAnswer equals the server's)."""
+    m = cmd.HomeAnswer(kind=a.kind, subject=a.subject, text=a.text, count=a.count)
+    _set_entity(m, "subject_entity", a.subject_entity)
+    _set_entity(m, "place", a.place)
+    for i in a.items:
+        im = m.items.add(relation=i.relation, status=i.status, count=i.count, because=i.because, gloss=i.gloss,
+                         classes=[entity_pb(c) for c in i.classes])
+        for f in ("entity", "place", "room"):
+            _set_entity(im, f, getattr(i, f))
+    return m
+
+
+def home_answer(m: cmd.HomeAnswer) -> HomeAnswer:
+    items = tuple(AnswerItem(entity=maybe_entity(i, "entity"), place=maybe_entity(i, "place"),
+                             room=maybe_entity(i, "room"), relation=i.relation, status=i.status, count=i.count,
+                             because=i.because, classes=tuple(entity(c) for c in i.classes), gloss=i.gloss)
+                  for i in m.items)
+    return HomeAnswer(kind=m.kind, subject=m.subject, text=m.text, items=items,
+                      subject_entity=maybe_entity(m, "subject_entity"), place=maybe_entity(m, "place"),
+                      count=m.count)
 
 
 def _exchange_pb(e: Exchange) -> cmd.Exchange:
@@ -455,4 +485,6 @@ def interpretation(plan: cmd.Plan, result: cmd.Result) -> Interpretation:
                     for e in result.transcript])
     return Interpretation(command=result.command, goals=[goal(g) for g in result.goals],
                           plan=[subtask(s) for s in plan.subtasks], record=record, ok=result.ok,
-                          message=result.message, chosen=[_choice(c) for c in result.chosen])
+                          message=result.message, chosen=[_choice(c) for c in result.chosen],
+                          kind=result.kind or "command",
+                          answer=home_answer(result.answer) if result.HasField("answer") else None)

@@ -187,7 +187,7 @@ class StepCounts(_message.Message):
     def __init__(self, ask: _Optional[int] = ..., check: _Optional[int] = ..., infer: _Optional[int] = ..., act: _Optional[int] = ...) -> None: ...
 
 class Result(_message.Message):
-    __slots__ = ("command", "ok", "message", "goals", "chosen", "steps", "transcript", "counts")
+    __slots__ = ("command", "ok", "message", "goals", "chosen", "steps", "transcript", "counts", "kind", "answer")
     COMMAND_FIELD_NUMBER: _ClassVar[int]
     OK_FIELD_NUMBER: _ClassVar[int]
     MESSAGE_FIELD_NUMBER: _ClassVar[int]
@@ -196,6 +196,8 @@ class Result(_message.Message):
     STEPS_FIELD_NUMBER: _ClassVar[int]
     TRANSCRIPT_FIELD_NUMBER: _ClassVar[int]
     COUNTS_FIELD_NUMBER: _ClassVar[int]
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    ANSWER_FIELD_NUMBER: _ClassVar[int]
     command: str
     ok: bool
     message: str
@@ -204,7 +206,49 @@ class Result(_message.Message):
     steps: _containers.RepeatedCompositeFieldContainer[Step]
     transcript: _containers.RepeatedCompositeFieldContainer[Exchange]
     counts: StepCounts
-    def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ...) -> None: ...
+    kind: str
+    answer: HomeAnswer
+    def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ..., kind: _Optional[str] = ..., answer: _Optional[_Union[HomeAnswer, _Mapping]] = ...) -> None: ...
+
+class HomeAnswer(_message.Message):
+    __slots__ = ("kind", "subject", "text", "items", "subject_entity", "place", "count")
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    SUBJECT_FIELD_NUMBER: _ClassVar[int]
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    ITEMS_FIELD_NUMBER: _ClassVar[int]
+    SUBJECT_ENTITY_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    COUNT_FIELD_NUMBER: _ClassVar[int]
+    kind: str
+    subject: str
+    text: str
+    items: _containers.RepeatedCompositeFieldContainer[AnswerItem]
+    subject_entity: _types_pb2.Entity
+    place: _types_pb2.Entity
+    count: int
+    def __init__(self, kind: _Optional[str] = ..., subject: _Optional[str] = ..., text: _Optional[str] = ..., items: _Optional[_Iterable[_Union[AnswerItem, _Mapping]]] = ..., subject_entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., count: _Optional[int] = ...) -> None: ...
+
+class AnswerItem(_message.Message):
+    __slots__ = ("entity", "place", "room", "relation", "status", "count", "because", "classes", "gloss")
+    ENTITY_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    ROOM_FIELD_NUMBER: _ClassVar[int]
+    RELATION_FIELD_NUMBER: _ClassVar[int]
+    STATUS_FIELD_NUMBER: _ClassVar[int]
+    COUNT_FIELD_NUMBER: _ClassVar[int]
+    BECAUSE_FIELD_NUMBER: _ClassVar[int]
+    CLASSES_FIELD_NUMBER: _ClassVar[int]
+    GLOSS_FIELD_NUMBER: _ClassVar[int]
+    entity: _types_pb2.Entity
+    place: _types_pb2.Entity
+    room: _types_pb2.Entity
+    relation: str
+    status: str
+    count: int
+    because: str
+    classes: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
+    gloss: str
+    def __init__(self, entity: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., room: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., relation: _Optional[str] = ..., status: _Optional[str] = ..., count: _Optional[int] = ..., because: _Optional[str] = ..., classes: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., gloss: _Optional[str] = ...) -> None: ...
 
 class Heard(_message.Message):
     __slots__ = ("text", "confidence", "source", "grammar")
