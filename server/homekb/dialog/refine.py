@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from homekb.api.questions.english import be, it, there_is_no, was
 from homekb.api.questions import (Question, User, aspect, class_, general_pos, join_or, numbered, options_pos,
                                   restate, specific_pos)
 import dataclasses
@@ -91,12 +92,12 @@ class Refiner:
         ``here`` is the room an earlier clause went to: places there come first."""
         about = ref.describe()
         if not ref.members:
-            raise TaskFailed(f"I cannot complete the task: there is no {ref.words} in this house.")
+            raise TaskFailed(f"I cannot complete the task: {there_is_no(ref.words)} in this house.")
         if ref.kind == "class":
             self.record.add("check", f"Check which objects are {plural(ref.words)}: "
                             + _labels(ref.members))
         else:
-            self.record.add("check", f"Check that the {ref.words} is in the KB: {ref.entity.label}")
+            self.record.add("check", f"Check that the {ref.words} {be(ref.words)} in the KB: {ref.entity.label}")
         hyps = self._hypotheses(ref)
         if source is not None:
             hyps = self._restrict_to_source(hyps, ref, source)
@@ -145,11 +146,11 @@ class Refiner:
                 hyps.append(Hyp(obj, None, None, "unknown"))
         if known_any:
             self.record.add("check", "Check where " + _labels(known_any) + " " +
-                            ("is" if len(known_any) == 1 else "are") + ": "
+                            (be(known_any[0].label) if len(known_any) == 1 else "are") + ": "
                             + _places([h for h in hyps if h.how == "known"]))
         if default_any:
             self.record.add("infer", "Infer where " + _labels(default_any) + " usually "
-                            + ("is" if len(default_any) == 1 else "are") + ": "
+                            + (be(default_any[0].label) if len(default_any) == 1 else "are") + ": "
                             + _places([h for h in hyps if h.how == "default"]))
         unknown = [h.obj for h in hyps if h.how == "unknown"]
         if unknown:
@@ -170,12 +171,12 @@ class Refiner:
         if unknown:
             # The user says where it is: believe them.
             told = self._at_source(unknown, source, is_room)
-            self.record.add("infer", f"Take the user's word: {ref.describe()} is {_prep(is_room)} {where}")
+            self.record.add("infer", f"Take the user's word: {ref.describe()} {be(ref.words)} {_prep(is_room)} {where}")
             return told
         # The KB believes it is elsewhere, but the user's word is fresher than a default
         # place and often than an old sighting: look where the user said first; the KB's
         # places (Algorithm 5 line 16's alternatives) are where to look after that.
-        self.record.add("check", f"No {ref.words} is {_prep(is_room)} {where} by what I know")
+        self.record.add("check", f"No {ref.words} {be(ref.words)} {_prep(is_room)} {where} by what I know")
         objs = _unique_objs(hyps)
         if not is_room and source.unique and not any(self._fits(o, source.members[0]) for o in objs):
             # The named place cannot hold it at all: the alternative places stay first.
@@ -186,12 +187,12 @@ class Refiner:
         prep = "in" if is_room else "on"
         said = source.entity.label if source.unique else source.words
         if len(objs) == 1:
-            self.record.add("infer", f'Say "I thought the {objs[0].label} was {self._on(hyps)}; '
+            self.record.add("infer", f'Say "I thought the {objs[0].label} {was(objs[0].label)} {self._on(hyps)}; '
                             f"I'll look {prep} the {said} first\"")
         else:
             self.record.add("infer", f'Say "I thought the {plural(ref.words)} were {self._on(hyps)}; '
                             f"I'll look {prep} the {said} first\"")
-        self.record.add("infer", f"If {ref.describe()} is not there, look at {beliefs}")
+        self.record.add("infer", f"If {ref.describe()} {be(ref.words)} not there, look at {beliefs}")
         for obj in objs:
             self.fallbacks[obj.iri] = tuple(dict.fromkeys(
                 h.place for h in hyps if h.obj.iri == obj.iri and h.place is not None))
@@ -277,7 +278,7 @@ class Refiner:
                 return Hyp(objs[0] if len(objs) == 1 else ref.entity, places[0], hyps[0].room, hyps[0].how)
             if asked >= MAX_QUESTIONS:
                 raise TaskFailed(f"I cannot complete the task: after {asked} questions I still "
-                                 f"do not know which {ref.words} or where it is.")
+                                 f"do not know which {ref.words} or where {it(ref.words)} {be(ref.words)}.")
             about_now = f"the {objs[0].label}" if len(objs) == 1 else about
             question = self._choose_question(hyps, ref, about_now)
             hyps = self._ask_and_apply(question, hyps, ref, about_now)
@@ -375,7 +376,7 @@ class Refiner:
         if a.kind == "neither" and q.options and q.label in ("options_pos", "class"):
             # None of the offered: ask openly where it is (a different question).
             offered = {h.place.iri for h in hyps if h.place is not None}
-            self.record.add("infer", f"Not at {_places(hyps)}: I need to ask where {about} is")
+            self.record.add("infer", f"Not at {_places(hyps)}: I need to ask where {about} {be(about)}")
             return _dedupe([Hyp(h.obj, None, None, "unknown") for h in hyps
                             if h.place is None or h.place.iri in offered]) if q.label == "options_pos" \
                 else self._neither_thing(hyps)
@@ -435,7 +436,7 @@ class Refiner:
         wanted = {m.iri for m in said.members}
         kept = [h for h in hyps if h.obj.iri in wanted]
         if not kept:
-            raise _NoFit(f"the {said.words} is not one of them")
+            raise _NoFit(f"the {said.words} {be(said.words)} not one of them")
         if a.value:  # "the red one"
             kept = [h for h in kept if a.value.lower() in self._colour(h.obj)] or kept
         return kept
@@ -466,7 +467,7 @@ class Refiner:
                 return kept
             if (len(objs) == 1 or indefinite) and len(rooms) == 1:
                 # A room where a furniture is needed: the follow-up asks which furniture.
-                self.record.add("infer", f"{about} is in the {rooms[0].label}: "
+                self.record.add("infer", f"{about} {be(about)} in the {rooms[0].label}: "
                                 "I still need the piece of furniture")
                 return [Hyp(objs[0] if len(objs) == 1 else ref.entity, None, rooms[0], "told")]
             raise _NoFit(f"none of them is in the {where.words}")
@@ -498,7 +499,7 @@ class Refiner:
     def choose_place(self, ref: Referent, what: str) -> Entity:
         """One furniture or room for ``ref`` (a destination); asks when several fit."""
         if not ref.members:
-            raise TaskFailed(f"I cannot complete the task: there is no {ref.words} in this house.")
+            raise TaskFailed(f"I cannot complete the task: {there_is_no(ref.words)} in this house.")
         if ref.unique:
             self.record.add("check", f"Check {what}: the {ref.members[0].label}"
                             + self._in_room(ref.members[0]))
@@ -607,4 +608,4 @@ def _prep(is_room: bool) -> str:
 
 def _wanted(q: Question) -> str:
     return {"class": f"which {q.about} you want", "aspect": "the colour"}.get(
-        q.label, f"where {q.about} is")
+        q.label, f"where {q.about} {be(q.about)}")

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from homekb.api import errors
 from homekb.api.goals import Referent
 from homekb.api.protocol import KnowledgeAPI
+from homekb.api.questions import english
 from homekb.api.types import Entity
 from homekb.api.vocab import HOME_NS
 from homekb.lang.commands import NounPhrase
@@ -49,8 +50,10 @@ class UnknownWord(GroundingError):
     ``role`` is what the phrase had to name (the slot's role)."""
 
     def __init__(self, words: str, role: str = "object", message: str | None = None):
-        article = "an" if words[:1] in "aeiou" else "a"
-        super().__init__(message or f"I don't know what {article} '{words}' is. You can teach me with "
+        what = f"'{words}' are" if english.is_plural(words) else f"{english.a(words).split()[0]} '{words}' is"
+        if english.is_mass(words):
+            what = f"'{words}' is"
+        super().__init__(message or f"I don't know what {what}. You can teach me with "
                          f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
         self.words = words
         self.role = role
@@ -143,7 +146,7 @@ class Grounder:
                         members = self._filter_located(members, located)
                     return Referent(words, "class", cls, members, role, located, definite)
         thing = (individuals or classes)[0]
-        raise WrongType(f"the {words} is not {what}" if individuals
+        raise WrongType(f"the {words} {english.be(words)} not {what}" if individuals
                         else f"{plural(words)} are not {what}", details=thing)
 
     # ------------------------------------------------------------------ unknown words

@@ -9,12 +9,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from homekb.api.questions.base import Question, QuestionType, Truth, join_or
+from homekb.api.questions.english import be, it
 
 
 def ask(prop: str, about: str, options: Sequence[str] = ()) -> Question:
-    text = f"What {prop} is it?"
+    text = f"What {prop} {be(about)} {it(about)}?"
     if options:
-        text = f"What {prop} is {about}: {join_or(options)}?"
+        text = f"What {prop} {be(about)} {about}: {join_or(options)}?"
     return Question("aspect", text, "property", tuple(options), about)
 
 

@@ -46,7 +46,7 @@ def numbered(q: Question) -> Question:
     the follow-up when the options said in words did not get an answer understood, so it
     differs from the question that failed. An answer "the second", "2nd" picks by number."""
     opts = "; ".join(f"{i}. {o}" for i, o in enumerate(q.options, 1))
-    return Question(q.label, f"Sorry, I did not get that. Which is it: {opts}? You can say the number.",
+    return Question(q.label, f"Sorry, I did not get that; you can answer with a number. Which do you mean: {opts}?",
                     q.expects, q.options, q.about)
 
 

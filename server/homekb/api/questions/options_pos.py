@@ -10,26 +10,28 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from homekb.api.questions.base import Question, QuestionType, Truth, at_its_place, join_or
+from homekb.api.questions.english import be, it
 
 
 def ask(places: Sequence[tuple[str, str]], about: str) -> Question:
     """places: (furniture label, room label). One furniture kind: "Is it on the shelf in the
     living room or in the bedroom?"; several in one room: "Is it on the fridge or the kitchen
     table in the kitchen?"; else "Is it on the desk in the bedroom or the sofa in ..."."""
+    subject = f"{be(about).capitalize()} {it(about)}"  # "Is it", "Are they" (the keys)
     furnitures = {f for f, _ in places}
     if len(furnitures) == 1:
         (f,) = furnitures
         rooms = [r for _, r in places]
-        text = f"Is it on the {f} " + join_or([f"in the {r}" for r in rooms]) + "?"
+        text = f"{subject} on the {f} " + join_or([f"in the {r}" for r in rooms]) + "?"
         return Question("options_pos", text, "room", tuple(rooms), about)
     rooms = {r for _, r in places}
     if len(rooms) == 1:  # one room (the user may have just said it): name the furniture only
         (r,) = rooms
         opts = [f"the {f}" for f, _ in places]
-        return Question("options_pos", "Is it on " + join_or(opts) + f" in the {r}?", "furniture",
+        return Question("options_pos", f"{subject} on " + join_or(opts) + f" in the {r}?", "furniture",
                         tuple(opts), about)
     opts = [f"the {f} in the {r}" for f, r in places]
-    return Question("options_pos", "Is it on " + join_or(opts) + "?", "place", tuple(opts), about)
+    return Question("options_pos", f"{subject} on " + join_or(opts) + "?", "place", tuple(opts), about)
 
 
 def ask_which_place(words: str, rooms: Sequence[str], about: str) -> Question:

@@ -4,11 +4,12 @@ object where it expected it (as the subject of thesis Table 2.5 was asked)."""
 from __future__ import annotations
 
 from homekb.api.questions.base import Question, QuestionType, Truth, at_its_place
+from homekb.api.questions.english import them
 
 
 def ask(about: str, said: str = "") -> Question:
     """``said``: what the robot says first ("I do not see the soda on the dining table.")."""
-    text = "Do you know where I can find it?"
+    text = f"Do you know where I can find {them(about)}?"
     return Question("where_else", f"{said} {text}" if said else text, "place", (), about)
 
 

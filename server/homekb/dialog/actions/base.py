@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation, Referent
 from homekb.api.plan import Subtask
+from homekb.api.questions.english import be, is_plural
 from homekb.api.types import Entity
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
@@ -49,7 +50,8 @@ class Planner:
         phrase an earlier clause resolved keeps that answer; else the refiner's search."""
         ref = goal.object.referent
         if self.last is not None and (goal.pronoun or self._same(ref, self.last)):
-            self.result.record.add("check", f"The {self.last.obj.label} is the one I just handled")
+            self.result.record.add("check", f"The {self.last.obj.label} {be(self.last.obj.label)} "
+                                   + ("the ones" if is_plural(self.last.obj.label) else "the one") + " I just handled")
             return self.last
         hyp = self.refiner.remembered(ref)
         if hyp is not None:
@@ -92,7 +94,7 @@ class Planner:
         if held is not None and (goal.pronoun or held.iri in {m.iri for m in ref.members}
                                  or held.iri == ref.entity.iri
                                  or (self.last is not None and self._same(ref, self.last))):
-            self.result.record.add("check", f"The {held.label} is in my hand")
+            self.result.record.add("check", f"The {held.label} {be(held.label)} in my hand")
             return held
         hyp = self.go_and_find(goal)
         self.grasp(hyp)
