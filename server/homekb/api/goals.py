@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from homekb.api.plan import Subtask
+from homekb.api.questions import english
 from homekb.api.steps import Record
 from homekb.api.types import Entity
 
@@ -34,7 +35,7 @@ class Referent:
         """How the robot says it: "the bottle of water", "a drink"."""
         if self.kind == "individual" or self.definite:
             return f"the {self.words}"
-        return f"{'an' if self.words[:1] in 'aeiou' else 'a'} {self.words}"
+        return english.a(self.words)  # "a drink", "an apple", "some milk", "some keys"
 
 
 @dataclass(frozen=True)
