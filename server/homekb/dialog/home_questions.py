@@ -1,10 +1,12 @@
 """Questions about the home, answered from the KB: the conversation's question reader.
 
-``read_question(conversation, turn)`` is one of the conversation's readers
-(``homekb.dialog.conversation.READERS``, before the command reader). It takes a sentence
-the question grammar parses (``homekb.lang.questions``), or one that opens like a question
-("where ...", "what ...", "how many ...") and says what it did not understand; any other
-sentence (a command: "Can you bring me the book?") it leaves to the next reader (None).
+``read_question(conversation, turn)`` is the conversation's first reader
+(``homekb.dialog.conversation.READERS``): it takes a sentence the question grammar parses
+(``homekb.lang.questions``) and leaves any other (a command: "Can you bring me the book?",
+a statement, a question of the memory reader: "Where was the soda at 10:00?") to the next
+reader (None). ``read_unparsed_question``, the last reader before commands, takes a
+sentence that opens like a question ("where ...", "how many ...") that no reader took, and
+says where it did not understand it.
 
 The answer's things are grounded exactly as a command's (``homekb.lang.grounding``), and
 everything it says comes from the reasoner, through the facade: the facts of each thing
@@ -41,7 +43,7 @@ from homekb.lang.questions import ParsedQuestion, QuestionSyntaxError, looks_lik
 if TYPE_CHECKING:
     from homekb.dialog.conversation import Conversation, Turn
 
-__all__ = ["HomeQuestions", "QuestionRefused", "read_question"]
+__all__ = ["HomeQuestions", "QuestionRefused", "read_question", "read_unparsed_question"]
 
 RDFS_COMMENT = "http://www.w3.org/2000/01/rdf-schema#comment"
 SENSE = HOME_NS + "wordnetSense"
@@ -60,14 +62,12 @@ class QuestionRefused(Exception):
 
 
 def read_question(conversation: Conversation, turn: Turn) -> Interpretation | None:
-    """The conversation's question reader: an answered question, a question not
-    understood (ok False, saying where), or None for a sentence that is no question."""
+    """The conversation's question reader: a question the grammar parses, answered (or
+    declined with the reason: people); None for any other sentence."""
     try:
         parsed = parse_question(turn.text)
-    except QuestionSyntaxError as exc:
-        if not turn.text.strip() or not looks_like_question(turn.text):
-            return None
-        return Interpretation(command=turn.text, kind="question", message=str(exc))
+    except QuestionSyntaxError:
+        return None
     result = Interpretation(command=turn.text, kind="question")
     try:
         answer = HomeQuestions(conversation.kb, conversation.context.turns, result).answer(parsed)
@@ -78,6 +78,19 @@ def read_question(conversation: Conversation, turn: Turn) -> Interpretation | No
     result.ok = True
     result.message = answer.text
     return result
+
+
+def read_unparsed_question(conversation: Conversation, turn: Turn) -> Interpretation | None:
+    """The reader after every other but commands: a sentence that opens like a question
+    about the home ("where ...", "how many ...") that no reader took is a question not
+    understood, said with where (not a command refused for its verb "where")."""
+    if not turn.text.strip() or not looks_like_question(turn.text):
+        return None
+    try:
+        parse_question(turn.text)
+    except QuestionSyntaxError as exc:
+        return Interpretation(command=turn.text, kind="question", message=str(exc))
+    return None  # it parses: read_question answers it when it comes first
 
 
 @dataclass
