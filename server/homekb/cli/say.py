@@ -108,7 +108,7 @@ def format_interpretation(result: Interpretation, show_dialog: bool = True) -> s
         for ex in result.record.transcript:
             lines.append(f"  robot: {ex.question}")
             lines.append(f"  you:   {ex.answer if ex.answer is not None else '(no answer)'}")
-    if not result.ok:
+    if not result.ok or result.kind != "command":  # a refusal, an answer, a statement taken
         lines.append(f"robot: {result.message}")
     if result.plan:
         lines.append("Plan:")
