@@ -281,7 +281,8 @@ ended_score(pl(N, O, R, Pl, Src, Ag, C, Since, Until, _, K, L), Now, S) :-
 %   kb_journal.pl's a/d operations: placements opened, closed and refreshed,
 %   and each object's now triple moved to its best open placement's place.
 %   NowTriples (t/3) are the now triples added, for the consistency check.
-%   An event older than a placement it would close is refused.
+%   A claim older than what is believed now goes into history only; a
+%   sighting older than a placement it would close is refused.
 memory_write_ops(Events, Ops, NowTriples) :-
     findall(O, member(ev(O, _, _, _, _, _, _, _), Events), Os0),
     list_to_set(Os0, Os),
@@ -314,6 +315,14 @@ apply_event(ev(O, Rel, Place, saw, Ag, C, T, L), S0-_, S-T) :- !,
             S = s([pl(new(Id), O, Rel, Place, saw, Ag, C, T, none, T, 1, L)], Closed, Edits, Id)
         )
     ).
+apply_event(ev(O, Rel, Place, Src, Ag, C, T, L), S0-T0, S-T0) :-
+    % A claim about a time before what is believed now ("I put the keys there at
+    % 9") is history only: it held from then until the next thing known.
+    S0 = s(Open0, Closed0, Edits0, Id0),
+    findall(Since, ( member(pl(_, _, _, _, _, _, _, Since, none, _, _, _), Open0), Since \== none ), Sinces),
+    max_list(Sinces, Latest), T < Latest, !,
+    Id is Id0 + 1,
+    S = s(Open0, [pl(new(Id), O, Rel, Place, Src, Ag, C, T, Latest, none, 1, L)|Closed0], Edits0, Id).
 apply_event(ev(O, Rel, Place, Src, Ag, C, T, L), S0-_, S-T) :-
     S0 = s(Open0, Closed0, Edits0, Id0),
     partition(superseded_by_claim(Src, Ag), Open0, Old, Keep),

@@ -13,7 +13,7 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from homekb.api.types import Placement
+from homekb.api.types import Entity, Placement
 
 SOURCES = ("saw", "said", "imported")
 """Who a report comes from: the robot's camera, a user, another system."""
@@ -50,6 +50,29 @@ class PlaceEvent:
 
 
 @dataclass(frozen=True)
+class MemoryAnswer:
+    """What the robot said to a statement or a history question, as data: ``kind`` (statement,
+    was_at, last_seen, where_seen, seen_at, happened), the ``text`` it says, the object
+    (``about``) and the place it is about, the time asked about or told (``at``), and the
+    placements the answer rests on. (Helper Q's ``HomeAnswer`` covers questions about now;
+    the two are to be aligned.)"""
+
+    kind: str
+    text: str
+    about: Entity | None = None
+    place: Entity | None = None
+    at: float | None = None
+    placements: tuple[Placement, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        def ent(e: Entity | None) -> dict[str, str] | None:
+            return None if e is None else {"iri": e.iri, "name": e.name, "label": e.label}
+
+        return {"kind": self.kind, "text": self.text, "about": ent(self.about), "place": ent(self.place),
+                "at": self.at, "placements": [p.to_json() for p in self.placements]}
+
+
+@dataclass(frozen=True)
 class HistoryCompaction:
     """What compacting history did: ``folded`` placements became ``summaries`` summaries."""
 
@@ -62,4 +85,4 @@ def now() -> float:
     return time.time()
 
 
-__all__ = ["RELATIONS", "SOURCES", "HistoryCompaction", "PlaceEvent", "Placement", "now"]
+__all__ = ["RELATIONS", "SOURCES", "HistoryCompaction", "MemoryAnswer", "PlaceEvent", "Placement", "now"]
