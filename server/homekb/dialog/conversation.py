@@ -20,6 +20,7 @@ from homekb.api.goals import Interpretation
 from homekb.api.questions import User
 from homekb.dialog.home_questions import read_question, read_unparsed_question
 from homekb.dialog.interpret import Interpreter
+from homekb.dialog.memory_talk import read_memory
 from homekb.kb.knowledge import KnowledgeBase
 
 #: how many earlier turns a conversation keeps for reference
@@ -64,7 +65,7 @@ def read_command(conversation: Conversation, turn: Turn) -> Interpretation:
 #: The readers, in the order a sentence is offered to them; read_command takes whatever is left.
 #: (questions first: a question about the home is never stored as a statement; one that
 #: does not parse is said so only when no other reader takes it)
-READERS: list[Reader] = [read_question, read_unparsed_question, read_command]
+READERS: list[Reader] = [read_question, read_memory, read_unparsed_question, read_command]
 
 
 class Conversation:
