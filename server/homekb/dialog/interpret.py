@@ -106,6 +106,7 @@ def _goal(grounder: Grounder, clause: Clause, parsed: ParsedCommand, confirm: Co
           antecedents: tuple[Referent, ...]) -> Goal:
     roles = ACTIONS[clause.action].roles
     kws = {}
+    earlier = False
     for slot in ("object", "source", "destination"):
         np: NounPhrase | None = getattr(clause, slot)
         if np is None:
@@ -113,10 +114,11 @@ def _goal(grounder: Grounder, clause: Clause, parsed: ParsedCommand, confirm: Co
         role = roles.get(slot, "location")
         if np.pronoun:  # nothing before it in this command: the conversation's last thing
             kws[slot] = Keyword(np.text.split("#")[0], _earlier_referent(np, antecedents, parsed.text))
+            earlier = earlier or slot == "object"
             continue
         kws[slot] = Keyword(_said(np), _ground(grounder, np, role, parsed.text, confirm))
     return Goal(clause.action, clause.verb, clause.text, kws.get("object"), kws.get("source"),
-                kws.get("destination"), pronoun=bool(clause.object and clause.object.pronoun))
+                kws.get("destination"), pronoun=bool(clause.object and clause.object.pronoun and not earlier))
 
 
 def _earlier_referent(np: NounPhrase, antecedents: tuple[Referent, ...], text: str) -> Referent:
