@@ -106,10 +106,17 @@ def _plan_objects(result: Interpretation) -> list[str]:
     return seen
 
 
+def _plan_places(result: Interpretation) -> list[str]:
+    """Where the plan looks for things, in order (the targets of its finds)."""
+    return [local(s.target.iri) for s in result.plan if s.action == "find" and s.target is not None]
+
+
 def check_command(case: Case, result: Interpretation) -> Verdict:
     """``expect``: ``goals`` (each: action and the slots it has, object / source /
     destination, as world ids or class local names; a slot not given must be empty),
-    ``objects`` (the objects the plan acts on, in order), ``ok`` (default true)."""
+    ``objects`` (the objects the plan acts on, in order), ``places`` (where its finds
+    look, in order: the answer "the bedroom one" must send it to the bedroom's shelf),
+    ``ok`` (default true)."""
     want_ok = case.expect.get("ok", True)
     if want_ok and not result.ok and not result.goals:
         return Verdict("refused", result.message)
@@ -125,6 +132,9 @@ def check_command(case: Case, result: Interpretation) -> Verdict:
     if "objects" in case.expect and _plan_objects(result) != list(case.expect["objects"]):
         return Verdict("misread" if result.plan else "wrong",
                        f"plan acts on {_plan_objects(result)} (expected {case.expect['objects']})")
+    if "places" in case.expect and _plan_places(result) != list(case.expect["places"]):
+        return Verdict("misread" if result.plan else "wrong",
+                       f"plan looks at {_plan_places(result)} (expected {case.expect['places']})")
     if result.ok != want_ok:
         return Verdict("wrong", f"ok {result.ok} (expected {want_ok}): {result.message}")
     return Verdict("right")
