@@ -4,8 +4,10 @@ Runs a set of ambiguous commands over the thesis house, each with a truthful use
 wants one object (answers come from the world file's ground truth), under the
 question policy of the thesis (fixed order: class, then an open "where") and ours
 (best split: the question that leaves the fewest hypotheses, closed before open).
-Prints questions and steps per command for both, the average, their ratio, and the
-interpretation latency (text to plan, scripted answers) at p50 / p99.
+Prints questions and steps per command for both, the average, their ratio, the
+interpretation latency (text to plan, scripted answers) at p50 / p99, and beside it, in
+the same run, the latency of questions about the home (text to answer, through a
+Conversation as every door uses it; "why" timed after its plan) with their ratio to it.
 
     .venv/bin/python bench/bench_dialog.py [--repeat 20]
 """
@@ -23,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "server"))
 
 from homekb.api.questions import ScriptedUser  # noqa: E402
 from homekb.testing.users import TruthfulUser  # noqa: E402
+from homekb.dialog.conversation import Conversation  # noqa: E402
 from homekb.dialog.interpret import Interpreter  # noqa: E402
 from homekb.kb.knowledge import KnowledgeBase  # noqa: E402
 
@@ -60,6 +63,26 @@ LATENCY = [
     ("Bring me the book", ["in the bedroom"]),
     ("Go to the living room, take the soda, and place it on the coffee table", []),
 ]
+
+#: questions about the home for the text-to-answer latency, one or more of each kind
+QUESTIONS = [
+    "Where is the remote control?",
+    "where's the book",
+    "Where is the cup?",
+    "Where do books go?",
+    "What's on the dining table?",
+    "what is in the fridge",
+    "What's in the kitchen?",
+    "Is there any milk?",
+    "is there any milk in the bedroom",
+    "How many cups are in the kitchen?",
+    "how many books are there",
+    "What is a cup?",
+    "is the milk in the fridge",
+]
+#: (command, its answers, the question about it): "why" is timed after its plan
+WHY = [("Bring me the book", ["in the bedroom"], "Why the shelf?"),
+       ("Find the bottle of wine", [], "Why did you go to the kitchen?")]
 
 
 def pct(xs: list[float], p: float) -> float:
@@ -107,6 +130,29 @@ def main() -> int:
                 assert result.ok, (text, result.message)
         print(f"\ninterpretation latency (text to plan, {len(times)} runs of {len(LATENCY)} commands): "
               f"p50 {pct(times, 50):.1f} ms, p99 {pct(times, 99):.1f} ms, mean {statistics.mean(times):.1f} ms")
+
+        answers: dict[str, list[float]] = {}
+        for text in QUESTIONS:  # once first: WordNet's glosses load on the first "what is"
+            Conversation(kb).say(text, ScriptedUser([]))
+        for _ in range(args.repeat):
+            for text in QUESTIONS:
+                t = time.perf_counter()
+                result = Conversation(kb).say(text, ScriptedUser([]))
+                answers.setdefault(result.answer.kind if result.answer else "?", []).append(
+                    (time.perf_counter() - t) * 1000)
+                assert result.kind == "question" and result.ok, (text, result.message)
+            for command, said, question in WHY:
+                conversation = Conversation(kb)
+                conversation.say(command, ScriptedUser(list(said)))
+                t = time.perf_counter()
+                result = conversation.say(question, ScriptedUser([]))
+                answers.setdefault("why", []).append((time.perf_counter() - t) * 1000)
+                assert result.ok and result.answer.kind == "why", (question, result.message)
+        every = [x for xs in answers.values() for x in xs]
+        print(f"question latency (text to answer, {len(every)} runs of {len(QUESTIONS) + len(WHY)} questions): "
+              f"p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms, mean {statistics.mean(every):.1f} ms; "
+              f"ratio of p50s answer/plan {pct(every, 50) / pct(times, 50):.2f}")
+        print("  p50 by kind: " + ", ".join(f"{k} {pct(v, 50):.1f} ms" for k, v in sorted(answers.items())))
     return 0
 
 

@@ -38,6 +38,7 @@ from homekb.dialog.home_words import (a, are, count_phrase, is_container, is_mas
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang.grounding import Grounder, GroundingError, UnknownWord, WrongType
 from homekb.lang.phrases import NounPhrase
+from homekb.lang.query import MAX_ROWS
 from homekb.lang.questions import ParsedQuestion, QuestionSyntaxError, looks_like_question, parse_question
 
 if TYPE_CHECKING:
@@ -102,6 +103,9 @@ class HomeQuestions:
     turns: list[Interpretation] = field(default_factory=list)
     result: Interpretation | None = None
     grounder: Grounder = None  # type: ignore[assignment]
+    _inside_pairs: set[tuple[str, str]] | None = None
+    _many: bool = False
+    _fillers: dict[tuple[str, ...], dict[str, str]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.grounder is None:
@@ -227,16 +231,45 @@ class HomeQuestions:
         """Where the KB knows ``obj`` is (one item per place), else where it usually is
         (status default), else one unknown item."""
         if f.known:
-            rels = {p.iri: prop.name for p, prop in self.kb.known_locations(obj.iri)}
             self.grounder.facts.prefetch(f.known)
-            return [AnswerItem(obj, p, self._room_of(p), rels.get(p.iri, "isOn"), "known", 1) for p in f.known]
+            inside = self._inside(obj)
+            return [AnswerItem(obj, p, self._room_of(p), "isInside" if (obj.iri, p.iri) in inside else "isOn",
+                               "known", 1) for p in f.known]
         if f.room is not None:
             return [AnswerItem(obj, f.room, f.room, "locatedIn", "known", 1)]
         if f.defaults:
-            because = {c.place.iri: c.because.label if c.because else "" for c in self.kb.default_locations(obj.iri)}
+            because = self._because(obj, f)
             return [AnswerItem(obj, p, room, "hasDefaultLocation", "default", 1, because.get(p.iri, ""))
                     for p, room in f.defaults]
         return [AnswerItem(obj, status="unknown", count=1)]
+
+    def _prefetch(self, members: tuple[Entity, ...]) -> None:
+        """The facts of the things and of their known places, in two calls (not one per
+        thing); with several things known somewhere, their isInside pairs in one more."""
+        facts = self.grounder.facts
+        facts.prefetch(members)
+        facts.prefetch([p for m in members for p in facts.of(m).known])
+        self._many = sum(1 for m in members if facts.of(m).known) > 3
+
+    def _inside(self, obj: Entity) -> set[tuple[str, str]]:
+        """(thing, place) pairs of known isInside facts (the facts' other known places are
+        isOn): for one thing, its own known locations; for many, one query for the house."""
+        if not self._many:
+            return {(obj.iri, p.iri) for p, prop in self.kb.known_locations(obj.iri) if prop.name == "isInside"}
+        if self._inside_pairs is None:
+            rows = self.kb.query("triple(X, home:isInside, P)", limit=MAX_ROWS).rows
+            self._inside_pairs = {(r[0].iri, r[1].iri) for r in rows
+                                  if isinstance(r[0], Entity) and isinstance(r[1], Entity)}
+        return self._inside_pairs
+
+    def _because(self, obj: Entity, f: Facts) -> dict[str, str]:
+        """Each default place's class-axiom filler (what makes it a default place), asked
+        once per set of default places (things of one kind share them)."""
+        key = tuple(p.iri for p, _ in f.defaults)
+        if key not in self._fillers:
+            self._fillers[key] = {c.place.iri: c.because.label if c.because else ""
+                                  for c in self.kb.default_locations(obj.iri)}
+        return self._fillers[key]
 
     def _room_of(self, place: Entity) -> Entity | None:
         f = self.grounder.facts.of(place)
@@ -255,7 +288,7 @@ class HomeQuestions:
             return HomeAnswer(kind, ref.words, f"I know of no {ref.words} in this house.",
                               (AnswerItem(ref.entity, status="unknown"),), ref.entity)
         facts = self.grounder.facts
-        facts.prefetch(members)
+        self._prefetch(members)
         if all(facts.of(m).is_room or facts.of(m).is_furniture for m in members):
             return self._where_place(ref)
         names = self._names(members)
@@ -313,7 +346,7 @@ class HomeQuestions:
             return dataclasses.replace(where, kind="where", subject=ref.words)
         places = {p.iri for p in where.members}
         facts = self.grounder.facts
-        facts.prefetch(ref.members)
+        self._prefetch(ref.members)
         items, yes, maybe = [], [], []
         names = self._names(ref.members)
         for m in ref.members:
@@ -350,13 +383,12 @@ class HomeQuestions:
             return unknown
         assert ref is not None
         facts = self.grounder.facts
-        facts.prefetch(ref.members)
+        self._prefetch(ref.members)
         items: list[AnswerItem] = []
         for m in ref.members:
             f = facts.of(m)
             if f.defaults:
-                because = {c.place.iri: c.because.label if c.because else ""
-                           for c in self.kb.default_locations(m.iri)}
+                because = self._because(m, f)
                 items.extend(AnswerItem(m, p, room, "hasDefaultLocation", "default", 1, because.get(p.iri, ""))
                              for p, room in f.defaults)
         self._step("infer", f"Infer where {ref.describe()} usually {'is' if ref.unique else 'are'}")
@@ -452,7 +484,7 @@ class HomeQuestions:
         if isinstance(where, HomeAnswer):
             return dataclasses.replace(where, kind=kind, subject=ref.words)
         facts = self.grounder.facts
-        facts.prefetch(ref.members)
+        self._prefetch(ref.members)
         label = ref.words if ref.kind == "class" else (ref.entity.label or ref.words)
         names = self._names(ref.members)
         per = {m.iri: self._located(m, facts.of(m)) for m in ref.members}
