@@ -163,3 +163,11 @@ def test_a_learned_concept_has_its_chain_and_gloss(house_kb, ask):
     assert "WordNet" in r.message and sense.gloss in r.message
     r = ask("where is the durian")
     assert names(r.answer, "place") == {"kitchen_table"} and r.answer.items[0].status == "known"
+
+
+def test_a_misspelt_thing_is_asked_about_never_silently_corrected(ask):
+    r = ask("where is the bottel of wine", answers=["yes"])
+    assert r.record.transcript[0].question == "Did you mean the bottle of wine?"
+    assert r.answer.subject_entity.name == "bottle_of_wine" and r.answer.items[0].place.name == "kitchen_counter"
+    r = ask("where is the bottel of wine", answers=["no"])
+    assert r.answer.subject_entity is None and "bottel of wine" in r.message

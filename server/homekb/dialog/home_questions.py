@@ -31,11 +31,15 @@ from typing import TYPE_CHECKING
 
 from homekb.api.goals import Interpretation, Referent
 from homekb.api.home_answer import AnswerItem, HomeAnswer
+from homekb.api.questions import User, did_you_mean
+from homekb.api.steps import Exchange
 from homekb.api.types import Entity, Facts
 from homekb.api.vocab import HOME_NS
 from homekb.dialog.home_words import (a, are, count_phrase, is_container, is_mass, is_plural, join_and, join_or_words, plural_of,
                                       upper_first)
 from homekb.kb.knowledge import KnowledgeBase
+from homekb.lang import scope
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.grounding import Grounder, GroundingError, UnknownWord, WrongType
 from homekb.lang.phrases import NounPhrase
 from homekb.lang.query import MAX_ROWS
@@ -71,7 +75,7 @@ def read_question(conversation: Conversation, turn: Turn) -> Interpretation | No
         return None
     result = Interpretation(command=turn.text, kind="question")
     try:
-        answer = HomeQuestions(conversation.kb, conversation.context.turns, result).answer(parsed)
+        answer = HomeQuestions(conversation.kb, conversation.context.turns, result, turn.user).answer(parsed)
     except QuestionRefused as exc:
         result.message = str(exc)
         return result
@@ -102,6 +106,7 @@ class HomeQuestions:
     kb: KnowledgeBase
     turns: list[Interpretation] = field(default_factory=list)
     result: Interpretation | None = None
+    user: User | None = None
     grounder: Grounder = None  # type: ignore[assignment]
     _inside_pairs: set[tuple[str, str]] | None = None
     _many: bool = False
@@ -141,14 +146,29 @@ class HomeQuestions:
         try:
             ref = self._ground(bare, "object")
         except UnknownWord as exc:
-            return None, self._unknown(kind, exc.words)
+            said = q.text[np.span[0]:np.span[1]]
+            named = said.split()[-1][:1].isupper() if said.split() else False
+            if named and scope.is_person(exc.words, said, first=q.text[:np.span[0]].strip() == ""):
+                # "where is Michael?": a name, no word to teach. Only a capitalised word is
+                # asked about: WordNet's senses make a person of "dog" (a frump) too.
+                raise QuestionRefused(_PEOPLE) from None
+            meant = self._did_you_mean(exc.words, "object")
+            if meant is None:
+                return None, self._unknown(kind, exc.words)
+            ref = self._ground(dataclasses.replace(bare, text=meant), "object")
         except WrongType:
             try:
                 ref = self._ground(bare, "location")
             except GroundingError as exc:
                 if self._is_person(bare):
                     raise QuestionRefused(_PEOPLE) from None
-                return None, HomeAnswer(kind, np.text, f"{upper_first(str(exc))}.")
+                other = self.kb.candidates(bare.text, kind="individual")
+                if not other:
+                    return None, HomeAnswer(kind, np.text, f"{upper_first(str(exc))}.",
+                                            (AnswerItem(status="unknown"),))
+                # "where is the robot?": neither a thing to pick up nor a place, still somewhere
+                ref = Referent(bare.text, "individual" if len(other) == 1 else "class", other[0],
+                               tuple(other), "object")
         self._step("check", f"Ground '{np.text}': " + (ref.entity.label if ref.kind == "individual"
                                                         else f"{len(ref.members)} {plural_of(ref.words)}"))
         return ref, None
@@ -162,14 +182,44 @@ class HomeQuestions:
         except TypeError:
             raise WrongType(f"{np.text} is not {role}") from None
 
+    def _did_you_mean(self, words: str, role: str) -> str | None:
+        """The KB's name nearest to a word it does not know ("bottel of wine"), if the user
+        says yes to "Did you mean the bottle of wine?" (asked twice at most, the second time
+        asking for yes or no); None without a near name or for anything but yes."""
+        suggestion = self.grounder.suggest(words, role)
+        if suggestion is None or self.user is None:
+            return None
+        question = did_you_mean.ask(words, suggestion)
+        for _ in range(2):
+            text = self.user.answer(question)
+            self.result.record.transcript.append(Exchange(question.label, question.text, text))
+            self._step("ask", f'Ask "{question.text}" Answer: "{text}"' if text is not None
+                       else f'Ask "{question.text}" (no answer)')
+            if text is None:
+                return None
+            try:
+                answer = parse_answer(text, expects="yes_no")
+            except AnswerSyntaxError:
+                answer = None
+            if answer is not None and answer.kind in ("yes", "no"):
+                return suggestion if answer.kind == "yes" else None
+            question = dataclasses.replace(question, text=f"Please say yes or no: did you mean the {suggestion}?")
+        return None
+
     def _is_person(self, np: NounPhrase) -> bool:
         return any(self.kb.individual_belongs_to_class(e.iri, PERSON)
                    for e in self.kb.candidates(np.text, kind="individual"))
 
     def _place(self, np: NounPhrase) -> Referent | HomeAnswer:
+        if np.pronoun:
+            return HomeAnswer("contents", np.text, f"Which place do you mean by '{np.text}'? Say it, for "
+                              'example "What is on the dining table?".', (AnswerItem(status="unknown"),))
         try:
             return self._ground(np, "location")
         except UnknownWord as exc:
+            meant = self._did_you_mean(exc.words, "location")
+            if meant is not None:
+                return self._ground(dataclasses.replace(np, text=meant), "location")
             return HomeAnswer("contents", np.text, f"I don't know a place called the '{exc.words}'.",
                               (AnswerItem(status="unknown"),))
         except GroundingError as exc:
@@ -216,9 +266,8 @@ class HomeQuestions:
         prep = {"isInside": "in", "locatedIn": "in", "inRoom": "in"}.get(item.relation, "on")
         if item.relation == "hasDefaultLocation" and is_container(item.place.label):
             prep = "in"
-        if item.relation == "" and item.place is not None and item.room is not None \
-                and item.place.iri == item.room.iri:
-            prep = "in"
+        if item.room is not None and item.place.iri == item.room.iri:
+            prep = "in"  # a room: "in the kitchen", whatever the fact's property
         text = f"{prep} the {item.place.label}"
         if said_room and item.room is not None and item.room.iri != item.place.iri \
                 and item.room.label not in item.place.label:

@@ -1,62 +1,33 @@
-"""How the robot names things in its answers: articles, number agreement, mass nouns.
+"""How the robot names things in its answers: counts, lists, "in" or "on" a piece of furniture.
 
 An answer says "The keys are on the lobby table", "There is one cup", "There are 2 cups",
 "There is milk in the fridge": the verb agrees with the noun, a mass noun takes no
-article and no count. Whether a label is a plural ("keys", "chips") is
-read from its spelling; whether it is a mass noun, a list of the uncountable
-head nouns a home has (WordNet does not mark countability), checked on the label's head
-word ("orange juice", "laundry soap"); "bottle of wine", "carton of milk" are counted by
-their container.
+article and no count. Whether a label is a plural or a mass noun is the robot's English
+everywhere (``homekb.api.questions.english``: the head word's spelling, and a list of the
+uncountable nouns of a home), so an answer and a question of the robot agree; here is
+what answers need beside: counts, lists, bare nouns in a list ("milk and an apple"), and
+whether a piece of furniture holds things in it or on it (for its default places, which
+no isOn / isInside fact says).
 """
 
 from __future__ import annotations
 
-import functools
-
+from homekb.api.questions import english
 from homekb.lang.grounding import plural as plural_of
 
-__all__ = ["CONTAINER_WORDS", "MASS_NOUNS", "a", "are", "count_phrase", "is_container", "is_mass", "is_plural", "join_and", "join_or_words",
-           "plural_of", "the", "upper_first"]
-
-#: uncountable head nouns of things found in a home ("There is milk", not "a milk")
-MASS_NOUNS = frozenset("""
-    milk water juice wine beer soda coffee tea bread cereal rice pasta sugar salt pepper flour
-    butter cheese meat fish soup oil vinegar honey jam yogurt yoghurt cream sauce ketchup mustard
-    chocolate candy popcorn cake ice food fruit soap detergent shampoo toothpaste lotion makeup
-    perfume paper money luggage baggage clothing laundry furniture equipment stuff garbage trash
-    rubbish toilet-paper tape glue string wool cotton medicine
-""".split())
+__all__ = ["CONTAINER_WORDS", "a", "are", "count_phrase", "is_container", "is_mass", "is_plural", "join_and",
+           "join_or_words", "plural_of", "the", "upper_first"]
 
 
-@functools.lru_cache(maxsize=4096)
 def is_plural(label: str) -> bool:
-    """Whether a label is a plural noun ("keys", "chips"; not "glass", "news", "durian")."""
-    words = label.lower().split()
-    if not words or " of " in f" {label.lower()} ":
-        # "bag of chips", "box of cereal": the container is the noun
-        return bool(words) and _plural_word(words[0])
-    return _plural_word(words[-1])
-
-
-def _plural_word(word: str) -> bool:
-    """By the spelling: a noun a home's names end in "s" is a plural unless its singular ends
-    so ("glass", "bus", "chassis", "news"). WordNet's morphy would say the same for the
-    names of a home, but loading it costs seconds, too much to say "is" or "are"."""
-    if word in SINGULAR_IN_S or not word.endswith("s") or word.endswith(("ss", "us", "is", "ous")):
-        return False
-    return len(word) > 3
+    """"keys", "chips", "toiletries"; not "glass", "bag of chips" (``api.questions.english``)."""
+    return english.is_plural(label)
 
 
 def is_mass(label: str) -> bool:
-    """Whether a label is a mass noun ("milk", "orange juice"; not "bottle of wine")."""
-    words = label.lower().split()
-    if not words or "of" in words:
-        return False
-    return words[-1] in MASS_NOUNS
+    """"milk", "orange juice"; not "bottle of wine" (``api.questions.english``)."""
+    return english.is_mass(label)
 
-
-#: nouns that end in "s" and are not plurals
-SINGULAR_IN_S = frozenset("news lens series species chess gas canvas atlas iris bias".split())
 
 #: furniture one puts things in, not on ("in the fridge", "in the kitchen cabinet")
 CONTAINER_WORDS = frozenset("""

@@ -60,6 +60,15 @@ cases:
   - say: ["Find the bottle of water", "where is it?"]
     expect: {answer: where, about: bottle_of_water, places: [dining_table]}
 
+  - say: where is the bottel of wine
+    answers: ["yes"]
+    expect: {answer: where, about: bottle_of_wine, places: [kitchen_counter], status: known}
+  - say: Where's the remote controll?
+    answers: [yes please]
+    expect: {answer: where, about: remote_control, places: [coffee_table]}
+  - say: Where is Michael?
+    expect: {ok: false, says: [people]}
+
   # ---- where does it usually go (default places) -----------------------------------
   - say: Where do books go?
     expect: {answer: usual_place, places: [bedroom_shelf, living_room_shelf], status: default, says: [books usually go]}
@@ -100,7 +109,7 @@ cases:
   - say: anything on the dresser?
     expect: {answer: contents, things: [makeup, lipstick]}
   - say: What things are on the sideboard?
-    expect: {answer: contents, things: [soda], count: 1, says: [there is soda]}
+    expect: {answer: contents, things: [soda], count: 1, says: [there is a soda]}
   - say: whats on the kitchen counter
     expect: {answer: contents, things: [bread, bottle_of_wine]}
   - say: Could you tell me what's inside the kitchen cabinet?
