@@ -247,7 +247,12 @@ call_method(remember, A, R) :-
     get_time(Now),
     foldl(json_event(Now), L, Evs, 1, _),
     memory_write_ops(Evs, Ops, NowTs),
-    (   Ops == [] -> true ; guarded_write(NowTs, Ops) ),
+    maplist(now_triple_fits, NowTs),
+    (   Ops == [] -> true
+    ;   setup_call_cleanup(nb_setval(kb_memory_write, true), kb_write(Ops),
+                           nb_setval(kb_memory_write, false)),
+        memory_written(Evs), kb_sync
+    ),
     length(NowTs, Moved),
     R = _{recorded: Len, moved: Moved}.
 call_method(beliefs, A, R) :-
@@ -280,7 +285,7 @@ call_method(compact_history, A, R) :-
     ;   throw(error(type_error(time, A.get(before, null)), before))
     ),
     memory_compact_ops(B, Ops, r(Folded, Summaries)),
-    (   Ops == [] -> true ; kb_write(Ops) ),
+    (   Ops == [] -> true ; kb_write(Ops) ),      % kb_write sees memory touched: all keys rebuilt
     R = _{folded: Folded, summaries: Summaries}.
 
 call_method(facts, A, R) :-
@@ -378,6 +383,26 @@ call_method(mark_read_only, A, true) :-
     (   kb_is_open(_) -> mark_read_only(W) ; true ).
 call_method(close, _, true) :-
     kb_close.
+
+%   now_triple_fits(+t(O, P, X)): memory's now triple adds no type: the place
+%   already is of every range of P (and its superproperties), the object of every
+%   domain. So it can make no class-based violation (the now triples of an
+%   object are replaced, not added to, so no functional one either), and the
+%   write is checked without the whole focused consistency check it would cost.
+now_triple_fits(t(O, P, X)) :-
+    forall(( subproperty_of(P, Q), rdf(Q, rdfs:range, R), atom(R), \+ rdf_is_bnode(R) ),
+           fits(X, R, O, P, "place")),
+    forall(( subproperty_of(P, Q), rdf(Q, rdfs:domain, D), atom(D), \+ rdf_is_bnode(D) ),
+           fits(O, D, O, P, "object")).
+
+fits(I, C, O, P, What) :-
+    (   instance_of(I, C)
+    ->  true
+    ;   label_of(I, IL), label_of(C, CL), label_of(O, OL), iri_local_name(P, PL),
+        format(string(Msg), "the change would make the KB inconsistent: the ~w of '~w' ~w must be a ~w, and '~w' is not",
+               [What, OL, PL, CL, IL]),
+        throw(homekb_error(failed_precondition, Msg))
+    ).
 
 %!  checked_assert(+Triples, +Graph, -Count) is det.
 %
@@ -730,16 +755,26 @@ entities(Is, R) :- maplist(entity, Is, R).
 placement_dicts(Ps, R) :- maplist([P, D]>>placement_dict(P, null, D), Ps, R).
 
 %   A placement as JSON: the object and place as entities, the relation as
-%   on / in / room / gone, times as seconds or null.
+%   on / in / room / gone, times as seconds or null. (An answer names the same
+%   object and places many times: each entity is made once per request.)
 placement_dict(pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label), Score,
                _{object: OE, relation: RJ, place: PE, source: Src, agent: AJ, confidence: C,
                  since: SJ, until: UJ, last_seen: LJ, count: Count, label: LbJ, score: Score}) :-
-    entity(O, OE),
+    entity_once(O, OE),
     ( Rel == gone -> RJ = gone ; now_property(RJ, Rel) -> true ; RJ = on ),
-    ( Place == none -> PE = null ; entity(Place, PE) ),
+    ( Place == none -> PE = null ; entity_once(Place, PE) ),
     maplist(null_none, [Ag, Since, Until, Last, Label], [AJ0, SJ, UJ, LJ, LbJ0]),
     ( AJ0 == null -> AJ = null ; atom_string(AJ0, AJ) ),
     ( LbJ0 == null -> LbJ = null ; atom_string(LbJ0, LbJ) ).
+
+entity_once(I, E) :-                        % the last two, while the store is unchanged
+    kb_version(V),
+    (   nb_current(homekb_entity_memo, V-I-E0) -> E = E0
+    ;   nb_current(homekb_entity_memo2, V-I-E1) -> E = E1
+    ;   entity(I, E),
+        ( nb_current(homekb_entity_memo, Old) -> nb_setval(homekb_entity_memo2, Old) ; true ),
+        nb_setval(homekb_entity_memo, V-I-E)
+    ).
 
 null_none(none, null) :- !.
 null_none(X, X).

@@ -10,6 +10,8 @@
             memory_compact_ops/3,   % +Before, -Ops, -Report
             belief_score/3,         % +Placement, +Now, -Score
             memory_graph/1,         % -Graph
+            memory_written/1,       % +Events (after their write: the indexes go stale)
+            memory_touched/1,       % +Ops (any write: whether it touches memory's graph)
             memory_iri/2,           % +Local, -IRI
             now_property/2          % ?Relation, ?PropertyIRI
           ]).
@@ -97,8 +99,8 @@ half_life_movable(21600.0).             % 6 hours
 %
 %   Every placement of Object, by time (those from before memory began first).
 memory_placements(O, Ps) :-
-    findall(P, ( rdf(N, mem:object, O), node_placement(N, O, P) ), Ps0),
-    sort_by_time(Ps0, Ps).
+    object_keys(O, Keys),
+    findall(P, ( member(key(_, _, _, N, _, _, _), Keys), node_placement(N, O, P) ), Ps).
 
 sort_by_time(Ps0, Ps) :-
     map_list_to_pairs(time_key, Ps0, Keyed),
@@ -124,8 +126,11 @@ node_placement(N, O, pl(N, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count,
 :- rdf_meta opt_num(r, r, -).
 opt_num(N, P, V) :-
     (   rdf(N, P, literal(L))
-    ->  literal_atom(L, A),
-        ( atom_number(A, V0) -> V = V0 ; V = none )
+    ->  ( L = type(_, X) -> true ; X = L ),
+        (   number(X) -> V = X
+        ;   atom(X), atom_number(X, V0) -> V = V0
+        ;   V = none
+        )
     ;   V = none
     ).
 
@@ -152,6 +157,92 @@ belief_score(pl(_, O, _, _, Src, _, C, Since, _, Last, _, _), Now, S) :-
 movable(O) :- home('GraspableObject', G), instance_of(O, G), !.
 
 		 /*******************************
+		 *            INDEXES           *
+		 *******************************/
+
+%   Reading every placement of an object (or every sighting at a place) from
+%   the triples costs microseconds each, thousands with a long history; the
+%   keys of each are kept per object and per place, sorted by time, and
+%   rebuilt only when that object's or place's placements change:
+%   memory_written/1 (after a remember write) makes the objects and places it
+%   touched stale, any other write to the memory graph all of them (kb_store's
+%   kb_write/2 asks memory_touched/1), opening another store too (the epoch).
+%   Shared by the threads (dynamic); a reader that raced a write gets a stamp
+%   that no longer matches, so the next read rebuilds.
+
+:- dynamic object_index/3, place_index/3.   % object_index(O, Stamp, Keys)
+
+%   key(Since, Until, Source, Node, Place, Confidence, Count), Since/Until
+%   `none` or seconds.
+stamp(What, E-A-V) :-
+    flag(kb_store_epoch, E, E),
+    flag(memory_generation, A, A),
+    flag(memory_generation(What), V, V).
+
+object_keys(O, Keys) :-
+    stamp(O, St),
+    (   object_index(O, St, Keys0)
+    ->  Keys = Keys0
+    ;   findall(K-key(Since, Until, Src, N, Place, C, Count),
+                ( rdf(N, mem:object, O), light(N, Since, Until, Src, Place, C, Count),
+                  ( Since == none -> K = -1.0e300 ; K = Since ) ),
+                Keyed),
+        keysort(Keyed, Sorted), pairs_values(Sorted, Keys),
+        retractall(object_index(O, _, _)),
+        assertz(object_index(O, St, Keys))
+    ).
+
+place_keys(Place, Keys) :-
+    stamp(Place, St),
+    (   place_index(Place, St, Keys0)
+    ->  Keys = Keys0
+    ;   findall(K-(key(Since, Until, saw, N, Place, C, Count)-O),
+                ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw), rdf(N, mem:object, O),
+                  light(N, Since, Until, _, _, C, Count),
+                  ( Since == none -> K = -1.0e300 ; K = Since ) ),
+                Keyed),
+        keysort(Keyed, Sorted), pairs_values(Sorted, Keys),
+        retractall(place_index(Place, _, _)),
+        assertz(place_index(Place, St, Keys))
+    ).
+
+light(N, Since, Until, Src, Place, C, Count) :-
+    opt_num(N, mem:since, Since), opt_num(N, mem:until, Until),
+    ( rdf(N, mem:source, SrcI), memory_iri(Src, SrcI) -> true ; Src = imported ),
+    ( rdf(N, mem:place, Place0) -> Place = Place0 ; Place = none ),
+    opt_num(N, mem:confidence, C0), ( C0 == none -> default_confidence(Src, C) ; C = C0 ),
+    opt_num(N, mem:count, K0), ( K0 == none -> Count = 1 ; Count = K0 ).
+
+%!  memory_written(+Events) is det.
+%
+%   The objects of Events and every place they were or are at now have new
+%   placements: their keys are rebuilt at the next read.
+memory_written(Events) :-
+    forall(( member(ev(O, _, P, _, _, _, _, _), Events), member(X, [O, P]), X \== none ),
+           flag(memory_generation(X), V, V + 1)),
+    forall(( member(ev(O, _, _, _, _, _, _, _), Events), rdf(N, mem:object, O), rdf(N, mem:place, P) ),
+           flag(memory_generation(P), V, V + 1)).
+
+%!  memory_touched(+Ops) is semidet.
+%
+%   Ops may change the memory graph (a write other than remember's): all keys
+%   are rebuilt at the next read.
+memory_touched(Ops) :-
+    member(Op, Ops), touches(Op), !,
+    flag(memory_generation, V, V + 1).
+
+touches(a(_, _, _, G)) :- G == memory.
+touches(u(G)) :- ( var(G) ; G == memory ).
+touches(d(S, P, _, G)) :-
+    (   G == memory -> true
+    ;   var(G),
+        (   var(S) -> true
+        ;   atom(S), sub_atom(S, 0, _, _, 'https://w3id.org/homekb/memory#') -> true
+        ;   atom(P), sub_atom(P, 0, _, _, 'https://w3id.org/homekb/memory#')
+        )
+    ).
+
+		 /*******************************
 		 *            QUERIES           *
 		 *******************************/
 
@@ -175,7 +266,8 @@ rank(Pairs, Ranked) :-
 %   open_state(+O, -Open): the open placements of O, with its now triples that
 %   no open placement accounts for as virtual `stated` ones (Node new(stated)).
 open_state(O, Open) :-
-    findall(P, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _),
+    object_keys(O, Keys),
+    findall(P, ( member(key(_, none, _, N, _, _, 1), Keys),
                  node_placement(N, O, P), open_placement(P) ), Stored),
     findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
             ( now_triple(O, Rel, Place),
@@ -196,13 +288,14 @@ now_triple(O, Rel, Place) :-
 %   summary holds it when Time lies between its first and last time). When
 %   memory has nothing of Object at all, its stated place.
 memory_at(O, T, Ps) :-
-    memory_placements(O, All),
-    (   All == []
-    ->  open_state(O, Ps)
-    ;   include(covers(T), All, Ps)
+    object_keys(O, Keys),
+    (   Keys \== []
+    ->  findall(P, ( member(key(Since, Until, _, N, _, _, _), Keys), covers(T, Since, Until),
+                     node_placement(N, O, P) ), Ps)
+    ;   open_state(O, Ps)
     ).
 
-covers(T, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
+covers(T, Since, Until) :-
     ( Since == none -> true ; Since =< T ),
     ( Until == none -> true ; T < Until ).
 
@@ -210,17 +303,18 @@ covers(T, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
 %
 %   The sighting of Object with the latest time ([] when never seen).
 memory_last_seen(O, Ps) :-
-    findall(K-P, ( rdf(N, mem:object, O), rdf(N, mem:source, mem:saw),
-                   node_placement(N, O, P), seen_time(P, K) ), Pairs),
+    object_keys(O, Keys),
+    findall(K-N, ( member(key(_, _, saw, N, _, _, _), Keys), seen_time(N, K) ), Pairs),
     (   Pairs == []
     ->  Ps = []
-    ;   max_member(_-Best, Pairs), Ps = [Best]
+    ;   max_member(_-Best, Pairs), node_placement(Best, O, P), Ps = [P]
     ).
 
-seen_time(pl(_, _, _, _, _, _, _, Since, Until, Last, _, _), K) :-
+seen_time(N, K) :-
+    opt_num(N, mem:lastSeen, Last),
     (   Last \== none -> K = Last
-    ;   Until \== none, Since == none -> K = Until
-    ;   Since \== none -> K = Since
+    ;   opt_num(N, mem:since, Since), Since \== none -> K = Since
+    ;   opt_num(N, mem:until, K0), K0 \== none -> K = K0
     ;   K = 0.0
     ).
 
@@ -229,12 +323,11 @@ seen_time(pl(_, _, _, _, _, _, _, Since, Until, Last, _, _), K) :-
 %   What the robot saw at Place in [From, To] (`none`: unbounded), by time:
 %   each sighting placement whose interval meets it.
 memory_seen_at(Place, From, To, Ps) :-
-    findall(P, ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw),
-                 rdf(N, mem:object, O), node_placement(N, O, P),
-                 meets(From, To, P) ), Ps0),
-    sort_by_time(Ps0, Ps).
+    place_keys(Place, Keys),
+    findall(P, ( member(key(Since, Until, _, N, _, _, _)-O, Keys), meets(From, To, Since, Until),
+                 node_placement(N, O, P) ), Ps).
 
-meets(From, To, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
+meets(From, To, Since, Until) :-
     ( From == none -> true ; Until == none -> true ; Until >= From ),
     ( To == none -> true ; Since == none -> true ; Since =< To ).
 
@@ -242,11 +335,12 @@ meets(From, To, pl(_, _, _, _, _, _, _, Since, Until, _, _, _)) :-
 %
 %   Object's placements by time, the last Limit of them.
 memory_history(O, Limit, Ps) :-
-    memory_placements(O, All),
-    length(All, N),
-    (   N =< Limit -> Ps = All
-    ;   Skip is N - Limit, length(Front, Skip), append(Front, Ps, All)
-    ).
+    object_keys(O, Keys),
+    length(Keys, Len),
+    (   Len =< Limit -> Last = Keys
+    ;   Skip is Len - Limit, length(Front, Skip), append(Front, Last, Keys)
+    ),
+    findall(P, ( member(key(_, _, _, N, _, _, _), Last), node_placement(N, O, P) ), Ps).
 
 %!  memory_elsewhere(+Object, +Now, +Known, -Places) is det.
 %
@@ -254,20 +348,23 @@ memory_history(O, Limit, Ps) :-
 %   placements (not in Known), each ranked by its latest one's score taken
 %   from when it ended, and by how often it was there.
 memory_elsewhere(O, Now, Known, Places) :-
-    findall(Place-P, ( rdf(N, mem:object, O), rdf(N, mem:until, _),
-                       rdf(N, mem:place, Place), \+ memberchk(Place, Known),
-                       node_placement(N, O, P) ), Pairs),
-    findall(S-Place,
-            ( setof(P, member(Place-P, Pairs), Ps),
-              aggregate_all(sum(C), member(pl(_, _, _, _, _, _, _, _, _, _, C, _), Ps), Count),
-              aggregate_all(max(S0), ( member(P1, Ps), ended_score(P1, Now, S0) ), Best),
-              S is Best * (1 - 0.5 ** Count) ),
+    (   movable(O) -> half_life_movable(H) ; H = inf ),
+    object_keys(O, Keys),
+    findall(Place-(S-K),
+            ( member(key(_, Until, _, _, Place, C, K), Keys), Until \== none, Place \== none,
+              \+ memberchk(Place, Known),
+              ( H == inf -> S = C ; S is C * 2 ** (-max(0.0, Now - Until) / H) ) ),
+            Pairs),
+    keysort(Pairs, ByPlace),
+    group_pairs_by_key(ByPlace, Groups),
+    findall(Score-Place,
+            ( member(Place-SKs, Groups),
+              aggregate_all(sum(K), member(_-K, SKs), Count),
+              aggregate_all(max(S), member(S-_, SKs), Best),
+              Score is Best * (1 - 0.5 ** Count) ),
             Scored),
     sort(1, @>=, Scored, Sorted),
     pairs_values(Sorted, Places).
-
-ended_score(pl(N, O, R, Pl, Src, Ag, C, Since, Until, _, K, L), Now, S) :-
-    belief_score(pl(N, O, R, Pl, Src, Ag, C, Since, none, Until, K, L), Now, S).
 
 		 /*******************************
 		 *            WRITES            *
@@ -393,10 +490,9 @@ optional_op(N, G, _, _, _, _, _, K, _, a(N, P, literal(type(I, A)), G)) :-
     K \== 1, rdf_equal(P, mem:count), rdf_equal(I, xsd:integer), atom_number(A, K).
 optional_op(N, G, _, _, _, _, _, _, L, a(N, P, literal(L), G)) :- L \== none, rdf_equal(P, mem:timeLabel).
 
-num_literal(X, literal(type(D, A))) :-
+num_literal(X, literal(type(D, Y))) :-      % the value as a number: read without parsing
     rdf_equal(D, xsd:double),
-    Y is float(X),
-    format(atom(A), '~w', [Y]).
+    Y is float(X).
 
 %   now_ops(+O, +Open, +Now, -Ops, -Added): the now triples of O made to be
 %   the best open placement's.

@@ -362,7 +362,16 @@ kb_write(Ops, Check) :-
                                    call(Check),
                                    journal_append(Ops)
                                  )),
-                 schema_changed(Schema)).
+                 schema_changed(Schema)),
+    memory_keys_stale(Ops).
+
+%   kb_memory.pl keeps keys of the memory graph: a write to it other than
+%   memory's own (which says which objects it touched) makes them all stale.
+memory_keys_stale(Ops) :-
+    (   nb_current(kb_memory_write, true) -> true
+    ;   catch(kb_memory:memory_touched(Ops), error(existence_error(_, _), _), fail) -> true
+    ;   true
+    ).
 
 schema_changed(true) :- flag(kb_schema_generation, N, N + 1).
 schema_changed(false).
