@@ -408,7 +408,14 @@ class Refiner:
         if a.phrase is None:
             raise _NoFit("no object or place in the answer")
         if a.kind == "thing" and q.expects == "thing":
-            return self._apply_thing(a, hyps)
+            try:
+                return self._apply_thing(a, hyps)
+            except GroundingError:
+                colour = a.phrase.text  # "blue" to "Which cup do you want?"
+                kept = [h for h in hyps if colour in self._colour(h.obj)]
+                if not kept:
+                    raise
+                return kept
         try:
             return self._apply_place(a, hyps, q, about, ref)
         except GroundingError:

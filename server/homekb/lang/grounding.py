@@ -39,6 +39,10 @@ ROLE_TYPES: dict[str, tuple[tuple[str, ...], str]] = {
 }
 
 
+#: the roles whose phrases name places: a place the house has not is no word to teach
+PLACE_ROLES = frozenset({"location", "furniture", "room", "goal"})
+
+
 class GroundingError(errors.KBError):
     """A phrase that names nothing the robot knows, or something of the wrong type."""
 
@@ -102,8 +106,8 @@ class Grounder:
             located = self.ground(np.location.phrase, "location")
         words = np.text
         entities, singular = self._lookup(words) if np.use is None else (self._candidates(words), None)
-        plural = singular is not None
-        if plural:
+        said_plural = singular is not None
+        if said_plural:
             words = singular
         if not entities:
             raise self._unknown(np, role)
@@ -112,7 +116,7 @@ class Grounder:
         allowed, what = ROLE_TYPES[role]
         individuals = [e for e, kind in entities if kind == "individual"]
         classes = [e for e, kind in entities if kind == "class"]
-        definite = np.determiner in (None, "the", "my", "this", "that") and not plural
+        definite = np.determiner in (None, "the", "my", "this", "that") and not said_plural
         self.facts.prefetch(individuals)
         typed_individuals = [e for e in individuals if self._fits(e, allowed)]
         typed_classes = [c for c in classes if self._class_fits(c, allowed)]
@@ -130,6 +134,8 @@ class Grounder:
             found = self.kb.ask(f"<{cls.iri}>").results
             self.facts.prefetch(found)
             members = tuple(m for m in found if self._fits(m, allowed))
+            if not members and role in PLACE_ROLES:  # a kind of place this house has none of
+                raise self._unknown(np, role, words)
             if located is not None:
                 members = self._filter_located(members, located)
             return Referent(words, "class", cls, members, role, located, definite)
@@ -151,9 +157,10 @@ class Grounder:
 
     # ------------------------------------------------------------------ unknown words
 
-    def _unknown(self, np: NounPhrase, role: str) -> UnknownWord:
-        """The error for words the KB has no name like: a use, a place or a thing."""
-        words = np.text
+    def _unknown(self, np: NounPhrase, role: str, words: str | None = None) -> UnknownWord:
+        """The error for words the KB has no name like: a use, a place or a thing (also
+        for a kind of place the KB knows but this house has none of: "the sofa")."""
+        words = words or np.text
         if np.use is not None:
             uses = sorted({key for key, _iri, kind in self.lexicon() if kind == "class"
                            and key.startswith("something to ") and " or " not in key})
@@ -161,7 +168,7 @@ class Grounder:
             return UnknownUse(words, role, f"I don't know anything {words.removeprefix('something ')}: "
                               f"no kind of thing in my ontology is for that. I know things {known}."
                               if known else f"I don't know anything {words.removeprefix('something ')}.")
-        if role in ("location", "furniture", "room", "goal"):
+        if role in PLACE_ROLES:
             rooms = sorted({r.label for r in self.kb.ask(f"<{ROOM}>").results})
             what = "room or piece of furniture" if role != "room" else "room"
             return UnknownPlace(words, role, f"This house has no {words}: there is no {what} of "

@@ -11,8 +11,9 @@ Two checks, both on words only (nothing here reads the KB):
   to the door") or counting people ("how many people are in the kitchen?");
 * ``is_person(words, said)``: a phrase that names a person, by WordNet (the noun's senses
   fall under person.n.01: "guest", "grandma", "kids"; or a name whose sense is an
-  instance of one: "Mary") or, for a name WordNet does not know, a capital letter where
-  it was said in the middle of the sentence ("Take Michael to the exit").
+  instance of one: "Mary") or, for a name, a capital letter where it was said in the
+  middle of the sentence, on a word WordNet does not know as a thing ("Take Michael to
+  the exit"; not "Find the Durian").
 """
 
 from __future__ import annotations
@@ -57,35 +58,44 @@ def is_person(words: str, said: str = "", first: bool = False) -> bool:
     said_words = _WORD.findall(said)
     if said_words and not first:
         # A name WordNet does not know, said with a capital: "Michael", "Dr Smith".
-        return all(w[:1].isupper() for w in said_words) and not _is_common_noun(last)
+        return all(w[:1].isupper() for w in said_words) and (_a_name(last) or not _names_thing(last))
     return False
 
 
 @functools.lru_cache(maxsize=4096)
 def _names_person(word: str) -> bool:
-    """WordNet: a noun sense of ``word`` (or its lemma) under person.n.01, or an instance
-    of such a sense (the first names WordNet has)."""
+    """WordNet: the word's first (most frequent) noun sense is a person ("guest", "kids",
+    "mom"; not "dog", whose person senses are rare slang) or a named one ("Mary")."""
     from homekb.lang.wordnet import wordnet
 
     wn = wordnet()
-    person = wn.synset("person.n.01")
     senses = wn.synsets(word, pos="n")
-    things = {"noun.artifact", "noun.food", "noun.object", "noun.substance", "noun.plant"}
-    if senses and senses[0].lexname() == "noun.person" and not any(
-            s.lexname() in things for s in senses[:3]):  # "michael", "plumber"; not "sponge"
-        return True
-    for sense in senses[:3]:
-        if sense == person:
-            return True
-        tops = set(sense.closure(lambda s: s.hypernyms() + s.instance_hypernyms()))
-        if person in tops:
-            return True
-    return False
+    return bool(senses) and _under_person(senses[0])
+
+
+def _under_person(sense) -> bool:
+    from homekb.lang.wordnet import wordnet
+
+    person = wordnet().synset("person.n.01")
+    return sense == person or person in set(sense.closure(lambda s: s.hypernyms() + s.instance_hypernyms()))
 
 
 @functools.lru_cache(maxsize=4096)
-def _is_common_noun(word: str) -> bool:
-    """Whether WordNet knows ``word`` as a common noun (not only as an instance: a name)."""
+def _a_name(word: str) -> bool:
+    """Whether some sense of ``word`` is a named person ("John": an apostle), said with a capital."""
     from homekb.lang.wordnet import wordnet
 
-    return any(not s.instance_hypernyms() for s in wordnet().synsets(word, pos="n"))
+    return any(s.instance_hypernyms() and _under_person(s) for s in wordnet().synsets(word, pos="n"))
+
+
+_THINGS = frozenset({"noun.artifact", "noun.food", "noun.object", "noun.substance", "noun.plant",
+                     "noun.animal", "noun.location"})
+
+
+@functools.lru_cache(maxsize=4096)
+def _names_thing(word: str) -> bool:
+    """Whether WordNet knows ``word`` as a thing, a food, a plant, an animal or a place
+    ("Durian" said with a capital is still a fruit; "Michael" is not a thing)."""
+    from homekb.lang.wordnet import wordnet
+
+    return any(s.lexname() in _THINGS for s in wordnet().synsets(word, pos="n"))
