@@ -74,7 +74,7 @@ def test_contents_of_furniture_and_of_a_room(ask):
     assert names(r.answer) == {"blue_cup", "bottle_of_water", "orange"}  # not the wallet: nobody said so
     assert r.answer.count == 3 and r.answer.place.name == "dining_table"
     r = ask("what is in the fridge")
-    assert r.message == "In the fridge there are milk and orange juice."
+    assert r.message == "In the fridge there is milk and orange juice."
     r = ask("What's in the kitchen?")
     assert {"milk", "apple", "bread"} <= names(r.answer) and "soda" not in names(r.answer)
 

@@ -498,7 +498,8 @@ class HomeQuestions:
             if len(things) > MAX_NAMED * 2:
                 listed.append(f"{len(things) - MAX_NAMED * 2} more things")
             first = names[things[0][0].iri]
-            verb = "is" if len(things) == 1 and not is_plural(first) else "are"
+            # "there is milk and orange juice", "there are a cup and an orange"
+            verb = "are" if is_plural(first) or (len(things) > 1 and not is_mass(first)) else "is"
             parts.append(f"{upper_first(prep)} {said} there {verb} " + join_and(listed) + ".")
         return HomeAnswer("contents", q.place.phrase.text, " ".join(parts), tuple(items), None, where.entity,
                           len(items))
