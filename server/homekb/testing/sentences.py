@@ -22,6 +22,7 @@ import yaml
 
 from homekb.api.goals import Goal, Interpretation
 from homekb.paths import ROOT, WORLDS_DIR as WORLD_DIR
+from homekb.testing.memory_checks import check_statement
 from homekb.testing.question_checks import check_question
 
 SENTENCE_DIR = ROOT / "tests" / "dialog" / "sentences"
@@ -160,6 +161,7 @@ CHECKERS: dict[str, Checker] = {
     "answer": check_command,
     "out_of_scope": check_refusal,
     "question": check_question,
+    "statement": check_statement,
 }
 
 
