@@ -70,7 +70,7 @@ def read_question(conversation: Conversation, turn: Turn) -> Interpretation | No
     """The conversation's question reader: a question the grammar parses, answered (or
     declined with the reason: people); None for any other sentence."""
     try:
-        parsed = parse_question(turn.text)
+        parsed = parse_question(turn.text, explain=False)
     except QuestionSyntaxError:
         return None
     result = Interpretation(command=turn.text, kind="question")

@@ -152,9 +152,11 @@ def looks_like_question(text: str) -> bool:
     return bool(_QUESTION_START.match(normalise(text)))
 
 
-def parse_question(text: str) -> ParsedQuestion:
+def parse_question(text: str, explain: bool = True) -> ParsedQuestion:
     """The question ``text`` as data. Raises QuestionSyntaxError (a ValueError) for empty or
-    overlong text and for anything the grammar does not accept, saying where."""
+    overlong text and for anything the grammar does not accept, saying where and what was
+    expected there (``explain``; without it, only where: the conversation's first reader
+    offers every command to this parser, and says nothing of a refusal)."""
     if not isinstance(text, str):
         raise TypeError(f"a question must be a str, not {type(text).__name__}")
     if len(text) > MAX_COMMAND_LENGTH:
@@ -167,6 +169,9 @@ def parse_question(text: str) -> ParsedQuestion:
     try:
         parsed = _parser().parse(norm, start="question")
     except UnexpectedInput as e:
+        if not explain:
+            column = (getattr(e, "column", None) or 0)
+            raise QuestionSyntaxError("not a question this grammar takes", text=norm, column=column) from None
         f = analyse(_parser(), e, norm, start="question", end=END)
         found = END if f.found_type == "$END" else f"'{f.found}'"
         raise QuestionSyntaxError(f"unexpected {found}" + _expected(f.accepts), text=norm,
