@@ -6,9 +6,26 @@ subject and the place come back as the command parser's NounPhrase / Located.
 
 from __future__ import annotations
 
-import pytest
+import logging
 
-from homekb.lang.questions import QuestionSyntaxError, looks_like_question, parse_question
+import pytest
+from lark import Lark
+from lark import logger as lark_logger
+
+from homekb.lang.questions import QuestionSyntaxError, looks_like_question, parse_question, question_grammar
+
+
+def test_grammar_is_conflict_free_lalr(caplog):
+    """Every question has one reading: Lark reports no shift/reduce or reduce/reduce conflict
+    (a resolved one once made "Do we have soda?" unparsable: "do" was shifted for "do you know")."""
+    lark_logger.setLevel(logging.DEBUG)
+    try:
+        with caplog.at_level(logging.DEBUG, logger="lark"):
+            Lark(question_grammar(), parser="lalr", lexer="contextual", maybe_placeholders=True, debug=True,
+                 start=["question"])
+    finally:
+        lark_logger.setLevel(logging.WARNING)
+    assert not [r for r in caplog.records if "conflict" in r.getMessage().lower()]
 
 CASES = [  # text, kind, subject words, place words (None: none)
     ("Where is the book?", "where", "book", None),
