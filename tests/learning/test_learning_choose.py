@@ -22,8 +22,10 @@ def test_the_cases_of_section_3_5_1():
     assert close.case == "close" and close.margin == pytest.approx(0.02 / 0.26)
     assert [s.sense.synset for s in close.ranked] == ["wrench.n.03", "twist.n.09", "wrench.n.01"]
     assert assess(scores(None, None, None), 0.1).case == "no_images"
-    assert assess(scores(0.3, None, None), 0.1).case == "clear"
-    assert assess(scores(0.3, None, None), 0.1).margin == 1.0
+    # senses with no images have not lost: too little is known to rule them out (issue 15)
+    unheard = assess(scores(0.3, None, None), 0.1)
+    assert unheard.case == "uncertain" and unheard.margin is None
+    assert unheard.doubt.synset == "twist.n.09"        # the next sense, asked about
     assert relative_margin(None, 0.2) is None
 
 

@@ -66,12 +66,28 @@ def test_is_ancestor():
 
 def test_queries_are_word_plus_hypernym_or_synonym_for_three_sets():
     s = senses_of("washer")[1]
-    sets = queries_for(s)
+    sets = queries_for(s, own=False)          # the thesis's queries
     assert [sq.hypernym.name for sq in sets] == ["seal", "fastener", "restraint"]
     texts = [q.text for sq in sets for q in sq.queries]
     assert texts == ["washer seal", "washer fastener", "washer fastening", "washer holdfast",
                      "washer fixing", "washer restraint", "washer constraint"]
     assert all(q.synset for sq in sets for q in sq.queries)
+
+
+def test_each_sense_first_gets_queries_of_its_own():
+    """Senses sharing their hypernyms (two robins) are told apart by their own names,
+    kinds and gloss nouns, asked before the hypernyms."""
+    old_world, american = senses_of("robin")
+    own = queries_for(american)[0]
+    assert own.hypernym.synset == "robin.n.02"
+    assert own.queries[0].text == "robin American robin" and own.queries[0].synset == "robin.n.02"
+    assert queries_for(old_world)[0].queries[0].term == "redbreast"
+    seal = queries_for(senses_of("washer")[1])[0]
+    # gloss nouns not already a hypernym, with the word only ("seal" is the first hypernym)
+    assert [q.text for q in seal.queries[1:]] == ["washer disk", "washer leakage"]
+    assert all(q.exact_only and q.synset is None for q in seal.queries[1:])
+    assert [sq.hypernym.name for sq in queries_for(senses_of("washer")[1])[1:]] == ["seal", "fastener", "restraint"]
+    assert not senses_of("wrench")[1].physical and senses_of("wrench")[2].physical
 
 
 def test_images_per_query_settings():

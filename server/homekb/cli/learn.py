@@ -19,11 +19,12 @@ from homekb.api.questions import User
 from homekb.api.vocab import short_iri
 from homekb.cli.common import (EXIT_OK, Subparsers, add_common, add_remote, data_dir, open_client,
                                open_kb, shows_help, user_for)
-from homekb.learning.captions import CaptionIndex, FolderRegistry
+from homekb.learning.captions import FolderRegistry
 from homekb.learning.features import BACKBONES, backbone_by_name
 from homekb.learning.imagenet import WordNetIdSource
 from homekb.learning.learner import Learner, LearnResult, Progress, default_source, learning_dir
 from homekb.learning.queries import SETTINGS
+from homekb.learning.scoring import describe_evidence
 from homekb.learning.sources import MultiSource
 
 if TYPE_CHECKING:
@@ -76,6 +77,13 @@ def add_parsers(sub: Subparsers) -> None:
     learn.add_argument("--corpus", action="append", default=[], type=Path, metavar="DIR",
                        help="also search a folder whose file names start with WordNet IDs "
                             "(ImageNet style, n03481172_...jpg)")
+    learn.add_argument("--web", choices=("openverse", "off"), default=None,
+                       help="also search the web for example images (Openverse, no key needed; "
+                            "default: off, or $HOMEKB_WEB_IMAGES); answers are kept in the data "
+                            "directory")
+    learn.add_argument("--no-classifier", action="store_true",
+                       help="score by image similarity alone, without the network's own "
+                            "1,000-class view of the picture")
     learn.add_argument("--quiet", action="store_true", help="no progress on stderr")
     learn.add_argument("--json", action="store_true", help="print the whole result as JSON")
     add_common(learn)
@@ -133,13 +141,13 @@ def _learn(args: argparse.Namespace) -> int:
     if getattr(args, "server", None):
         return _learn_remote(args, user, progress, interactive)
     with open_kb(args) as kb:
-        source = default_source(kb.data_dir)
+        source = default_source(kb.data_dir, web=args.web)
         if args.corpus:
-            assert isinstance(source, CaptionIndex)
             source = MultiSource([source] + [WordNetIdSource(d) for d in args.corpus])
         learner = Learner(kb, source=source, backbone=backbone_by_name(args.backbone),
                           images=args.images, margin=args.margin, ask=args.ask,
-                          centre=False if args.plain_scores else None)
+                          centre=False if args.plain_scores else None,
+                          classifier=not args.no_classifier)
         result = learner.learn(args.name, args.image, where=args.where, user=user, progress=progress)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False, default=str))
@@ -150,9 +158,11 @@ def _learn(args: argparse.Namespace) -> int:
 
 def _learn_remote(args: argparse.Namespace, user: User, progress: _Progress | None, interactive: bool) -> int:
     """``homekb learn --server HOST:PORT``: the same learn, by the server's Learn service."""
-    if args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2" or args.plain_scores:
-        raise errors.InvalidArgument("--corpus, --margin, --plain-scores and --backbone are the "
-                                     "server's own settings: leave them out with --server")
+    if (args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2" or args.plain_scores
+            or args.web or args.no_classifier):
+        raise errors.InvalidArgument("--corpus, --margin, --plain-scores, --backbone, --web and "
+                                     "--no-classifier are the server's own settings: leave them out "
+                                     "with --server")
     n = {"small": 0, "large": 50}.get(args.images, args.images)
     with open_client(args) as client:
         out = client.learn(args.name, args.image, where=args.where, user=user, images_per_query=n,
@@ -184,6 +194,8 @@ class _Report:
     place: tuple[str, str] | None                                 # property, place
     message: str
     scored: bool = True              # False: the server sent no scores (nothing to show of them)
+    evidence: dict[str, str] | None = None   # synset -> what its score rests on (local results)
+    why: str = ""                    # why the case is what it is ("uncertain": too few images of ...)
 
     def text(self, show_dialog: bool) -> str:
         lines = []
@@ -193,9 +205,12 @@ class _Report:
                 shown = "   -  " if score is None else f"{score:6.3f}"
                 lines.append(f" {'*' if chosen else ' '} {number}. {shown}  {synset:<22} {gloss[:60]}"
                              f"  ({images} images)")
+                if self.evidence and synset in self.evidence:
+                    lines.append(f"         {self.evidence[synset]}")
             kind = f"{self.margin_kind} margin" if self.margin_kind else "margin"
             lines.append(f"Case: {self.case}" + (f" ({kind} {self.margin:.3f}; asks below {self.threshold:.3f})"
-                                                 if self.margin is not None else ""))
+                                                 if self.margin is not None else "")
+                         + (f": {self.why}" if self.why else ""))
         if show_dialog and self.dialog:
             lines.append("Dialog:")
             for q, ans in self.dialog:
@@ -250,13 +265,14 @@ def format_result(result: LearnResult, show_dialog: bool = True) -> str:
         classes=[(short_iri(c.iri), c.label, short_iri(c.parent), c.synset or None) for c in u.classes],
         known_class=short_iri(u.word_class), instance=(short_iri(u.instance), u.instance_label),
         place=(short_iri(u.placement.property), short_iri(u.placement.place.iri)) if u.placement else None,
-        message=result.message).text(show_dialog)
+        message=result.message, evidence={sc.sense.synset: describe_evidence(sc) for sc in a.scores},
+        why=m.why).text(show_dialog)
 
 
 def _add(args: argparse.Namespace) -> int:
     data = data_dir(args)
     folder, count = FolderRegistry(learning_dir(data)).add(args.folder)
-    total = len(default_source(data))  # rebuilds the index with the new folder
+    total = len(default_source(data, web="off"))  # rebuilds the index with the new folder
     print(f"added {folder}: {count} image(s); {total} images in all")
     return EXIT_OK
 
@@ -274,7 +290,7 @@ def _search(args: argparse.Namespace) -> int:
 
 def _info(args: argparse.Namespace) -> int:
     data = data_dir(args)
-    counts = default_source(data).counts()
+    counts = default_source(data, web="off").counts()
     folders = [str(p) for p in FolderRegistry(learning_dir(data)).folders()]
     if args.json:
         print(json.dumps({"corpora": counts, "folders": folders}, indent=2))

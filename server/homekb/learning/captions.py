@@ -360,7 +360,10 @@ class CaptionIndex:
             return result
         term = query_term(q.term)
         with_term = set(self._with(term))
-        take([i for i in self._with(word) if i in with_term], "exact")
+        if term != word:   # the word alone is every sense's caption: no evidence for one
+            take([i for i in self._with(word) if i in with_term], "exact")
+        if q.exact_only:
+            return result
         lemmas = [query_term(lem) for lem in (q.lemmas or (q.term,))]
         if term not in lemmas:
             lemmas.insert(0, term)

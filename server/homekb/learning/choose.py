@@ -12,6 +12,15 @@ short: at most two questions.
 "Close" is a margin below a threshold calibrated per backbone on real photos
 (bench/bench_learning_photos.py; figures in bench/README.md): relative, (s1 - s2) / s1,
 for plain cosines; absolute, s1 - s2, for centred ones (scoring.py), which lie around 0.
+
+Two more reasons to ask. A sense with little or no evidence (scoring.py: fewer than
+``min_evidence`` weighted images) has not lost, it was never heard: a margin of 1.0 over
+it means nothing, so the case is "uncertain" and the robot asks about it -- unless the
+network's own classifier is sure of the top sense (``CLASSIFIER_SURE`` of its probability
+under that sense, classifier.py). And the classifier's mass under a sense is added to its
+image similarity (``classifier_weight`` x mass) where the sense covers ImageNet classes.
+A picture shows a thing: with ``objects_only``, senses that are no physical entity rank
+after those that are, and one physical sense among abstractions is chosen outright.
 """
 
 from __future__ import annotations
@@ -28,7 +37,8 @@ from homekb.learning.senses import Sense
 
 __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess", "decide",
            "sense_question", "gloss_question", "confirm_question", "match_description",
-           "relative_margin", "score_margin", "with_article", "default_margin", "CENTRED_MARGINS"]
+           "relative_margin", "score_margin", "with_article", "default_margin", "CENTRED_MARGINS",
+           "CLASSIFIER_WEIGHT", "CLASSIFIER_SURE", "MIN_EVIDENCE", "combined_score"]
 
 #: Relative margin under which the top two senses count as close, per backbone,
 #: calibrated on the 455 ImageNet photos whose label has two or more noun senses
@@ -47,6 +57,13 @@ FALLBACK_MARGIN = 0.05
 #: has the curves.
 CENTRED_MARGINS = {"efficientnet-lite2": 0.025, "colour-histogram": 0.095, "resnet152": 0.025}
 CENTRED_FALLBACK_MARGIN = 0.025
+#: How much the classifier's probability under a sense adds to its (centred) similarity,
+#: and the probability at which the classifier alone settles it; fewer weighted images
+#: than MIN_EVIDENCE make a sense uncertain. Calibrated leave-category-out
+#: (bench/bench_learning_photos.py, figures in bench/README.md).
+CLASSIFIER_WEIGHT = 0.1
+CLASSIFIER_SURE = 0.5
+MIN_EVIDENCE = 2.0
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
@@ -84,29 +101,72 @@ def default_margin(backbone: str, centred: bool) -> float:
 class Assessment:
     """The ranked scores and which case of section 3.5.1 they look like."""
 
-    case: str                       # "single" | "clear" | "close" | "no_images"
+    case: str                       # "single" | "one_thing" | "clear" | "close" | "uncertain" | "no_images"
     ranked: tuple[SenseScore, ...]  # best first; senses without images last, in WordNet order
     margin: float | None            # margin of the top two (relative, or absolute)
     threshold: float
     absolute: bool = False
+    combined: tuple[float, ...] = ()  # the score each ranked sense was ranked by
+    doubt: Sense | None = None      # "uncertain": the sense too little is known about
+    why: str = ""
 
     def to_json(self) -> dict:
         return {"case": self.case, "margin": self.margin, "threshold": self.threshold,
                 "margin_kind": "absolute" if self.absolute else "relative",
-                "ranking": [s.sense.synset for s in self.ranked]}
+                "ranking": [s.sense.synset for s in self.ranked],
+                "combined": [round(c, 4) for c in self.combined],
+                "doubt": self.doubt.synset if self.doubt else None, "why": self.why}
 
 
-def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = False) -> Assessment:
+def combined_score(s: SenseScore, classifier_weight: float) -> float:
+    """Image similarity plus ``classifier_weight`` x the classifier's mass under the sense."""
+    return s.rank_score + classifier_weight * (s.mass or 0.0)
+
+
+def _heard(s: SenseScore, with_classifier: bool) -> bool:
+    return s.score is not None or (with_classifier and bool(s.mass))
+
+
+def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = False, *,
+           classifier_weight: float = 0.0, min_evidence: float = MIN_EVIDENCE,
+           objects_only: bool = False, sure: float = CLASSIFIER_SURE) -> Assessment:
     """Rank the senses and name the case; ``absolute``: the margin is s1 - s2 (centred
-    scores), else (s1 - s2) / s1. A top score of 0 or less counts as close (relative)."""
-    ranked = tuple(sorted(scores, key=lambda s: (s.score is None, -(s.rank_score), s.sense.number)))
+    scores), else (s1 - s2) / s1. A top score of 0 or less counts as close (relative).
+    The module docstring says what ``classifier_weight``, ``min_evidence`` and
+    ``objects_only`` change."""
+    net = classifier_weight > 0        # the classifier's view counts only when it is weighed
+    physical = {s.sense.synset for s in scores if s.sense.physical} if objects_only else set()
+    contender = (lambda s: s.sense.synset in physical) if physical else (lambda s: True)
+
+    def key(s: SenseScore):
+        return (not contender(s), not _heard(s, net), -combined_score(s, classifier_weight), s.sense.number)
+
+    ranked = tuple(sorted(scores, key=key))
+    combined = tuple(combined_score(s, classifier_weight) for s in ranked)
+
+    def made(case, margin=None, doubt=None, why=""):
+        return Assessment(case, ranked, margin, threshold, absolute, combined, doubt, why)
+
     if len(ranked) == 1:
-        return Assessment("single", ranked, None, threshold, absolute)
-    if ranked[0].score is None:
-        return Assessment("no_images", ranked, None, threshold, absolute)
-    m = score_margin(ranked[0].score, ranked[1].score, absolute)
+        return made("single")
+    rivals = [s for s in ranked if contender(s)]
+    if len(rivals) == 1:
+        return made("one_thing", why="the only sense that is a physical thing")
+    top = rivals[0]
+    if not _heard(top, net):
+        return made("no_images")
+    sure_top = net and top.mass is not None and top.mass >= sure
+    thin = [s for s in rivals[1:] if s.weight_of_evidence < min_evidence and not (net and (s.mass or 0) >= sure)]
+    if not sure_top and top.weight_of_evidence < min_evidence:
+        return made("uncertain", None, rivals[1].sense,
+                    f"the best sense rests on {top.weight_of_evidence:.1f} image(s)")
+    if not sure_top and thin:
+        return made("uncertain", None, thin[0].sense,
+                    f"too few images of '{thin[0].sense.short_name}' to rule it out "
+                    f"({thin[0].weight_of_evidence:.1f})")
+    m = score_margin(combined[0], combined[1], absolute)
     case = "close" if m is None or m < threshold else "clear"
-    return Assessment(case, ranked, m, threshold, absolute)
+    return made(case, m)
 
 
 @dataclass
@@ -182,11 +242,12 @@ def match_description(text: str, senses: Sequence[Sense]) -> Sense | None:
     return scored[0][2]
 
 
-def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
-    """The one sense that ``words`` name by a synonym or its first hypernym ("a spanner")."""
+def _named_all(words: str, senses: Sequence[Sense]) -> list[Sense]:
+    """The senses that ``words`` name by a synonym or their first hypernym ("a spanner");
+    several when they share the name ("a tree frog")."""
     key = query_term(words)
     if not key:
-        return None
+        return []
     found = []
     for s in senses:
         names = {query_term(lem) for lem in s.synonyms}
@@ -195,13 +256,20 @@ def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
             names |= {query_term(lem) for lem in s.chain[0].lemmas}
         if key in names:
             found.append(s)
+    return found
+
+
+def _named(words: str, senses: Sequence[Sense]) -> Sense | None:
+    """The one sense that ``words`` name, else None."""
+    found = _named_all(words, senses)
     return found[0] if len(found) == 1 else None
 
 
 @dataclass(frozen=True)
 class _Reading:
-    kind: str                  # "sense" | "neither" | "any" | "unknown" | "yes" | "no"
+    kind: str                  # "sense" | "several" | "neither" | "any" | "unknown" | "yes" | "no"
     sense: Sense | None = None
+    several: tuple[Sense, ...] = ()
 
 
 def _read(text: str | None, offered: Sequence[Sense], every: Sequence[Sense], expects: str) -> _Reading:
@@ -229,9 +297,12 @@ def _read(text: str | None, offered: Sequence[Sense], every: Sequence[Sense], ex
                 return _Reading("sense", offered[n - 1])
         if ans.kind in ("thing", "place") and ans.phrase is not None:
             words = ans.phrase.text
-            s = _named(words, offered) or _named(words, every)
-            if s is not None:
-                return _Reading("sense", s)
+            for group in (offered, every):
+                found = _named_all(words, group)
+                if len(found) == 1:
+                    return _Reading("sense", found[0])
+                if len(found) > 1:     # a name several senses share: ask which, never guess
+                    return _Reading("several", several=tuple(found))
         if ans.kind in ("yes", "no") and ans.polarity == "no" and expects != "yes_no":
             return _Reading("neither")
     # A free description: match it against the glosses, offered senses first.
@@ -251,23 +322,27 @@ def decide(a: Assessment, user: User | None, ask: str = "close") -> Decision:
     may_ask = user is not None and ask != "never"
     if a.case == "single":
         return Decision(top, "wordnet", note="WordNet knows one noun sense")
+    if a.case == "one_thing":
+        return Decision(top, "wordnet", note="the only sense of the word that is a physical thing")
     if a.case == "no_images":
-        first = every[0]
         if not may_ask:
-            return Decision(first, "wordnet", note="no images found for any sense: WordNet's first sense")
-        return _gloss_round(every, every, user, Decision(first, "wordnet"),
-                            fallback=first, why="no images found for any sense")
-    second = ranked[1]
-    if a.case == "close" and may_ask:
-        q = sense_question(top, second)
+            return Decision(top, "wordnet", note="no images found for any sense: WordNet's first sense")
+        return _gloss_round(every, every, user, Decision(top, "wordnet"),
+                            fallback=top, why="no images found for any sense")
+    if a.case in ("close", "uncertain") and may_ask:
+        other = a.doubt if a.case == "uncertain" and a.doubt is not None else ranked[1]
+        q = sense_question(top, other)
         reply = user.answer(q)
-        d = Decision(top, "images", [(q, reply)])
-        r = _read(reply, [top, second], every, "choice")
+        d = Decision(top, "images", [(q, reply)], note=a.why)
+        r = _read(reply, [top, other], every, "choice")
         if r.kind == "sense":
             d.sense, d.decided_by = r.sense, "user"
             return d
+        if r.kind == "several":
+            return _gloss_round(r.several, every, user, d, fallback=None,
+                                why="the answer names several senses")
         if r.kind == "neither":
-            rest = [s for s in every if s not in (top, second)]
+            rest = [s for s in every if s not in (top, other)]
             if not rest:
                 d.sense, d.decided_by = None, "user"
                 d.note = "none of WordNet's senses: learned as a plain object"
@@ -286,12 +361,15 @@ def decide(a: Assessment, user: User | None, ask: str = "close") -> Decision:
         if r.kind == "sense":
             d.sense, d.decided_by = r.sense, "user"
             return d
+        if r.kind == "several":
+            return _gloss_round(r.several, every, user, d, fallback=None,
+                                why="the answer names several senses")
         if r.kind in ("no", "neither"):
             rest = [s for s in every if s is not top]
             return _gloss_round(rest, every, user, d, fallback=None, why="not the best-scoring sense")
         d.note = "no clear answer: the best-scoring sense"
         return d
-    return Decision(top, "images")
+    return Decision(top, "images", note=a.why)
 
 
 def _gloss_round(listed: Sequence[Sense], every: Sequence[Sense], user: User, d: Decision,

@@ -29,7 +29,7 @@ from homekb.api import errors
 from homekb.learning.images import ImageError, LoadedImage, load_image, sha256_file
 
 __all__ = ["Backbone", "EfficientNetLite2", "ResNet152", "ColourHistogram", "FeatureCache",
-           "FeatureError", "Embedded", "backbone_by_name", "BACKBONES", "embed_files"]
+           "FeatureError", "Embedded", "backbone_by_name", "BACKBONES", "embed_files", "class_logits"]
 
 Progress = Callable[[str, int, int, str], None]
 
@@ -130,6 +130,13 @@ class EfficientNetLite2:
                 f = model.extract_features(x).mean(dim=(2, 3))
             out.append(f.numpy().astype(np.float32))
         return np.concatenate(out) if out else np.zeros((0, self.dim), np.float32)
+
+    def classifier_weights(self) -> tuple[np.ndarray, np.ndarray]:
+        """The 1,000-class head (weight 1000 x 1280, bias): the pooled features above are
+        its input (dropout is off in eval), so class logits need no second forward pass."""
+        model = _lite2_model()
+        return (model._fc.weight.detach().numpy().astype(np.float32),
+                model._fc.bias.detach().numpy().astype(np.float32))
 
 
 RESNET152_WEIGHTS_ENV = "HOMEKB_RESNET152_WEIGHTS"
@@ -241,6 +248,25 @@ class FeatureCache:
         except (OSError, ValueError):
             return None
 
+    def classifier(self, backbone: Backbone) -> tuple[np.ndarray, np.ndarray] | None:
+        """The backbone's ImageNet head (weight, bias), kept beside its features so a warm
+        learning need not load torch; None for a backbone without one."""
+        get = getattr(backbone, "classifier_weights", None)
+        if get is None:
+            return None
+        f = self.root / backbone.key / "classifier.npz"
+        try:
+            with np.load(f) as z:
+                return z["weight"], z["bias"]
+        except (OSError, ValueError, KeyError):
+            pass
+        w, b = get()
+        f.parent.mkdir(parents=True, exist_ok=True)
+        tmp = f.with_name(f".classifier.{os.getpid()}.tmp.npz")
+        np.savez(tmp, weight=w, bias=b)
+        os.replace(tmp, f)
+        return w, b
+
     def put(self, key: str, sha: str, vec: np.ndarray) -> None:
         f = self._file(key, sha)
         f.parent.mkdir(parents=True, exist_ok=True)
@@ -309,3 +335,9 @@ def embed_files(paths: Sequence[str], backbone: Backbone, cache: FeatureCache | 
         if progress:
             progress("features", done, total, f"{done}/{total} images")
     return out
+
+
+def class_logits(vec: np.ndarray, head: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """The classifier's 1,000 logits for one pooled feature vector."""
+    w, b = head
+    return w @ np.asarray(vec, np.float32) + b

@@ -115,6 +115,8 @@ class WordNetIdSource:
         q = as_query(query)
         exclude = set(exclude)
         result = SearchResult(q)
+        if q.exact_only and not q.synset:   # words together: file names have no captions
+            return result
         cands: list[tuple[int, int, WnidImage]] = []
         for i, im in enumerate(self.images()):
             if im.path in exclude:

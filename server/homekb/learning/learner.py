@@ -13,6 +13,7 @@ endpoint call; progress is reported through a callback as the work goes on.
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -22,13 +23,16 @@ from homekb.api import errors
 from homekb.api.questions import User
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpora, user_corpus
-from homekb.learning.choose import Assessment, Decision, assess, decide, default_margin
-from homekb.learning.features import Backbone, EfficientNetLite2, FeatureCache, embed_files
+from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, Assessment, Decision, assess, decide,
+                                    default_margin)
+from homekb.learning.classifier import ClassView, classes_under, sense_mass, softmax, top_classes
+from homekb.learning.features import Backbone, EfficientNetLite2, FeatureCache, class_logits, embed_files
 from homekb.learning.images import LoadedImage, load_image
 from homekb.learning.queries import HYPERNYM_SETS, images_per_query, queries_for
 from homekb.learning.scoring import SenseScore, background_of, score_sense
 from homekb.learning.senses import Sense, senses_of
-from homekb.learning.sources import TIERS, ImageSource
+from homekb.learning.sources import TIERS, ImageSource, MultiSource
+from homekb.learning.web import WEB_ENV, web_source
 from homekb.learning.update import Placement, UpdatePlan, apply_update, parse_where, plan_update
 
 __all__ = ["Learner", "LearnResult", "Analysis", "Progress", "default_source", "learning_dir"]
@@ -63,9 +67,11 @@ class Analysis:
     features_cached: int = 0
     failed_images: dict[str, str] = field(default_factory=dict)
     seconds: float = 0.0
+    classified_as: list[tuple[str, float]] = field(default_factory=list)  # the network's top classes
 
     def to_json(self) -> dict:
         return {"word": self.word, "backbone": self.backbone,
+                "classified_as": [{"synset": c, "p": round(p, 4)} for c, p in self.classified_as],
                 "images_per_query": self.images_per_query, "queries": self.queries,
                 "images_found": self.images_found, "features_computed": self.features_computed,
                 "features_cached": self.features_cached, "failed_images": len(self.failed_images),
@@ -107,11 +113,15 @@ def learning_dir(data_dir: str | Path) -> Path:
     return Path(data_dir) / "learning"
 
 
-def default_source(data_dir: str | Path) -> ImageSource:
-    """Debian's captioned corpora and the user's folders, indexed in the data directory."""
+def default_source(data_dir: str | Path, web: str | None = None) -> ImageSource:
+    """Debian's captioned corpora and the user's folders, indexed in the data directory;
+    with ``web`` (or $HOMEKB_WEB_IMAGES) "openverse", a web image search as well (web.py;
+    off by default: offline stays the default)."""
     ld = learning_dir(data_dir)
     corpora = default_corpora() + [user_corpus(p) for p in FolderRegistry(ld).folders() if p.is_dir()]
-    return CaptionIndex(corpora, cache_file=ld / "captions.json", name="captions")
+    index = CaptionIndex(corpora, cache_file=ld / "captions.json", name="captions")
+    online = web_source(web if web is not None else os.environ.get(WEB_ENV), ld / "web")
+    return MultiSource([index, online], name="captions+web") if online is not None else index
 
 
 class Learner:
@@ -125,12 +135,20 @@ class Learner:
     ``centre``: score by cosines centred on the images found (True; scoring.py says
     why), or by plain cosines as the thesis did (False); default: the backbone's
     ``centre_scores`` (True for the networks, False for the colour histograms).
+    ``classifier``: add the network's own 1,000-class view (classifier.py) where the
+    backbone has a classifier head; ``own_queries``: each sense's own queries
+    (queries.py); ``min_evidence``: below this many (weighted) images a sense is
+    uncertain and the robot asks; ``objects_only``: senses that are no physical thing
+    rank after those that are (a picture shows a thing).
     """
 
     def __init__(self, kb: KnowledgeBase | None, *, source: ImageSource | None = None,
                  backbone: Backbone | None = None, data_dir: str | Path | None = None,
                  images: str | int = "small", margin: float | None = None, ask: str = "close",
-                 hypernym_sets: int = HYPERNYM_SETS, centre: bool | None = None) -> None:
+                 hypernym_sets: int = HYPERNYM_SETS, centre: bool | None = None,
+                 classifier: bool = True, own_queries: bool = True,
+                 classifier_weight: float = CLASSIFIER_WEIGHT, min_evidence: float = MIN_EVIDENCE,
+                 objects_only: bool = True) -> None:
         if data_dir is None:
             if kb is None:
                 raise errors.InvalidArgument("a Learner needs a KB or a data directory")
@@ -144,6 +162,11 @@ class Learner:
         self.margin = margin if margin is not None else default_margin(self.backbone.name, self.centre)
         self.ask = ask
         self.hypernym_sets = hypernym_sets
+        self.classifier = classifier
+        self.own_queries = own_queries
+        self.classifier_weight = classifier_weight
+        self.min_evidence = min_evidence
+        self.objects_only = objects_only
         self.cache = FeatureCache(self.dir / "features")
         self.raster_dir = self.dir / "raster"
 
@@ -168,7 +191,7 @@ class Learner:
                      f"'{senses[0].word}' has {len(senses)} noun sense(s) in WordNet"))
         exclude = set(exclude) | {shown.path}
         extra = len(exclude) + 1   # room for the left-out images, filtered below
-        plan = [(s, queries_for(s, self.hypernym_sets)) for s in senses]
+        plan = [(s, queries_for(s, self.hypernym_sets, own=self.own_queries)) for s in senses]
         total_q = sum(len(sq.queries) for _s, sets in plan for sq in sets)
         found: list[tuple[Sense, list]] = []
         done_q = 0
@@ -219,12 +242,25 @@ class Learner:
                     tiers[h.tier] = tiers.get(h.tier, 0) + 1
                 rows.append((sq.hypernym, tuple(by_query), _dedupe(kept), fb, tiers))
             rows_of.append((s, rows))
+        if self.own_queries:
+            rows_of = _own_images_are_theirs(rows_of)
         background = None
         if self.centre:
             used = {h.path for _s, rows in rows_of for row in rows for h in row[2]}
             background = background_of([emb.vectors[p] for p in sorted(used)])
+        shared: dict[str, int] = {}
+        for _s, rows in rows_of:
+            for p in {h.path for row in rows for h in row[2]}:
+                shared[p] = shared.get(p, 0) + 1
+        probs = None
+        head = self.cache.classifier(self.backbone) if self.classifier else None
+        if head is not None:
+            probs = softmax(class_logits(shown_vec, head))
         for s, rows in rows_of:
-            sc = score_sense(s, shown_vec, rows, emb.vectors, background)
+            view = None
+            if probs is not None:
+                view = ClassView(len(classes_under(s.synset)), sense_mass(probs, s.synset))
+            sc = score_sense(s, shown_vec, rows, emb.vectors, background, shared, view)
             n_images += sc.images
             scores.append(sc)
         say(Progress("scores", len(scores), len(scores), "; ".join(
@@ -233,11 +269,14 @@ class Learner:
                         images_per_query=self.n, queries=total_q, images_found=n_images,
                         features_computed=emb.computed, features_cached=emb.cached,
                         failed_images={p: m for p, m in emb.failed.items() if p != shown.path},
-                        seconds=time.perf_counter() - t0)
+                        seconds=time.perf_counter() - t0,
+                        classified_as=top_classes(probs, 3) if probs is not None else [])
 
     def assess(self, analysis: Analysis) -> Assessment:
         """The case of section 3.5.1 for these scores, with this learner's margin."""
-        return assess(analysis.scores, self.margin, absolute=self.centre)
+        return assess(analysis.scores, self.margin, absolute=self.centre,
+                      classifier_weight=self.classifier_weight if self.classifier else 0.0,
+                      min_evidence=self.min_evidence, objects_only=self.objects_only)
 
     # ------------------------------------------------------------------ learning
 
@@ -270,6 +309,25 @@ class Learner:
         say(Progress("update", 1, 1, f"{len(plan.classes)} new class(es), instance {plan.instance}"))
         return LearnResult(word=analysis.word, image=str(image), analysis=analysis, assessment=a,
                            decision=d, update=plan, asserted=n, message=_report(plan, d))
+
+
+def _own_images_are_theirs(rows_of: list) -> list:
+    """An image a sense's own queries found shows that sense (a redbreast for robin.n.01):
+    it is dropped from the other senses' hypernym sets, where it came in as "a kind of
+    thrush" and would make two senses that share their hypernyms tie."""
+    own = {s.synset: {h.path for h in rows[0][2]} for s, rows in rows_of if rows}
+    out = []
+    for s, rows in rows_of:
+        theirs = set().union(*(p for syn, p in own.items() if syn != s.synset)) - own.get(s.synset, set())
+        kept_rows = rows[:1]
+        for hyp, queries, hits, fb, _tiers in rows[1:]:
+            hits = [h for h in hits if h.path not in theirs]
+            tiers: dict[str, int] = {}
+            for h in hits:
+                tiers[h.tier] = tiers.get(h.tier, 0) + 1
+            kept_rows.append((hyp, queries, hits, fb if hits else "nothing found", tiers))
+        out.append((s, kept_rows))
+    return out
 
 
 def _worst(fallbacks: list[str | None]) -> str | None:

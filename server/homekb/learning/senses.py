@@ -17,7 +17,11 @@ from homekb.api import errors
 from homekb.lang.wordnet import wordnet
 
 __all__ = ["HypernymSet", "Sense", "UnknownWord", "senses_of", "synset_info", "is_ancestor",
-           "hyponym_lemmas", "is_dominant", "normalise_word"]
+           "hyponym_lemmas", "is_dominant", "normalise_word", "gloss_nouns", "PHYSICAL"]
+
+#: What a picture can show: a physical entity (an object, a substance, a living thing),
+#: not an abstraction ("a jerky pulling movement", "a sharp strain on muscles").
+PHYSICAL = "physical_entity.n.01"
 
 MAX_WORD_LENGTH = 60
 _WORD = re.compile(r"[A-Za-z][A-Za-z0-9'’.-]*(?:[ _-][A-Za-z0-9'’.-]+)*\Z")
@@ -68,6 +72,11 @@ class Sense:
         if self.synonyms:
             return self.synonyms[0]
         return self.chain[0].name if self.chain else self.word
+
+    @property
+    def physical(self) -> bool:
+        """Whether the sense is a thing a picture can show (under physical_entity)."""
+        return any(h.synset == PHYSICAL for h in self.all_hypernyms) or is_ancestor(PHYSICAL, self.synset)
 
     def to_json(self) -> dict:
         return {"number": self.number, "synset": self.synset, "lemmas": list(self.lemmas),
@@ -167,6 +176,7 @@ def senses_of(name: str) -> list[Sense]:
     return out
 
 
+@functools.lru_cache(maxsize=65536)
 def is_ancestor(general: str, specific: str) -> bool:
     """Whether synset ``general`` is ``specific`` or above it (hypernym closure)."""
     if general == specific:
@@ -224,3 +234,28 @@ def is_dominant(lemma: str, synset: str) -> bool:
     counts = _counts(lemma)
     mine = next((c for s, c in counts if s == synset), 0)
     return not any(c > mine for _s, c in counts)
+
+
+_GLOSS_STOP = frozenset("""something someone thing things kind sort type part use used one
+ones way form act state quality usually especially often etc who whom whose which that what
+where when with from into onto than then there this these those have has having many much
+more most other such very being""".split())
+
+
+def gloss_nouns(sense: Sense) -> list[str]:
+    """Nouns of the sense's gloss, in order, each once, not the word: what the sense is
+    described by ("disk", "leakage" for washer.n.02), to search for with the word."""
+    wn = wordnet()
+    out: list[str] = []
+    word = sense.word.lower()
+    for tok in re.findall(r"[a-z]+", sense.gloss.lower()):
+        if len(tok) < 3 or tok in _GLOSS_STOP or tok == word:
+            continue
+        base = wn.morphy(tok, "n")
+        if base is None or base in out or base == word:
+            continue
+        # a word that is mostly an adjective or a verb ("flat", "cut", "hold") says little
+        nouns = len(wn.synsets(base, pos="n"))
+        if nouns and nouns >= max(len(wn.synsets(tok, pos="a")), len(wn.synsets(tok, pos="v"))):
+            out.append(base)
+    return out

@@ -31,6 +31,7 @@ class ImageQuery:
     term: str
     synset: str | None = None
     lemmas: tuple[str, ...] = ()    # all lemmas of the synset (the term among them)
+    exact_only: bool = False        # only images matching word and term together
 
     @property
     def text(self) -> str:
@@ -64,6 +65,7 @@ class SearchResult:
     query: ImageQuery
     hits: list[ImageHit] = field(default_factory=list)
     tiers: dict[str, int] = field(default_factory=dict)
+    note: str | None = None         # why a source found less than it might (a web failure)
 
     @property
     def fallback(self) -> str | None:
@@ -118,4 +120,6 @@ class MultiSource:
                             out.hits.append(h)
         for h in out.hits:
             out.tiers[h.tier] = out.tiers.get(h.tier, 0) + 1
+        notes = [r.note for r in results if r.note]
+        out.note = "; ".join(notes) if notes else None
         return out
