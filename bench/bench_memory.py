@@ -22,8 +22,15 @@ RSS its own):
 It prints the write rate, triples, RSS, journal size, p50 / p95 of each query, and the
 ratio of the memory store's where-was and facts to the peer's where-is-now.
 
+``--episodes`` runs the moving-objects episodes instead (``episodes/moving/*.yaml``: a
+simulated person moves things between commands, sometimes says so) in pybullet, once with
+memory and once as the robot that keeps only "now" (``homekb_sim.reasoner.Reasoner(memory=
+False)``: sightings overwrite, statements are not taken, no history), and prints per
+command the questions asked, the furniture looked at and the looks that missed.
+
     .venv/bin/python bench/bench_memory.py                       # 10^5 observations
     .venv/bin/python bench/bench_memory.py --observations 20000  # quicker
+    .venv/bin/python bench/bench_memory.py --episodes            # moving objects in pybullet
 """
 
 from __future__ import annotations
@@ -200,6 +207,39 @@ def report(mem: dict, peer: dict, args) -> None:
     print(f"aim: history queries p50 < 5 ms: {'met' if max(q['p50'] for q in mem['queries'].values()) < 5 else 'NOT met'}")
 
 
+def run_episodes() -> None:
+    from homekb_sim.episode import load_episode
+    from homekb_sim.runner import run_episode
+
+    files = sorted((ROOT / "episodes" / "moving").glob("*.yaml"))
+    totals = {True: [0, 0, 0, 0], False: [0, 0, 0, 0]}   # asks, looks, missed looks, commands ok
+    print("moving-objects episodes: per command, questions asked / looks / looks that missed\n")
+    print(f"{'episode':24}{'#':>3}  {'moved / told':34}{'memory':>14}{'now-only':>14}")
+    for f in files:
+        episode = load_episode(f)
+        runs = {m: run_episode(episode, memory=m) for m in (True, False)}
+        for i, command in enumerate(episode.commands):
+            cells = []
+            for m in (True, False):
+                c = runs[m].commands[i]
+                steps = [s.description for s in c.interpretation.record.steps]
+                asks = sum(1 for s in c.interpretation.record.steps if s.kind == "ask")
+                looks = sum(1 for t in steps if t.startswith("Look at"))
+                missed = looks - (1 if c.execution.found else 0)
+                t = totals[m]
+                t[0] += asks
+                t[1] += looks
+                t[2] += missed
+                t[3] += int(c.ok)
+                cells.append(f"{asks} / {looks} / {missed}" + ("" if c.ok else " FAIL"))
+            what = ", ".join(f"{o}->{p}" for o, p in command.moves) + (" (told)" if command.tell else "")
+            print(f"{episode.name[:24]:24}{i + 1:>3}  {what[:34]:34}{cells[0]:>14}{cells[1]:>14}")
+    n = sum(len(load_episode(f).commands) for f in files)
+    for m, name in ((True, "memory"), (False, "now-only")):
+        a, lk, ms, ok = totals[m]
+        print(f"\n{name:9} questions {a}, looks {lk}, missed looks {ms}, commands done {ok} of {n}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--observations", type=int, default=100_000)
@@ -211,7 +251,11 @@ def main() -> None:
     ap.add_argument("--data", default=None)
     ap.add_argument("--store", choices=("memory", "now-only"))
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--episodes", action="store_true", help="the moving-objects episodes, memory against now-only")
     args = ap.parse_args()
+    if args.episodes:
+        run_episodes()
+        return
     if args.store:
         print(json.dumps(run_memory(args) if args.store == "memory" else run_now_only(args)))
         return

@@ -34,7 +34,7 @@ _LEARN = ("name", "image", "where", "answers", "sense", "ask", "truth", "size", 
 LEARNED_SIZE = (0.2, 0.08, 0.04)
 #: Image paths may start with one of these to name a corpus the setup installs.
 IMAGE_ROOTS = {"tuxpaint:": "TUXPAINT_DIR", "openclipart:": "OPENCLIPART_DIR"}
-_COMMAND = ("say", "user", "expect")
+_COMMAND = ("say", "user", "expect", "moves", "tell")
 _LIMITS = ("sim_seconds", "max_steps")
 
 
@@ -75,10 +75,16 @@ class Expectation:
 
 @dataclass(frozen=True)
 class Command:
+    """One command, after ``moves`` (a person puts objects elsewhere while the robot does
+    not look: (object id, furniture id) pairs) and ``tell`` (what the user says to the robot
+    first, e.g. "I moved the soda to the coffee table")."""
+
     say: str
     user: UserSpec
     expect: tuple[Expectation, ...]
     path: str
+    moves: tuple[tuple[str, str], ...] = ()
+    tell: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -410,8 +416,34 @@ class _Checker:
                 self.err(f"{path}.say", f"expected what the user says, got {say!r}")
             user = self.user(f"{path}.user", item.get("user"))
             expect = self.expectations(f"{path}.expect", item.get("expect"), per_command=True)
+            moves = self.moves(f"{path}.moves", item.get("moves"))
+            tell = item.get("tell") or []
+            if isinstance(tell, str):
+                tell = [tell]
+            if not isinstance(tell, list) or not all(isinstance(t, str) and t.strip() for t in tell):
+                self.err(f"{path}.tell", f"expected what the user tells the robot (a sentence or a list), got {tell!r}")
+                tell = []
             if isinstance(say, str) and say.strip():
-                out.append(Command(say.strip(), user, expect, path))
+                out.append(Command(say.strip(), user, expect, path, moves, tuple(t.strip() for t in tell)))
+        return tuple(out)
+
+    def moves(self, path: str, value: Any) -> tuple[tuple[str, str], ...]:
+        """``moves: [{soda: dining_table}, ...]``: objects a person puts on furniture."""
+        if value is None:
+            return ()
+        if not isinstance(value, list):
+            self.err(path, f"expected a list of {{object: furniture}}, got {value!r}")
+            return ()
+        out = []
+        for i, m in enumerate(value):
+            if not isinstance(m, dict) or len(m) != 1:
+                self.err(f"{path}[{i}]", f"expected one {{object: furniture}}, got {m!r}")
+                continue
+            ((obj, to),) = m.items()
+            oid = self.object_id(f"{path}[{i}]", obj)
+            fid = self.place_id(f"{path}[{i}].{obj}", to, rooms=False)
+            if oid and fid:
+                out.append((oid, fid))
         return tuple(out)
 
     def user(self, path: str, value: Any) -> UserSpec:

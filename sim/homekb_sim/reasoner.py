@@ -22,7 +22,7 @@ from homekb.api.memory import PlaceEvent
 from homekb.api.questions import User
 from homekb.api.robot import RobotAPI
 from homekb.api.types import Place
-from homekb.api.vocab import HOME_NS
+from homekb.api.vocab import HOME_NS, OBSERVATIONS_GRAPH
 
 #: How an observed relation is stated: on a furniture, inside one, on the floor of a room
 #: (the now triple prolog/kb_memory.pl keeps for the best belief).
@@ -32,7 +32,7 @@ PROPERTIES = {"on": HOME_NS + "isOn", "in": HOME_NS + "isInside", "room": HOME_N
 Learned = LearnReport
 
 __all__ = ["BeliefChange", "Learned", "Observation", "Place", "PlaceNotUnderstood", "Reasoner",
-           "members_of", "write_observations"]
+           "members_of", "write_now_only", "write_observations"]
 
 
 @dataclass(frozen=True)
@@ -87,12 +87,38 @@ def write_observations(store: RobotAPI, observations: Sequence[Observation],
     return changes
 
 
-class Reasoner:
-    """What the simulation asks of the knowledge base, over any RobotAPI."""
+def write_now_only(store: RobotAPI, observations: Sequence[Observation],
+                   known_of: Callable[[str], list[str]]) -> list[BeliefChange]:
+    """The robot before memory (the peer of bench/bench_memory.py's episodes): what the
+    camera saw overwrites the object's place (old places retracted, the seen one asserted
+    in the observations graph); no history, no time, no source."""
+    retract, state, changes = [], [], []
+    for o in observations:
+        known = known_of(o.object)
+        if o.place is not None and o.place in known:
+            continue
+        for old in known:
+            retract += [(f"<{o.object}>", f"<{prop}>", f"<{old}>") for prop in PROPERTIES.values()]
+        if o.place is not None:
+            state.append((f"<{o.object}>", f"<{PROPERTIES[o.relation]}>", f"<{o.place}>"))
+        if known or o.place is not None:
+            changes.append(BeliefChange(o.object, tuple(known), o.place))
+    if retract:
+        store.retract_triples(retract)
+    if state:
+        store.assert_triples(state, graph=OBSERVATIONS_GRAPH)
+    return changes
 
-    def __init__(self, api: RobotAPI, policy: str = "best") -> None:
+
+class Reasoner:
+    """What the simulation asks of the knowledge base, over any RobotAPI. ``memory`` False:
+    the robot before issue 16, which keeps only "now" (sightings overwrite, nothing the user
+    tells it is kept): the peer the moving-objects episodes are measured against."""
+
+    def __init__(self, api: RobotAPI, policy: str = "best", memory: bool = True) -> None:
         self.api = api
         self.policy = policy
+        self.memory = memory
 
     def interpret(self, text: str, user: User) -> Interpretation:
         """Understand a command, asking ``user``; the plan's acts are left to the executor."""
@@ -119,8 +145,15 @@ class Reasoner:
         if not observations:
             return []
         facts = self.api.facts([o.object for o in observations])   # one call for all of them
-        return write_observations(
-            self.api, observations, lambda obj: [k.iri for k in facts[obj].known] if obj in facts else [])
+        write = write_observations if self.memory else write_now_only
+        return write(self.api, observations, lambda obj: [k.iri for k in facts[obj].known] if obj in facts else [])
+
+    def tell(self, text: str, user: User) -> Interpretation | None:
+        """Say ``text`` to the robot (a statement: "I moved the soda to the coffee table");
+        the robot that keeps only now does not take it (None)."""
+        if not self.memory:
+            return None
+        return self.api.say(text, user=user, policy=self.policy, plan_acts=False)
 
     def learn(self, name: str, image: str, where: str | None, user: User, images: int = 3,
               ask: str = "close") -> LearnReport:

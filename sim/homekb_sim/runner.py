@@ -55,6 +55,8 @@ class CommandRun:
     checks: list[Check]
     wall_seconds: float
     sim_seconds: float
+    moved: list[str] = field(default_factory=list)   # what a person did before the command
+    told: list[str] = field(default_factory=list)    # the robot's replies to what the user told it
 
     def counts(self) -> dict[str, int]:
         return self.interpretation.record.counts()
@@ -69,6 +71,7 @@ class CommandRun:
                 "events": [e.to_json() for e in self.execution.events],
                 "learned": self.execution.beliefs,
                 "checks": [c.to_json() for c in self.checks],
+                "moved": self.moved, "told": self.told,
                 "wall_seconds": round(self.wall_seconds, 3),
                 "sim_seconds": round(self.sim_seconds, 2),
                 **rec.to_json()}
@@ -139,7 +142,7 @@ def make_user(spec: UserSpec, sim: Simulation) -> User:
 
 def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool = False,
                 on_event: Callable[[Event], None] | None = None,
-                learning_data: str | Path | None = None) -> EpisodeRun:
+                learning_data: str | Path | None = None, memory: bool = True) -> EpisodeRun:
     """Run the episode's learn steps, then every command, and check its expectations.
     ``learning_data``: the data directory whose learning caches (image features, the
     caption index) learn steps use; default ``$HOMEKB_DATA`` or ``~/.local/share/homekb``."""
@@ -153,7 +156,7 @@ def run_episode(episode: Episode, reasoner: Reasoner | None = None, *, gui: bool
     cache = str(learning_data) if learning_data is not None else str(default_data_dir())
     with tempfile.TemporaryDirectory(prefix="homekb-episode-") as data:
         with open_brain(data, world=episode.world_path, learning_data=cache) as brain:
-            return _run(episode, Reasoner(brain, episode.policy), gui, on_event, start)
+            return _run(episode, Reasoner(brain, episode.policy, memory=memory), gui, on_event, start)
 
 
 def learn_steps(episode: Episode, reasoner: Reasoner) -> tuple[list[LearnRun], dict[str, Placement]]:
@@ -228,7 +231,9 @@ def _run(episode: Episode, reasoner: Reasoner, gui: bool,
 def _command(command: Command, episode: Episode, sim: Simulation, reasoner: Reasoner,
              on_event: Callable[[Event], None] | None) -> CommandRun:
     t0, s0 = time.perf_counter(), sim.time
+    moved = [sim.move_object(obj, to) for obj, to in command.moves]   # while the robot does not look
     user = make_user(command.user, sim)
+    told = [reasoner.tell(text, user) for text in command.tell]
     interp = reasoner.interpret(command.say, user)
     execution = Execution()
     if interp.ok:
@@ -247,7 +252,8 @@ def _command(command: Command, episode: Episode, sim: Simulation, reasoner: Reas
     else:
         ok = ok and all(c.ok for c in checks)
     return CommandRun(command.say, interp, execution, ok, message, checks,
-                      time.perf_counter() - t0, sim.time - s0)
+                      time.perf_counter() - t0, sim.time - s0, moved,
+                      [t.message for t in told if t is not None])
 
 
 def check(e: Expectation, sim: Simulation, reasoner: Reasoner, found: set[str],

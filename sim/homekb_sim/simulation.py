@@ -295,6 +295,23 @@ class Simulation:
             raise ActionFailed(f"the {obj.label} did not stay on the {where}: it fell {fell}")
         return f"I put the {obj.label} {now.relation} the {where}"
 
+    def move_object(self, object_id: str, furniture_id: str) -> str:
+        """A person moves an object onto a piece of furniture while the robot is not looking
+        (an episode's ``moves``): it is set on a free spot there and left to physics."""
+        obj = self.world.get(object_id)
+        piece = self.layout.piece(furniture_id)
+        if self.held() == object_id:
+            raise ActionFailed(f"the robot is holding the {obj.label}")
+        index, (x, y) = self._free_spot(piece, obj.size)
+        z = piece.surfaces[index].z + obj.size[2] / 2 + 0.01
+        p.resetBasePositionAndOrientation(self.house.objects[object_id], (x, y, z), (0, 0, 0, 1),
+                                          physicsClientId=self.house.client)
+        self._settle(1.0)
+        now = self.support(object_id)
+        if now.holder != furniture_id:
+            raise ActionFailed(f"the {obj.label} did not stay on the {piece.furniture.label}")
+        return f"someone put the {obj.label} {now.relation} the {piece.furniture.label}"
+
     def hand_over(self) -> str:
         """Hold the object out to the person, who takes it."""
         object_id = self.held()
