@@ -119,9 +119,26 @@ class HomeQuestions:
             self.result = Interpretation(command="", kind="question")
 
     def answer(self, q: ParsedQuestion) -> HomeAnswer:
-        return {"where": self._where, "place_check": self._where, "usual_place": self._usual,
-                "contents": self._contents, "exists": self._exists, "count": self._exists,
-                "definition": self._definition, "why": self._why}[q.kind](q)
+        answer = {"where": self._where, "place_check": self._where, "usual_place": self._usual,
+                  "contents": self._contents, "exists": self._exists, "count": self._exists,
+                  "definition": self._definition, "why": self._why}[q.kind](q)
+        return dataclasses.replace(answer, text=self._possessives(answer))
+
+    def _possessives(self, answer: HomeAnswer) -> str:
+        """"Anna's mug is on the mug rack", not "The anna's mug": a name that starts with
+        a possessive ("anna's mug", "ben's room") takes no article, unless it is the name
+        of a kind of thing ("rubik's cube": the KB has a class by that name)."""
+        text = answer.text
+        labels = {e.label for i in answer.items for e in (i.entity, i.place, i.room) if e is not None}
+        labels |= {e.label for e in (answer.place, answer.subject_entity) if e is not None}
+        for label in sorted(labels, key=len, reverse=True):
+            first = label.split()[0] if label.split() else ""
+            if not first.endswith("'s") or len(label.split()) < 2 or self.kb.candidates(label, kind="class"):
+                continue
+            for article in ("the", "a", "an"):
+                text = text.replace(f"{article} {label}", label)
+                text = text.replace(f"{article.capitalize()} {label}", upper_first(label))
+        return text
 
     # ------------------------------------------------------------------ grounding
 
@@ -525,6 +542,12 @@ class HomeQuestions:
         subject's kind the KB knows, at the place asked about when one is; those believed
         there by default are "probably"; those of unknown place are said to be unknown."""
         kind = "exists" if q.kind == "exists" else "count"
+        if q.subject is None:  # "how many things are in the fridge": what is known there
+            answer = self._contents(q)
+            n = len(answer.items) if answer.known else 0
+            text = answer.text if not answer.known else \
+                f"{'There is one thing' if n == 1 else f'There are {n} things'}: " + answer.text[:1].lower() + answer.text[1:]
+            return dataclasses.replace(answer, kind="count", text=text, count=n)
         ref, unknown = self._subject(q, kind)
         if unknown is not None:
             return unknown

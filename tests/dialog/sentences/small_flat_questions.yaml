@@ -95,6 +95,8 @@ cases:
     expect: {answer: count, count: 1, says: [there is one apple]}
   - say: How many cups are in the kitchen?
     expect: {answer: count, count: 0, says: [no cups]}
+  - say: how many things are in the sink cabinet
+    expect: {answer: count, count: 2, things: [sponge, dish_soap], says: [2 things]}
 
   # ---- what is it ------------------------------------------------------------------
   - say: What is a sponge?

@@ -170,6 +170,8 @@ cases:
     expect: {answer: count, count: 0, says: [no oranges]}
   - say: how many spoons do we have
     expect: {answer: count, count: 1}
+  - say: How many things are on the desk?
+    expect: {answer: count, count: 3, things: [laptop, pen, notebook]}
 
   # ---- what is it -----------------------------------------------------------------
   - say: What is a durian?
