@@ -475,7 +475,8 @@ json_event(Now, J, ev(O, Rel, Place, Src, Ag, C, T, L), I, I1) :-
     ),
     (   get_dict(place, J, PJ), PJ \== null -> ref_arg(J, place, individual, Place) ; Place = none ),
     (   get_dict(relation, J, R0), R0 \== null -> true ; R0 = "on" ),
-    (   text(R0), atom_string(RA, R0), relation_iri(RA, Place, Rel) -> true
+    (   Place == none, Src == saw -> Rel = gone      % not seen where it was: no relation
+    ;   text(R0), atom_string(RA, R0), relation_iri(RA, Place, Rel) -> true
     ;   event_error(I, "relation must be on, in or room (with a place), or gone (without one)")
     ),
     (   Place == none, Src \== saw, Rel \== gone

@@ -158,3 +158,11 @@ def test_compaction_folds_old_runs_into_summaries_that_still_answer(kb):
     assert "dining table" in places(kb.where_was("salad bowl", base + 10 * 60))
     assert [p.label for p in kb.known_places("salad bowl")] == ["kitchen counter"]    # now untouched
     assert kb.compact_history(before=base + 30 * 60).folded == 0      # nothing left to fold
+
+
+def test_a_sighting_without_a_place_closes_what_was_believed(kb):
+    """The robot handed the thing over, or did not see it where it was believed."""
+    kb.remember([PlaceEvent("cereal", "kitchen counter", at=time.time() - 60)])
+    kb.remember([PlaceEvent("cereal", None)])
+    assert kb.beliefs("cereal") == [] and kb.known_places("cereal") == []
+    assert [p.until is not None for p in kb.history("cereal")][-1]
