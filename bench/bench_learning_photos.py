@@ -1,30 +1,46 @@
 #!/usr/bin/env python
-"""Sense choice on real photos: EfficientNet-Lite2 against colour histograms and WordNet's
-first sense, in one run.
+"""Sense choice on real photos the corpus has never seen: leave-category-out first.
 
 For each photo in an ImageNet-style folder (default ``../shared/images/imagenet-5x200``,
 file names ``<WordNet ID>_<id>_<label>.jpg``) whose label word has two or more noun
 senses in WordNet (and whose WordNet ID is one of them), the word is learned from that
-photo, and the chosen sense is scored against the photo's WordNet ID. The photo itself
-is always left out of the corpus ("leave one out"); the stricter protocol "leave the
-category out" also removes the other photos of its category. Corpora: the photo folder
-alone (answering by images whose synset falls under the queried hypernym), and that
-folder together with the offline captioned clip-art (openclipart + tuxpaint).
+photo and the chosen sense is scored against the photo's WordNet ID.
 
-Printed per corpus and protocol: top-1 accuracy without questions; accuracy and
-questions asked with the calibrated margin and a truthful simulated user; the first-sense
-baseline; then the margin calibration curves (the margin maximising accuracy - 0.5 x
-questions, i.e. ask where the top sense is wrong more often than right).
+Protocols: ``leave-category-out`` (the headline: every photo of the photo's category is
+left out of the corpus, so the corpus never holds the thing being learned, as for a
+robot shown something new) and ``leave-one-out`` (only the photo itself is left out; the
+other four of its category stay, which flatters the method). Corpora: ``photos+captions``
+(the photo folder, answering by the synsets under a queried one, and the captioned
+clip-art) and ``photos``.
 
-    .venv/bin/python bench/bench_learning_photos.py                 # everything (~15 min cold)
-    .venv/bin/python bench/bench_learning_photos.py --limit 10      # ten words, quick look
+Every photo is analysed once per corpus and protocol (features, similarity per sense,
+evidence, the classifier's mass under each sense); the decisions are then made by the real
+``choose.assess`` / ``choose.decide`` with a truthful simulated user, for each method:
+
+* ``images``: similarity and evidence only (the classifier's view off);
+* ``images+classifier``: the classifier's mass added (the default learner).
+
+Printed per method, for all photos and split into photos whose true sense covers at
+least one of the network's 1,000 ImageNet classes ("known to the network") and those
+whose sense does not: right with no question (top-1), right after questions, learnings
+that asked, clear-but-wrong (no question asked and wrong); first with the defaults in
+choose.py, then with the margin, classifier weight and evidence threshold calibrated
+word-out (each word's figures come from parameters chosen on the other words: the test
+photo's category never tunes its own decision). Then the time of one learning cold
+(empty feature cache) and warm.
+
+    .venv/bin/python bench/bench_learning_photos.py --json out/bench-learning/photos.json
+    .venv/bin/python bench/bench_learning_photos.py --limit 10          # ten words, quick look
+    .venv/bin/python bench/bench_learning_photos.py --from-json out/bench-learning/photos.json
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
+import tempfile
 import time
 from collections import defaultdict
 from dataclasses import dataclass
@@ -33,16 +49,22 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
-from homekb.learning.choose import assess, decide, default_margin  # noqa: E402
-from homekb.learning.features import ColourHistogram, EfficientNetLite2, embed_files  # noqa: E402
+from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, assess, decide,  # noqa: E402
+                                    default_margin)
+from homekb.learning.classifier import ClassView, classes_under  # noqa: E402
+from homekb.learning.features import EfficientNetLite2, embed_files  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
-from homekb.learning.senses import senses_of  # noqa: E402
+from homekb.learning.scoring import SenseScore  # noqa: E402
+from homekb.learning.senses import is_ancestor, senses_of  # noqa: E402
 from homekb.learning.sources import MultiSource  # noqa: E402
 from homekb.testing.senses import TruthfulSenseUser  # noqa: E402
 
 DEFAULT_PHOTOS = REPO.parent / "shared" / "images" / "imagenet-5x200"
 QUESTION_COST = 0.25    # a question is worth a quarter of a wrong sense (--question-cost)
+MARGINS = [round(0.005 * i, 4) for i in range(0, 21)]
+WEIGHTS = [0.0, 0.1, 0.3, 0.5, 1.0, 1.5, 2.0, 3.0]
+EVIDENCE = [0.0, 1.0, 2.0, 3.0, 5.0]
 
 
 @dataclass
@@ -50,14 +72,11 @@ class Trial:
     photo: str
     word: str
     truth: str
-    ranked: list[str]           # senses, best first
-    margin: float | None
-    case: str
-    scores: dict[str, float | None]
-    absolute: bool = False      # centred scores: the margin is s1 - s2
+    known: bool                  # the true sense covers ImageNet classes
+    senses: dict                 # synset -> {"score", "images", "evidence", "covers", "mass"}
 
 
-def photos_of(folder: Path) -> list[tuple[str, str, str]]:
+def photos_of(folder: Path):
     """(path, word, true synset) for the photos whose word has >= 2 noun senses incl. the truth."""
     src = WordNetIdSource(folder)
     out, skipped = [], defaultdict(int)
@@ -78,96 +97,183 @@ def photos_of(folder: Path) -> list[tuple[str, str, str]]:
     return out, dict(skipped)
 
 
-def run_trials(learner: Learner, photos, protocol: str, by_wnid, memo, log) -> list[Trial]:
+def analyse_all(learner: Learner, photos, protocol: str, by_wnid, memo, log) -> list[Trial]:
     trials = []
-    cache_senses: dict[str, list] = {}
     for k, (path, word, truth) in enumerate(photos, 1):
-        senses = cache_senses.setdefault(word, senses_of(word))
+        senses = senses_for(word)
         exclude = {path} if protocol == "leave-one-out" else set(by_wnid[truth])
         a = learner.analyse(word, path, exclude=exclude, senses=senses, memo=memo)
-        asm = learner.assess(a)
-        trials.append(Trial(path, word, truth, [s.sense.synset for s in asm.ranked], asm.margin, asm.case,
-                            {s.sense.synset: s.score for s in a.scores}, learner.centre))
+        trials.append(Trial(path, word, truth, bool(classes_under(truth)), {
+            s.sense.synset: {"score": s.score, "images": s.images, "evidence": s.evidence,
+                             "covers": s.view.covers if s.view else 0, "mass": s.mass}
+            for s in a.scores}))
         if k % 50 == 0 or k == len(photos):
             log(f"    {k}/{len(photos)} photos")
     return trials
 
 
-def oracle_run(trials: list[Trial], senses_for, margin: float) -> tuple[float, int]:
-    """Accuracy and questions with a truthful user and the given margin (real decide())."""
-    from homekb.learning.scoring import SenseScore
-
-    right, asked = 0, 0
-    for t in trials:
-        senses = senses_for(t.word)
-        by = {s.synset: s for s in senses}
-        scores = [SenseScore(by[syn], t.scores[syn], 1 if t.scores[syn] is not None else 0, ()) for syn in by]
-        asm = assess(scores, margin, absolute=t.absolute)
-        user = TruthfulSenseUser(t.truth, senses)
-        d = decide(asm, user, "close")
-        asked += len(d.asked)
-        right += int(d.sense is not None and d.sense.synset == t.truth)
-    return right / max(1, len(trials)), asked
-
-
-def calibrate(trials: list[Trial], senses_for, cost: float = QUESTION_COST
-              ) -> tuple[float, list[tuple[float, float, float]]]:
-    """The margin maximising accuracy - cost x question rate (ask where a question fixes
-    a wrong sense at least once in 1/cost tries); and the curve."""
-    curve = []
-    step = 0.0025 if trials and trials[0].absolute else 0.01   # centred scores lie near 0
-    for i in range(0, 41):
-        m = round(i * step, 4)
-        acc, asked = oracle_run(trials, senses_for, m)
-        curve.append((m, acc, asked / max(1, len(trials))))
-    best = max(curve, key=lambda c: (c[1] - cost * c[2], -c[0]))
-    return best[0], curve
+def blinded(t: Trial) -> Trial:
+    """The trial as if the network had never been taught the photo's sense: the classes
+    under the true sense are taken out of its output (the rest renormalised), so the
+    true sense covers no class. The photo folder's senses all cover ImageNet classes; this
+    is how the benchmark measures photos whose sense the network does not know."""
+    m_truth = t.senses[t.truth]["mass"] or 0.0
+    rest = max(1e-9, 1.0 - m_truth)
+    senses = {}
+    for syn, v in t.senses.items():
+        v = dict(v)
+        if syn == t.truth:
+            v["covers"], v["mass"] = 0, None
+        elif v["mass"] is not None:
+            inside = m_truth if is_ancestor(syn, t.truth) else 0.0
+            v["mass"] = max(0.0, v["mass"] - inside) / rest
+        senses[syn] = v
+    return Trial(t.photo, t.word, t.truth, False, senses)
 
 
-def print_run(title: str, run: dict, n: int, n_words: int, images: int, first_sense: float) -> None:
-    print(f"\n== corpus {title}: {n} photos, {n_words} words ({images} images per query)")
-    print(f"  {'method':<40} {'top-1':>6} {'acc+ask':>8} {'questions':>10} {'margin':>7} {'ms/learn':>9}")
-    print(f"  {'WordNet first sense':<40} {first_sense:6.1%} {first_sense:8.1%} {0:>10} {'-':>7} {'-':>9}")
-    for r in run.values():
-        for which in ("default", "calibrated"):
-            label = f"{_method(r)} ({which} margin)"
-            print(f"  {label:<40} {r['top1']:6.1%} {r['acc_' + which]:8.1%} "
-                  f"{r['questions_' + which]:>5} ({r['questions_' + which] / n:4.0%}) "
-                  f"{r['margin_' + which]:7.4f} {r['per_learning_ms']:9.0f}")
-    net, hist = run["network"], run["histogram"]
-    ctr = run.get("centred", net)
-    print(f"  ratios: network/first-sense top-1 {net['top1'] / max(first_sense, 1e-9):.2f}x, "
-          f"network/histogram top-1 {net['top1'] / max(hist['top1'], 1e-9):.2f}x, "
-          f"centred/plain network top-1 {ctr['top1'] / max(net['top1'], 1e-9):.2f}x; "
-          f"photos where no sense found images: {net['no_images']}; only one sense found images: "
-          f"{net['one_sense_with_images']}")
-    for r in run.values():
-        pts = ", ".join(f"{m:.4g}: {a:.1%}/{q:.0%}" for m, a, q in r["curve"][::5])
-        print(f"  calibration {_method(r)} (margin: accuracy/asked): {pts}")
+_SENSES: dict[str, list] = {}
 
 
-def _method(r: dict) -> str:
-    return r["backbone"] + (", centred" if r.get("centred") else "")
+def senses_for(word: str):
+    if word not in _SENSES:
+        _SENSES[word] = senses_of(word)
+    return _SENSES[word]
 
 
-def resummarise(path: Path, cost: float) -> int:
-    data = json.loads(path.read_text())
-    cache: dict[str, list] = {}
+_SCORES: dict[int, list[SenseScore]] = {}
+_DECIDED: dict[tuple, tuple[bool, bool, bool]] = {}
 
-    def senses_for(word: str):
-        return cache.setdefault(word, senses_of(word))
 
-    for title, run in data["runs"].items():
-        for r in run.values():
-            trials = [Trial(**t) for t in r["trials"]]
-            r["margin_calibrated"], r["curve"] = calibrate(trials, senses_for, cost)
-            r["acc_calibrated"], r["questions_calibrated"] = oracle_run(trials, senses_for, r["margin_calibrated"])
-            r["margin_default"] = default_margin(r["backbone"], r.get("centred", False))
-            r["acc_default"], r["questions_default"] = oracle_run(trials, senses_for, r["margin_default"])
-        print_run(title.replace("/", ", "), run, data["photos"], data["words"], data.get("images", 10),
-                  data["first_sense"])
-    print(f"\n(question cost {cost})")
-    return 0
+def outcome(t: Trial, margin: float, weight: float, evidence: float) -> tuple[bool, bool, bool]:
+    """(right with no question, right after questions, asked) by the real assess/decide.
+    The dialog depends only on the case and the senses it names: it is kept per trial."""
+    senses = senses_for(t.word)
+    scores = _SCORES.get(id(t))
+    if scores is None:
+        scores = _SCORES[id(t)] = [
+            SenseScore(s, t.senses[s.synset]["score"], t.senses[s.synset]["images"], (),
+                       evidence=t.senses[s.synset]["evidence"],
+                       view=ClassView(t.senses[s.synset]["covers"], t.senses[s.synset]["mass"]))
+            for s in senses]
+    a = assess(scores, margin, absolute=True, classifier_weight=weight, min_evidence=evidence,
+               objects_only=True)
+    key = (id(t), a.case, a.ranked[0].sense.synset, a.ranked[1].sense.synset if len(a.ranked) > 1 else None,
+           a.doubt.synset if a.doubt else None)
+    if key not in _DECIDED:
+        alone = decide(a, None)
+        d = decide(a, TruthfulSenseUser(t.truth, senses), "close")
+        _DECIDED[key] = (alone.sense is not None and alone.sense.synset == t.truth,
+                         d.sense is not None and d.sense.synset == t.truth, bool(d.asked))
+    return _DECIDED[key]
+
+
+def figures(rows: list[tuple[bool, bool, bool]]) -> dict:
+    n = max(1, len(rows))
+    return {"n": len(rows), "top1": sum(r[0] for r in rows) / n, "after": sum(r[1] for r in rows) / n,
+            "asked": sum(r[2] for r in rows) / n,
+            "clear_wrong": sum((not r[2]) and not r[1] for r in rows) / n}
+
+
+def evaluate(trials: list[Trial], weights: list[float], cost: float) -> dict:
+    """Defaults and word-out calibrated figures, all / known / unknown to the network."""
+    grid = [(m, w, e) for m in MARGINS for w in weights for e in EVIDENCE]
+    by_word: dict[str, list[int]] = defaultdict(list)
+    for i, t in enumerate(trials):
+        by_word[t.word].append(i)
+    # outcomes per configuration, per trial
+    table = {cfg: [outcome(t, *cfg) for t in trials] for cfg in grid}
+
+    def utility(cfg, idx):
+        rows = [table[cfg][i] for i in idx]
+        return sum(r[1] for r in rows) - cost * sum(r[2] for r in rows)
+
+    total = {c: utility(c, range(len(trials))) for c in grid}
+    per_word = {c: {w: utility(c, idx) for w, idx in by_word.items()} for c in grid}
+    chosen: list[tuple[bool, bool, bool]] = [None] * len(trials)  # type: ignore[list-item]
+    picks: dict = defaultdict(int)
+    for word, idx in by_word.items():
+        best = max(grid, key=lambda c: (total[c] - per_word[c][word], -c[0], -c[2]))
+        picks[best] += 1
+        for i in idx:
+            chosen[i] = table[best][i]
+    overall = max(grid, key=lambda c: (total[c], -c[0], -c[2]))
+
+    def split(rows):
+        return {"all": figures(rows),
+                "known": figures([r for r, t in zip(rows, trials) if t.known]),
+                "unknown": figures([r for r, t in zip(rows, trials) if not t.known])}
+
+    return {"word_out": split(chosen), "picks": {str(k): v for k, v in sorted(picks.items(), key=lambda x: -x[1])[:3]},
+            "all_words_best": list(overall), "all_words_best_figures": split(table[overall])}
+
+
+def print_method(name: str, default: dict, ev: dict) -> None:
+    print(f"  {name}")
+    print(f"    {'parameters':<34} {'photos':<8} {'n':>4} {'no question':>12} {'after asking':>13} "
+          f"{'asked':>6} {'clear-but-wrong':>16}")
+
+    def line(label, f):
+        for part in ("all", "known", "unknown"):
+            x = f[part]
+            print(f"    {label:<34} {part:<8} {x['n']:>4} {x['top1']:>12.1%} {x['after']:>13.1%} "
+                  f"{x['asked']:>6.1%} {x['clear_wrong']:>16.1%}")
+            label = ""
+
+    line("defaults (choose.py)", default)
+    line("calibrated word-out", ev["word_out"])
+    m, w, e = ev["all_words_best"]
+    line(f"best on all words (m {m}, w {w}, e {e})", ev["all_words_best_figures"])
+    print(f"    word-out picks (margin, weight, evidence): {ev['picks']}")
+
+
+def summarise(runs: dict, cost: float) -> dict:
+    out = {}
+    for title, data in runs.items():
+        measured = [Trial(**t) for t in data["trials"]]
+        known = [t for t in measured if t.known]
+        # photos whose sense the network does not know: as measured, plus every known one
+        # with the network blinded to its sense (``blinded``)
+        trials = measured + [blinded(t) for t in known]
+        print(f"\n== {title}: {len(measured)} photos of {len({t.word for t in trials})} words; "
+              f"{len(known)} known to the network; 'unknown' rows: "
+              f"{len(measured) - len(known)} measured + {len(known)} with the network blinded to "
+              f"the true sense")
+        first = [senses_for(t.word)[0].synset == t.truth for t in measured]
+        print(f"  WordNet's first sense: {sum(first) / max(1, len(first)):.1%}")
+        res = {}
+        for name, weights, dw in (("images", [0.0], 0.0), ("images+classifier", WEIGHTS, CLASSIFIER_WEIGHT)):
+            dm = default_margin("efficientnet-lite2", True)
+            rows = [outcome(t, dm, dw, MIN_EVIDENCE) for t in trials]
+            default = {"all": figures(rows), "known": figures([r for r, t in zip(rows, trials) if t.known]),
+                       "unknown": figures([r for r, t in zip(rows, trials) if not t.known])}
+            ev = evaluate(trials, weights, cost)
+            print_method(f"{name} (defaults: margin {dm}, weight {dw}, evidence {MIN_EVIDENCE})", default, ev)
+            res[name] = {"default": default, **ev}
+        out[title] = res
+    return out
+
+
+def time_learning(photo: tuple[str, str, str], source_factory, data_dir: Path, log) -> dict:
+    """One learning cold (a fresh data directory: no caption index, no features) and warm."""
+    path, word, truth = photo
+    tmp = Path(tempfile.mkdtemp(prefix="bench-learning-cold-"))
+    index = data_dir / "learning" / "captions.json"
+    if index.exists():   # the caption index is built once per machine, not per learning
+        (tmp / "learning").mkdir(parents=True)
+        shutil.copy(index, tmp / "learning" / "captions.json")
+    try:
+        times = {}
+        for run in ("cold", "warm"):
+            learner = Learner(None, data_dir=tmp, source=source_factory(tmp))
+            t = time.perf_counter()
+            a = learner.analyse(word, path)
+            learner.assess(a)
+            times[run] = time.perf_counter() - t
+            log(f"  {run} learning of '{word}': {times[run]:.2f} s "
+                f"({a.features_computed} features computed, {a.features_cached} cached)")
+        return times
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def main() -> int:
@@ -176,17 +282,20 @@ def main() -> int:
     ap.add_argument("--data-dir", type=Path, default=REPO / "out" / "bench-learning",
                     help="caches (features, rasters, caption index); reused between runs")
     ap.add_argument("--images", type=int, default=10, help="images per query (10: the thesis's small setting)")
-    ap.add_argument("--corpora", default="photos,photos+captions")
-    ap.add_argument("--protocols", default="leave-one-out,leave-category-out")
+    ap.add_argument("--corpora", default="photos+captions")
+    ap.add_argument("--protocols", default="leave-category-out")
     ap.add_argument("--limit", type=int, default=0, help="only the first N words")
     ap.add_argument("--json", type=Path, default=None, help="write every trial and figure here")
     ap.add_argument("--question-cost", type=float, default=QUESTION_COST,
                     help="what a question costs, in wrong senses, for the calibration (default 0.25)")
     ap.add_argument("--from-json", type=Path, default=None,
                     help="re-summarise the trials of an earlier --json run (no learning)")
+    ap.add_argument("--no-timing", action="store_true", help="skip the cold / warm learning times")
     args = ap.parse_args()
     if args.from_json:
-        return resummarise(args.from_json, args.question_cost)
+        data = json.loads(args.from_json.read_text())
+        summarise(data["runs"], args.question_cost)
+        return 0
     if not args.photos.is_dir():
         print(f"no photo folder {args.photos}: pass --photos DIR", file=sys.stderr)
         return 2
@@ -202,60 +311,38 @@ def main() -> int:
     by_wnid = defaultdict(list)
     for p, _w, t in photos:
         by_wnid[t].append(p)
-    words = sorted({w for _p, w, _t in photos})
-    log(f"{len(photos)} photos of {len(words)} words with >= 2 noun senses; skipped {skipped}")
-    senses_cache: dict[str, list] = {}
-
-    def senses_for(word: str):
-        return senses_cache.setdefault(word, senses_of(word))
-
+    log(f"{len(photos)} photos of {len({w for _p, w, _t in photos})} words with >= 2 noun senses; "
+        f"skipped {skipped}")
     photo_src = WordNetIdSource(args.photos, name="photos")
-    captions = default_source(args.data_dir)
     net = EfficientNetLite2()
-    backbones = {"network": net, "histogram": ColourHistogram()}
-    #: method -> (backbone, centred): the network with plain and with centred cosines
-    hist = backbones["histogram"]
-    methods = {"centred": (net, True), "network": (net, False), "histogram-centred": (hist, True),
-               "histogram": (hist, False)}
-    # Every photo's features first (cached on disk for later runs).
-    for name, bb in backbones.items():
-        t = time.perf_counter()
-        e = embed_files([im.path for im in photo_src.images()], bb,
-                        Learner(None, data_dir=args.data_dir, source=photo_src, backbone=bb).cache)
-        log(f"{bb.name}: features of {len(e.vectors)} photos ({e.computed} computed, {e.cached} cached, "
-            f"{time.perf_counter() - t:.1f}s)")
-    results: dict = {"photos": len(photos), "words": len(words), "skipped": skipped, "runs": {},
-                     "images": args.images}
-    first_sense = sum(senses_for(w)[0].synset == t for _p, w, t in photos) / max(1, len(photos))
+    t = time.perf_counter()
+    e = embed_files([im.path for im in photo_src.images()], net,
+                    Learner(None, data_dir=args.data_dir, source=photo_src, backbone=net).cache)
+    log(f"{net.name}: features of {len(e.vectors)} photos ({e.computed} computed, {e.cached} cached, "
+        f"{time.perf_counter() - t:.1f}s)")
+
+    def source_for(corpus: str, data_dir: Path):
+        if corpus == "photos":
+            return photo_src
+        return MultiSource([photo_src, default_source(data_dir)], name=corpus)
+
+    results: dict = {"photos": len(photos), "skipped": skipped, "images": args.images, "runs": {}}
     for corpus in args.corpora.split(","):
-        source = photo_src if corpus == "photos" else MultiSource([photo_src, captions], name=corpus)
+        source = source_for(corpus, args.data_dir)
         for protocol in args.protocols.split(","):
-            memo: dict = {}
-            run = {}
-            for name, (bb, centred) in methods.items():
-                learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=args.images,
-                                  centre=centred)
-                t = time.perf_counter()
-                log(f"{corpus} / {protocol} / {name}: learning {len(photos)} words ...")
-                trials = run_trials(learner, photos, protocol, by_wnid, memo, log)
-                secs = time.perf_counter() - t
-                top1 = sum(tr.ranked[0] == tr.truth for tr in trials) / max(1, len(trials))
-                no_img = sum(tr.case == "no_images" for tr in trials)
-                single = sum(sum(v is not None for v in tr.scores.values()) == 1 for tr in trials)
-                m_default = learner.margin
-                acc_d, asked_d = oracle_run(trials, senses_for, m_default)
-                m_best, curve = calibrate(trials, senses_for, args.question_cost)
-                acc_b, asked_b = oracle_run(trials, senses_for, m_best)
-                run[name] = {"backbone": bb.name, "centred": centred, "top1": top1, "margin_default": m_default,
-                             "acc_default": acc_d, "questions_default": asked_d,
-                             "margin_calibrated": m_best, "acc_calibrated": acc_b,
-                             "questions_calibrated": asked_b, "no_images": no_img,
-                             "one_sense_with_images": single, "seconds": secs,
-                             "per_learning_ms": 1000 * secs / max(1, len(trials)), "curve": curve,
-                             "trials": [tr.__dict__ for tr in trials]}
-            results["runs"][f"{corpus}/{protocol}"] = run
-            print_run(f"{corpus}, {protocol}", run, len(photos), len(words), args.images, first_sense)
-    results["first_sense"] = first_sense
+            learner = Learner(None, data_dir=args.data_dir, source=source, backbone=net, images=args.images)
+            t = time.perf_counter()
+            log(f"{corpus} / {protocol}: analysing {len(photos)} photos ...")
+            trials = analyse_all(learner, photos, protocol, by_wnid, {}, log)
+            secs = time.perf_counter() - t
+            log(f"  {1000 * secs / max(1, len(trials)):.0f} ms per learning (features mostly cached)")
+            results["runs"][f"{corpus}, {protocol}"] = {"trials": [tr.__dict__ for tr in trials],
+                                                       "ms_per_learning": 1000 * secs / max(1, len(trials))}
+    results["figures"] = summarise(results["runs"], args.question_cost)
+    if not args.no_timing and photos:
+        corpus = args.corpora.split(",")[0]
+        log("timing one learning, cold then warm:")
+        results["timing"] = time_learning(photos[0], lambda d: source_for(corpus, d), args.data_dir, log)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(results, indent=1, default=str))

@@ -84,7 +84,14 @@ def main() -> int:
     if args.photos:
         source = MultiSource([source, WordNetIdSource(args.photos, name="photos")])
     net = EfficientNetLite2()
-    nets = {"baseline": (ColourHistogram(), False), "network": (net, False), "centred": (net, True)}
+    #: method -> (backbone, Learner options): the thesis's method with either backbone, the
+    #: centred scores with the thesis's queries, and the default learner (own queries,
+    #: evidence, the classifier's view, a picture shows a thing)
+    thesis = {"own_queries": False, "classifier": False, "objects_only": False, "min_evidence": 0.0}
+    nets = {"baseline": (ColourHistogram(), {"centre": False, **thesis}),
+            "network": (net, {"centre": False, **thesis}),
+            "centred": (net, {"centre": True, **thesis}),
+            "default": (net, {})}
     out = {"objects": {}}
     words = ["pen", "drill", "durian", "nail", "pitcher", "sponge", "trunk", "washer", "wrench"]
     times = {k: 0.0 for k in nets}
@@ -98,18 +105,22 @@ def main() -> int:
         out["objects"][word] = {"picture": str(pic), "settings": {}}
         for setting in args.settings.split(","):
             row = {}
-            for key, (bb, centre) in nets.items():
+            for key, (bb, options) in nets.items():
                 learner = Learner(None, data_dir=args.data_dir, source=source, backbone=bb, images=setting,
-                                  centre=centre)
+                                  **options)
                 t = time.perf_counter()
                 a = learner.analyse(word, pic)
                 times[key] += time.perf_counter() - t
                 asm = learner.assess(a)
                 # what a user who knows the object makes of the robot's questions, if any
                 d = decide(asm, TruthfulSenseUser(TRUTH[word], a.senses), "close")
+                alone = decide(asm, None)          # what the robot does with nobody to ask
                 row[key] = {"scores": {s.sense.synset: s.score for s in a.scores},
                             "images": {s.sense.synset: s.images for s in a.scores},
-                            "chosen": asm.ranked[0].sense.synset, "case": asm.case, "margin": asm.margin,
+                            "evidence": {s.sense.synset: s.evidence for s in a.scores},
+                            "mass": {s.sense.synset: s.mass for s in a.scores},
+                            "chosen": alone.sense.synset if alone.sense else None, "case": asm.case,
+                            "margin": asm.margin,
                             "after_dialog": d.sense.synset if d.sense else None, "questions": len(d.asked),
                             "glosses": {s.sense.synset: s.sense.gloss for s in a.scores}}
             runs += 1
@@ -131,7 +142,7 @@ def main() -> int:
     # Table 3.3
     print("\nTable 3.3: similarity per sense, small and large settings (* right sense, > chosen)")
     settings = args.settings.split(",")
-    short = {"baseline": "base", "network": "net", "centred": "ctr"}
+    short = {"baseline": "base", "network": "net", "centred": "ctr", "default": "new"}
     head = "".join(f" {s + ' ' + short[k]:>10}" for s in settings for k in nets)
     print(f"  {'object':<8} {'sense':<20}{head}")
     right = {(s, k): 0 for s in settings for k in nets}
@@ -158,17 +169,19 @@ def main() -> int:
     for s in settings:
         for key in nets:
             rows = {w: out["objects"][w]["settings"][s][key] for w in shown}
-            close = sum(r["case"] == "close" for r in rows.values())
+            close = sum(r["case"] in ("close", "uncertain", "no_images") for r in rows.values())
             after = sum(r["after_dialog"] == TRUTH[w] for w, r in rows.items())
             print(f"  {s:<5} {key:<8}: right sense for {right[(s, key)]}/{n_obj} objects; "
-                  f"close (would ask): {close}; with a user who knows the object "
+                  f"would ask: {close}; with a user who knows the object "
                   f"answering: {after}/{n_obj} right, {sum(r['questions'] for r in rows.values())} questions")
     if missing:
         print(f"  no offline picture for: {', '.join(missing)} (give one with --object NAME=FILE)")
     print(f"  time per learning: baseline {1000 * times['baseline'] / max(1, runs):.0f} ms, network "
           f"{1000 * times['network'] / max(1, runs):.0f} ms, centred {1000 * times['centred'] / max(1, runs):.0f} ms "
           f"(network/baseline {times['network'] / max(times['baseline'], 1e-9):.1f}x, centred/network "
-          f"{times['centred'] / max(times['network'], 1e-9):.2f}x; features cached after the first run)")
+          f"{times['centred'] / max(times['network'], 1e-9):.2f}x; features cached after the first run), "
+          f"default {1000 * times['default'] / max(1, runs):.0f} ms (default/centred "
+          f"{times['default'] / max(times['centred'], 1e-9):.2f}x)")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=1))

@@ -55,15 +55,19 @@ FALLBACK_MARGIN = 0.05
 #: 0.025 (top-1 90.1% -> 96.3% with 19% asking; the plain network's 0.05 gives 88.1% ->
 #: 94.9% with 23%); colour histograms (centred only when asked for) 0.095. bench/README.md
 #: has the curves.
-CENTRED_MARGINS = {"efficientnet-lite2": 0.025, "colour-histogram": 0.095, "resnet152": 0.025}
-CENTRED_FALLBACK_MARGIN = 0.025
+#: Since issue 15 (own queries, shared images weighed, evidence, the classifier's view),
+#: recalibrated leave-category-out, word-out (each word's margin chosen on the other
+#: words), photos + captions: EfficientNet-Lite2 0.035 with and without the classifier.
+CENTRED_MARGINS = {"efficientnet-lite2": 0.035, "colour-histogram": 0.095, "resnet152": 0.035}
+CENTRED_FALLBACK_MARGIN = 0.035
 #: How much the classifier's probability under a sense adds to its (centred) similarity,
 #: and the probability at which the classifier alone settles it; fewer weighted images
-#: than MIN_EVIDENCE make a sense uncertain. Calibrated leave-category-out
-#: (bench/bench_learning_photos.py, figures in bench/README.md).
-CLASSIFIER_WEIGHT = 0.1
+#: than MIN_EVIDENCE make a sense uncertain. Calibrated leave-category-out, word-out, on
+#: the photos as they are and with the network blinded to each photo's sense
+#: (bench/bench_learning_photos.py, figures in bench/README.md): weight 1.0, evidence 3.
+CLASSIFIER_WEIGHT = 1.0
 CLASSIFIER_SURE = 0.5
-MIN_EVIDENCE = 2.0
+MIN_EVIDENCE = 3.0
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
