@@ -190,3 +190,22 @@ def test_the_other_one_is_asked_about_by_number(house_kb):
     result, user = say(house_kb, "Find the book", "the other one", "1")
     assert user.asked[1].text != user.asked[0].text
     assert result.ok and result.plan[0].target.name == "bedroom_shelf"
+
+
+# ---- put away ------------------------------------------------------------------------
+
+def test_put_away_goes_where_its_kind_is_kept(house_kb):
+    result, user = say(house_kb, "put the milk away")
+    assert result.ok and user.asked == []
+    assert [s.target.name for s in result.plan if s.action == "place"] == ["fridge"]
+
+
+def test_put_away_asks_which_when_its_kind_has_several_places(house_kb):
+    result, user = say(house_kb, "put away the mug", "the sideboard")
+    assert user.asked[0].text == "Which place do you mean: the kitchen cabinet or the sideboard?"
+    assert result.ok and [s.target.name for s in result.plan if s.action == "place"] == ["sideboard"]
+
+
+def test_put_away_what_has_no_usual_place_says_so(house_kb):
+    result, user = say(house_kb, "put away the keys", "on the lobby table")
+    assert not result.ok and "I don't know where the keys are kept" in result.message

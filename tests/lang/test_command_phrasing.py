@@ -147,3 +147,16 @@ def test_a_leading_pronoun_is_open_only_in_a_conversation():
 def test_answers_as_people_give_them(text, expects, kind, value, negated):
     a = parse_answer(text, expects=expects)
     assert (a.kind, a.value, a.negated) == (kind, value, negated)
+
+
+@pytest.mark.parametrize("text", ["bring the book here", "bring the book over here", "take the book here",
+                                  "deliver the book here"])
+def test_here_is_to_the_speaker(text):
+    ((action, _verb, obj, _src, dest, recipient),) = clauses(text)
+    assert (action, obj, dest, recipient) == ("bring", "book", None, "me")
+
+
+@pytest.mark.parametrize("text,verb", [("put away the milk", "put away"), ("put the milk away", "put away"),
+                                       ("Could you put the milk away please", "put away")])
+def test_put_away_is_a_place_with_no_destination(text, verb):
+    assert clauses(text) == [("place", verb, "milk", None, None, None)]

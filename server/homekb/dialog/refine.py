@@ -518,7 +518,8 @@ class Refiner:
 
     def _disambiguate_places(self, hyps: list[Hyp], ref: Referent, what: str) -> Entity:
         rooms = [h.room for h in hyps]
-        if len({r.iri for r in rooms if r}) == len(hyps):
+        one_name = len({h.obj.label for h in hyps}) == 1  # "the shelf": told apart by room
+        if one_name and len({r.iri for r in rooms if r}) == len(hyps):
             q = options_pos.ask_which_place(ref.words, [r.label for r in rooms], ref.describe())
         else:
             q = class_.ask_which_place(ref.words, [h.obj.label for h in hyps])

@@ -89,7 +89,7 @@ FUNCTION_WORDS = tuple(
     """
     me up for to from of in inside into on onto at near under beside behind
     the an a some any my your our this that these those it them and then please
-    something anything with
+    something anything with here over away
     """.split()
 )
 """The keywords of ``grammar/command.lark`` that are not verbs (but for "robot" and
@@ -374,7 +374,8 @@ class _ToCommand(PhraseBuilder):
     del _slot
 
     def to_me(self, c: list[Token]) -> _Slot:
-        return _Slot("recipient", "to", None, (c[0].start_pos, c[1].end_pos))
+        toks = [t for t in c if isinstance(t, Token)]
+        return _Slot("recipient", "to", None, (toks[0].start_pos, toks[-1].end_pos))
 
     # several things said in one clause, a thing said by its use, "for me"
     def np_list(self, c: list[Any]) -> _Many:
@@ -393,6 +394,10 @@ class _ToCommand(PhraseBuilder):
 
     def want(self, c: list[Any]) -> tuple[Clause, ...]:
         return _clauses("bring", "want", c, recipient="me")
+
+    def put_away(self, c: list[Any]) -> tuple[Clause, ...]:
+        """ "put away the milk": a place with no destination (where its kind is kept)."""
+        return _clauses("place", _verb(c) + " away", c)
 
     def deliver(self, c: list[Any]) -> tuple[Clause, ...]:
         if any(isinstance(s, _Slot) and s.role == "recipient" for s in c):

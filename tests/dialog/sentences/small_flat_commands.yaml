@@ -260,3 +260,13 @@ cases:
     objects:
     - apple
     - banana
+- say: put the milk away please
+  expect:
+    goals:
+    - action: place
+      object: milk
+- say: bring the towel here
+  expect:
+    goals:
+    - action: bring
+      object: towel

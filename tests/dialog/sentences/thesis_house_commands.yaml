@@ -493,3 +493,34 @@ cases:
       object: milk
     objects:
     - milk
+- say: put the milk away
+  expect:
+    goals:
+    - action: place
+      object: milk
+    places:
+    - fridge
+- say: could you put away the orange juice
+  expect:
+    goals:
+    - action: place
+      object: juice
+- say: put away the mug
+  answers:
+  - the sideboard
+  expect:
+    goals:
+    - action: place
+      object: mug
+- say: bring the novel over here
+  expect:
+    goals:
+    - action: bring
+      object: novel
+    objects:
+    - novel
+- say: Take the bread here please
+  expect:
+    goals:
+    - action: bring
+      object: bread

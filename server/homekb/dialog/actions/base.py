@@ -15,11 +15,12 @@ from dataclasses import dataclass, field
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation, Referent
 from homekb.api.plan import Subtask
-from homekb.api.questions.english import be, is_plural
+from homekb.api.questions.english import be, is_plural, them
 from homekb.api.types import Entity
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang.factcache import FactCache
+from homekb.lang.grounding import plural as plural_of
 
 
 @dataclass
@@ -109,6 +110,29 @@ class Planner:
         if self.last is not None:
             self.last = Hyp(self.last.obj, dest, self.room(dest), "known")
         return None
+
+    def put_away(self, goal: Goal, obj: Entity) -> None:
+        """Put ``obj`` where things of its kind are kept: its default location (the KB's
+        class axioms), the user asked which when there are several; refused when its
+        kind has none."""
+        f = self.facts.of(obj)
+        places = tuple(dict.fromkeys(place for place, _room in f.defaults))
+        if not places:
+            raise TaskFailed(f"I don't know where the {obj.label} {be(obj.label)} kept: no place is "
+                             f"the usual place of {plural_of(obj.label) if not is_plural(obj.label) else obj.label}. "
+                             f"Tell me where to put {them(obj.label)}, for example \"put the {obj.label} on the table\".")
+        self.result.record.add("infer", f"Infer where the {obj.label} {be(obj.label)} kept: "
+                               + " or ".join(f"the {pl.label}" for pl in places))
+        labels = {pl.label for pl in places}
+        words = labels.pop() if len(labels) == 1 else "place"  # "Which shelf do you mean: ...?"
+        ref = Referent(words, "class" if len(places) > 1 else "individual", places[0], places,
+                       "furniture", None, True)
+        dest = self.refiner.choose_place(ref, "where it goes")
+        self.result.chosen.append({"action": goal.action, "object": obj.label, "destination": dest.label})
+        self.go(dest)
+        self.add(Subtask("place", target=dest, obj=obj, room=self.room(dest)))
+        if self.last is not None:
+            self.last = Hyp(self.last.obj, dest, self.room(dest), "known")
 
     def go(self, target: Entity | None, room: Entity | None = None) -> None:
         """Move to ``target`` (or its ``room``), unless the robot is there already."""
