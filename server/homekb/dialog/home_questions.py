@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from homekb.api.goals import Interpretation, Referent
 from homekb.api.home_answer import AnswerItem, HomeAnswer
@@ -45,8 +45,27 @@ from homekb.lang.phrases import NounPhrase
 from homekb.lang.query import MAX_ROWS
 from homekb.lang.questions import ParsedQuestion, QuestionSyntaxError, looks_like_question, parse_question
 
-if TYPE_CHECKING:
-    from homekb.dialog.conversation import Conversation, Turn
+
+
+class Turns(Protocol):
+    """What a reader needs of a conversation's context (``dialog.conversation.Context``)."""
+
+    turns: list[Interpretation]
+
+
+class Conversation(Protocol):
+    """What a reader needs of the conversation (``dialog.conversation.Conversation``, which
+    imports this module to register its readers: named here, not imported)."""
+
+    kb: KnowledgeBase
+    context: Turns
+
+
+class Turn(Protocol):
+    """What a reader needs of one sentence (``dialog.conversation.Turn``)."""
+
+    text: str
+    user: User
 
 __all__ = ["HomeQuestions", "QuestionRefused", "read_question", "read_unparsed_question"]
 
@@ -709,6 +728,7 @@ class HomeQuestions:
             if value:
                 return str(value), "WordNet" if self._sense(cls) else "In the ontology"
         try:
+            # WordNet loads (seconds) only when a class has no gloss of its own
             from homekb.lang.wordnet import wordnet
             wn = wordnet()
             sense = self._sense(cls)

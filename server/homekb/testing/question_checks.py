@@ -16,7 +16,9 @@
     ok        false for a question the robot must decline (people), with says for the reason
 
 A question read as a command, or one whose answer is about another thing, is "misread";
-one not understood is "refused"; any other miss is "wrong".
+one not understood is "refused"; any other miss is "wrong". The checker returns the
+verdict's (status, why); ``homekb.testing.sentences`` (which this module must not import:
+it imports this one) makes its Verdict of them.
 """
 
 from __future__ import annotations
@@ -24,9 +26,17 @@ from __future__ import annotations
 from typing import Any
 
 
-def check_question(case: Any, result: Any) -> Any:
-    from homekb.testing.sentences import Verdict, local
+def local(iri: str | None) -> str | None:
+    """An IRI's local name (the world file's id)."""
+    return None if iri is None else iri.rsplit("#", 1)[-1].rsplit("/", 1)[-1]
 
+
+def Verdict(status: str, why: str = "") -> tuple[str, str]:  # noqa: N802 - reads as the Verdict it becomes
+    return (status, why)
+
+
+def check_question(case: Any, result: Any) -> tuple[str, str]:
+    """The verdict on ``result`` for the question ``case``, as (status, why)."""
     want = case.expect
     if not want.get("ok", True):
         if result.ok or result.plan:
