@@ -160,7 +160,7 @@ CHECKERS: dict[str, Checker] = {
     "command": check_command,
     "answer": check_command,
     "out_of_scope": check_refusal,
-    "question": check_question,
+    "question": lambda case, result: Verdict(*check_question(case, result)),
     "statement": check_statement,
 }
 
