@@ -113,6 +113,11 @@ SAID = [
     ("Bring me an apple and the keys", ["on the kitchen table", "on the lobby table"]),
     ("Find the book", ["banana", "potato"]),
     ("Put the milk on the garage", []),
+    ("Put away the keys", ["on the lobby table"]),
+    ("put the milk away", []),
+    ("put away the mug", ["the sideboard"]),
+    ("Bring me something to wear", []),
+    ("Take Michael to the exit", []),
 ]
 
 

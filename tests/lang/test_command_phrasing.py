@@ -160,3 +160,9 @@ def test_here_is_to_the_speaker(text):
                                        ("Could you put the milk away please", "put away")])
 def test_put_away_is_a_place_with_no_destination(text, verb):
     assert clauses(text) == [("place", verb, "milk", None, None, None)]
+
+
+def test_a_misspelt_verb_is_said_back_with_the_nearest_verb():
+    e = _refuse("brnig me the book")
+    assert "I don't know the verb 'brnig'; did you mean 'bring'?" in str(e)
+    assert "did you mean" not in str(_refuse("sing a song"))

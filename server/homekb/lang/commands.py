@@ -243,6 +243,16 @@ def _current_verb(tokens: list[Token]) -> str | None:
 _VERB_EXPECTED = "a verb (such as 'bring', 'find' or 'go')"
 
 
+def _verb_hint(said: str) -> str:
+    """ "; did you mean 'bring'?" for a misspelt verb ("brnig"), else nothing: said back, never
+    acted on."""
+    import difflib
+
+    words = sorted({v.words.split()[0] for v in VERBS})
+    close = difflib.get_close_matches(said.lower(), words, n=1, cutoff=0.75)
+    return f"; did you mean '{close[0]}'?" if close and len(said) >= 3 else ""
+
+
 def _after_also(e: UnexpectedInput, text: str) -> CommandSyntaxError | None:
     """An "and" read as joining two things where the clause takes one ("go to the kitchen
     and dance"): it joins two clauses, so what follows it should be a verb."""
@@ -255,7 +265,7 @@ def _after_also(e: UnexpectedInput, text: str) -> CommandSyntaxError | None:
     if said.lower() in FUNCTION_WORDS:
         reason = f"expected {_VERB_EXPECTED}, found '{said}'"
     else:
-        reason = f"I don't know the verb '{said}'"
+        reason = f"I don't know the verb '{said}'" + _verb_hint(said)
     return CommandSyntaxError(reason, text=text, column=column, expected=[_VERB_EXPECTED], found=said)
 
 
@@ -268,7 +278,7 @@ def _command_error(e: UnexpectedInput, text: str) -> CommandSyntaxError:
     expected = _describe_command_expected(f.accepts, tokens)
     verb = _current_verb(tokens)
     if f.found_type == "WORD" and f.accepts & _VERB_TERMINALS and "WORD" not in f.accepts:
-        reason = f"I don't know the verb '{f.found}'"
+        reason = f"I don't know the verb '{f.found}'" + _verb_hint(f.found)
     elif f.found_type == "$CHAR":
         ch = f'"{f.found}"' if f.found == "'" else f"'{f.found}'"
         reason = f"unexpected character {ch}; expected {join(expected)}"
