@@ -254,7 +254,9 @@ def summarise(runs: dict, cost: float) -> dict:
 
 
 def time_learning(photo: tuple[str, str, str], source_factory, data_dir: Path, log) -> dict:
-    """One learning cold (a fresh data directory: no caption index, no features) and warm."""
+    """One learning cold (a fresh feature cache: every image through the network) and the
+    same again warm, with one source and learner as a running robot keeps them (the
+    caption index, copied from ``data_dir``, loads once: timed on its own)."""
     path, word, truth = photo
     tmp = Path(tempfile.mkdtemp(prefix="bench-learning-cold-"))
     index = data_dir / "learning" / "captions.json"
@@ -263,8 +265,13 @@ def time_learning(photo: tuple[str, str, str], source_factory, data_dir: Path, l
         shutil.copy(index, tmp / "learning" / "captions.json")
     try:
         times = {}
+        t = time.perf_counter()
+        source = source_factory(tmp)
+        source.search("washer seal", 1)           # loads the index
+        times["index_load"] = time.perf_counter() - t
+        log(f"  caption index loaded in {times['index_load']:.2f} s")
+        learner = Learner(None, data_dir=tmp, source=source)
         for run in ("cold", "warm"):
-            learner = Learner(None, data_dir=tmp, source=source_factory(tmp))
             t = time.perf_counter()
             a = learner.analyse(word, path)
             learner.assess(a)
@@ -291,6 +298,7 @@ def main() -> int:
     ap.add_argument("--from-json", type=Path, default=None,
                     help="re-summarise the trials of an earlier --json run (no learning)")
     ap.add_argument("--no-timing", action="store_true", help="skip the cold / warm learning times")
+    ap.add_argument("--timing-only", action="store_true", help="only the cold / warm learning times")
     args = ap.parse_args()
     if args.from_json:
         data = json.loads(args.from_json.read_text())
@@ -327,7 +335,7 @@ def main() -> int:
         return MultiSource([photo_src, default_source(data_dir)], name=corpus)
 
     results: dict = {"photos": len(photos), "skipped": skipped, "images": args.images, "runs": {}}
-    for corpus in args.corpora.split(","):
+    for corpus in ([] if args.timing_only else args.corpora.split(",")):
         source = source_for(corpus, args.data_dir)
         for protocol in args.protocols.split(","):
             learner = Learner(None, data_dir=args.data_dir, source=source, backbone=net, images=args.images)
@@ -338,7 +346,8 @@ def main() -> int:
             log(f"  {1000 * secs / max(1, len(trials)):.0f} ms per learning (features mostly cached)")
             results["runs"][f"{corpus}, {protocol}"] = {"trials": [tr.__dict__ for tr in trials],
                                                        "ms_per_learning": 1000 * secs / max(1, len(trials))}
-    results["figures"] = summarise(results["runs"], args.question_cost)
+    if results["runs"]:
+        results["figures"] = summarise(results["runs"], args.question_cost)
     if not args.no_timing and photos:
         corpus = args.corpora.split(",")[0]
         log("timing one learning, cold then warm:")

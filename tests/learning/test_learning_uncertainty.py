@@ -123,6 +123,9 @@ def test_a_picture_shows_a_thing_not_an_abstraction():
     assert a.case == "one_thing" and a.ranked[0].sense.synset == "wrench.n.03"
     d = decide(a, ScriptedUser([]))
     assert d.sense.synset == "wrench.n.03" and not d.asked and "physical thing" in d.note
+    # ask="always" still confirms it
+    d = decide(a, ScriptedUser(["yes"]), ask="always")
+    assert [q.label for q, _ in d.asked] == ["confirm"] and d.decided_by == "user"
 
 
 def test_an_answer_naming_two_senses_gets_a_follow_up_not_a_guess():

@@ -326,7 +326,7 @@ def decide(a: Assessment, user: User | None, ask: str = "close") -> Decision:
     may_ask = user is not None and ask != "never"
     if a.case == "single":
         return Decision(top, "wordnet", note="WordNet knows one noun sense")
-    if a.case == "one_thing":
+    if a.case == "one_thing" and not (ask == "always" and may_ask):
         return Decision(top, "wordnet", note="the only sense of the word that is a physical thing")
     if a.case == "no_images":
         if not may_ask:
