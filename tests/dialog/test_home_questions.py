@@ -171,3 +171,13 @@ def test_a_misspelt_thing_is_asked_about_never_silently_corrected(ask):
     assert r.answer.subject_entity.name == "bottle_of_wine" and r.answer.items[0].place.name == "kitchen_counter"
     r = ask("where is the bottel of wine", answers=["no"])
     assert r.answer.subject_entity is None and "bottel of wine" in r.message
+
+
+def test_a_place_the_user_told_is_said_to_be_told(ask):
+    # last in the module: it moves the keys (the shared KB's memory) for good
+    told = ask("I put the keys on the desk")
+    assert told.kind == "statement" and told.ok, told.message
+    r = ask("Where are my keys?")
+    [item] = r.answer.items
+    assert (item.place.name, item.status, item.because) == ("desk", "known", "you said so")
+    assert r.message.startswith("The keys are on the desk in the bedroom: you told me so")

@@ -26,12 +26,15 @@ object's class (and which class axiom's filler the place is), or the user's answ
 from __future__ import annotations
 
 import dataclasses
+import time
 from dataclasses import dataclass, field
 from typing import Protocol
 
+from homekb.api import errors
 from homekb.api.goals import Interpretation, Referent
 from homekb.api.home_answer import AnswerItem, HomeAnswer
 from homekb.api.questions import User, did_you_mean
+from homekb.api.questions.memory_conflict import ago
 from homekb.api.steps import Exchange
 from homekb.api.types import Entity, Facts
 from homekb.api.vocab import HOME_NS
@@ -381,8 +384,12 @@ class HomeQuestions:
         sentences = []
         for m in members[:MAX_NAMED]:
             found = self._located(m, facts.of(m))
+            sentence = self._where_sentence(names[m.iri], found)
+            if len(members) <= 3 and found[0].status == "known":
+                found, how = self._told_or_seen(m, found)
+                sentence = sentence[:-1] + how + "." if how else sentence
             items.extend(found)
-            sentences.append(self._where_sentence(names[m.iri], found))
+            sentences.append(sentence)
         self._step("check", "Check where " + join_and([f"the {names[m.iri]}" for m in members[:MAX_NAMED]])
                    + f" {'is' if len(members) == 1 else 'are'}")
         if len(members) > MAX_NAMED:
@@ -393,6 +400,23 @@ class HomeQuestions:
                 else f"There is {ref.words} in {len(members)} places"
             text = lead + ": " + "; ".join(x[0].lower() + x[1:].rstrip(".") for x in sentences) + "."
         return HomeAnswer(kind, ref.words, text, tuple(items), ref.entity)
+
+    def _told_or_seen(self, obj: Entity, found: list[AnswerItem]) -> tuple[list[AnswerItem], str]:
+        """Who says the thing is where the KB believes it now: the user ("you told me so ten
+        minutes ago") or the robot ("I saw it there just now"), from the memory's best
+        belief (``KnowledgeBase.beliefs``); nothing for the house's description as given."""
+        try:
+            beliefs = self.kb.beliefs(obj.iri)
+        except (errors.KBError, AttributeError):  # a KB without memory: the facts alone
+            return found, ""
+        best = next((b for b in beliefs if b.place is not None and b.is_open), None)
+        if best is None or best.source not in ("said", "saw"):
+            return found, ""
+        when = f" {ago(time.time() - best.since)}" if best.since else ""
+        how = f": you told me so{when}" if best.source == "said" else f": I saw {_it(obj.label)} there{when}"
+        because = "you said so" if best.source == "said" else "I saw it"
+        return [dataclasses.replace(i, because=because) if i.place is not None and i.place.iri == best.place.iri
+                else i for i in found], how
 
     def _where_sentence(self, name: str, items: list[AnswerItem]) -> str:
         subject = f"The {name}"
