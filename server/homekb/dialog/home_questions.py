@@ -816,7 +816,7 @@ class HomeQuestions:
         at = f"the {place.label}" + (f" in the {room.label}" if room is not None and room.iri != place.iri
                                      and room.label not in place.label else "")
         if sub.action == "place" or obj is None:
-            text = f"You asked me to {'put' if sub.action == 'place' else 'go to'} it there: \"{turn.command}\"."
+            text = f"You asked me to go to {at}: \"{turn.command}\"."
             if sub.action == "place" and obj is not None:
                 text = f"You asked me to put the {obj.label} on {at}: \"{turn.command}\"."
             item = AnswerItem(obj, place, room, "", "known", 1, "your command")

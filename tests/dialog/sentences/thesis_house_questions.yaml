@@ -208,6 +208,8 @@ cases:
     expect: {answer: why, places: [kitchen_counter], status: known, says: [i know the bottle of wine]}
   - say: ["Go to the living room, take the soda, and place it on the coffee table", "why the coffee table?"]
     expect: {answer: why, places: [coffee_table], says: [you asked me]}
+  - say: ["Go to the kitchen", "why the kitchen?"]
+    expect: {answer: why, places: [kitchen], says: [you asked me to go to the kitchen]}
   - say: Why the shelf?
     expect: {answer: why, status: unknown, says: [not chosen any place]}
   - say: ["Find the milk", "why did you choose the bedroom?"]
