@@ -31,6 +31,12 @@ command the questions asked, the furniture looked at and the looks that missed.
     .venv/bin/python bench/bench_memory.py                       # 10^5 observations
     .venv/bin/python bench/bench_memory.py --observations 20000  # quicker
     .venv/bin/python bench/bench_memory.py --episodes            # moving objects in pybullet
+
+Observations are one every ``--interval`` seconds (default 60: 10^5 of them span ten weeks).
+The now-only store takes ``--peer-observations`` (default 20,000): its size does not grow
+with them, so neither do its query times. The children run with a reasoning budget of
+600 s a request (``HOMEKB_QUERY_SECONDS``): a write of 1,000 events on a loaded machine may
+pass the default 60 s, and the benchmark measures, it does not stop.
 """
 
 from __future__ import annotations
@@ -71,7 +77,7 @@ def timed(fn, calls: list[tuple]) -> dict[str, float]:
     return {"p50": statistics.median(ms), "p95": ms[int(len(ms) * 0.95) - 1], "n": len(ms)}
 
 
-def scenario(kb, n: int, move: float, said: float, seed: int, start: float):
+def scenario(kb, n: int, move: float, said: float, seed: int, start: float, interval: float = 60.0):
     """The objects, the furniture, and n observations (object, furniture, relation, source, t)."""
     objects = [e.iri for e in kb.ask("GraspableObject").results]
     holders = [e.iri for e in kb.ask("Furniture").results]
@@ -83,7 +89,7 @@ def scenario(kb, n: int, move: float, said: float, seed: int, start: float):
         if rng.random() < move:
             where[o] = rng.choice(holders)
         source = "said" if rng.random() < said else "saw"
-        events.append((o, where[o], "on", source, start + i))
+        events.append((o, where[o], "on", source, start + i * interval))
     return objects, holders, events
 
 
@@ -94,8 +100,9 @@ def run_memory(args) -> dict:
     data = Path(args.data) / "memory"
     out: dict = {"store": "memory"}
     with KnowledgeBase(data) as kb:
-        start = time.time() - args.observations - 3600
-        objects, holders, events = scenario(kb, args.observations, args.move, args.said, args.seed, start)
+        start = time.time() - args.observations * args.interval - 3600
+        objects, holders, events = scenario(kb, args.observations, args.move, args.said, args.seed, start,
+                                            args.interval)
         t0 = time.perf_counter()
         for i in range(0, len(events), args.batch):
             kb.remember([PlaceEvent(f"<{o}>", f"<{p}>", r, s, at=t) for o, p, r, s, t in events[i:i + args.batch]])
@@ -104,7 +111,7 @@ def run_memory(args) -> dict:
         out["memory_triples"] = next((g.triples for g in kb.graphs() if g.graph == "memory"), 0)
         out["rss_mb"] = rss_mb()
         out["disk_mb"] = dir_mb(data)
-        end = start + args.observations
+        end = start + args.observations * args.interval
         rng = random.Random(args.seed + 1)
         out["placements"] = sum(len(kb.history(f"<{o}>", limit=100_000)) for o in objects)
 
@@ -140,8 +147,10 @@ def run_now_only(args) -> dict:
     out: dict = {"store": "now-only"}
     props = {"on": HOME + "isOn", "in": HOME + "isInside"}
     with KnowledgeBase(data) as kb:
-        start = time.time() - args.observations - 3600
-        objects, holders, events = scenario(kb, args.observations, args.move, args.said, args.seed, start)
+        n = min(args.observations, args.peer_observations)
+        start = time.time() - n * args.interval - 3600
+        objects, holders, events = scenario(kb, n, args.move, args.said, args.seed, start, args.interval)
+        out["observations"] = n
         now = {o: None for o in objects}
         t0 = time.perf_counter()
         for i in range(0, len(events), args.batch):
@@ -173,8 +182,10 @@ def run_now_only(args) -> dict:
 def child(store: str, args) -> dict:
     cmd = [sys.executable, __file__, "--store", store, "--json", "--data", args.data,
            "--observations", str(args.observations), "--batch", str(args.batch), "--move", str(args.move),
-           "--said", str(args.said), "--seed", str(args.seed), "--queries", str(args.queries)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, PYTHONPATH=str(ROOT / "server")))
+           "--said", str(args.said), "--seed", str(args.seed), "--queries", str(args.queries),
+           "--interval", str(args.interval), "--peer-observations", str(args.peer_observations)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, PYTHONPATH=str(ROOT / "server"),
+                                    HOMEKB_QUERY_SECONDS=os.environ.get("HOMEKB_QUERY_SECONDS", "600")))
     if proc.returncode != 0:
         raise SystemExit(f"{store} failed:\n{proc.stderr[-3000:]}")
     return json.loads(proc.stdout.strip().splitlines()[-1])
@@ -182,10 +193,12 @@ def child(store: str, args) -> dict:
 
 def report(mem: dict, peer: dict, args) -> None:
     n = args.observations
-    print(f"homekb memory benchmark: {n:,} observations of the thesis house's objects "
-          f"(move {args.move:.0%}, claims {args.said:.0%}, batches of {args.batch})\n")
+    print(f"homekb memory benchmark: {n:,} observations of the thesis house's objects, one every "
+          f"{args.interval:g} s (move {args.move:.0%}, claims {args.said:.0%}, batches of {args.batch}); "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
     print(f"{'':28}{'memory':>14}{'now-only':>14}")
-    print(f"{'write (obs/s)':28}{n / mem['write_s']:>14,.0f}{n / peer['write_s']:>14,.0f}")
+    print(f"{'observations':28}{n:>14,}{peer['observations']:>14,}")
+    print(f"{'write (obs/s)':28}{n / mem['write_s']:>14,.0f}{peer['observations'] / peer['write_s']:>14,.0f}")
     print(f"{'triples':28}{mem['triples']:>14,}{peer['triples']:>14,}")
     print(f"{'  of them memory graph':28}{mem['memory_triples']:>14,}{'-':>14}")
     print(f"{'placements':28}{mem['placements']:>14,}{'-':>14}")
@@ -247,6 +260,9 @@ def main() -> None:
     ap.add_argument("--move", type=float, default=0.3, help="probability an observed object has moved")
     ap.add_argument("--said", type=float, default=0.1, help="share of claims by the user")
     ap.add_argument("--queries", type=int, default=300)
+    ap.add_argument("--interval", type=float, default=60.0, help="seconds between two observations")
+    ap.add_argument("--peer-observations", type=int, default=20_000,
+                    help="observations the now-only store takes (its size does not grow with them)")
     ap.add_argument("--seed", type=int, default=16)
     ap.add_argument("--data", default=None)
     ap.add_argument("--store", choices=("memory", "now-only"))

@@ -251,7 +251,7 @@ call_method(remember, A, R) :-
     (   Ops == [] -> true
     ;   setup_call_cleanup(nb_setval(kb_memory_write, true), kb_write(Ops),
                            nb_setval(kb_memory_write, false)),
-        memory_written(Evs), kb_sync
+        memory_written(Ops), kb_sync
     ),
     length(NowTs, Moved),
     R = _{recorded: Len, moved: Moved}.

@@ -10,7 +10,7 @@
             memory_compact_ops/3,   % +Before, -Ops, -Report
             belief_score/3,         % +Placement, +Now, -Score
             memory_graph/1,         % -Graph
-            memory_written/1,       % +Events (after their write: the indexes go stale)
+            memory_written/1,       % +Ops (after remember's write: the keys it changed go stale)
             memory_touched/1,       % +Ops (any write: whether it touches memory's graph)
             memory_iri/2,           % +Local, -IRI
             now_property/2          % ?Relation, ?PropertyIRI
@@ -213,15 +213,20 @@ light(N, Since, Until, Src, Place, C, Count) :-
     opt_num(N, mem:confidence, C0), ( C0 == none -> default_confidence(Src, C) ; C = C0 ),
     opt_num(N, mem:count, K0), ( K0 == none -> Count = 1 ; Count = K0 ).
 
-%!  memory_written(+Events) is det.
+%!  memory_written(+Ops) is det.
 %
-%   The objects of Events and every place they were or are at now have new
-%   placements: their keys are rebuilt at the next read.
-memory_written(Events) :-
-    forall(( member(ev(O, _, P, _, _, _, _, _), Events), member(X, [O, P]), X \== none ),
-           flag(memory_generation(X), V, V + 1)),
-    forall(( member(ev(O, _, _, _, _, _, _, _), Events), rdf(N, mem:object, O), rdf(N, mem:place, P) ),
-           flag(memory_generation(P), V, V + 1)).
+%   After remember's write of Ops: the objects and places of the placements it
+%   opened, closed or refreshed get their keys rebuilt at the next read.
+memory_written(Ops) :-
+    findall(X, ( member(a(N, P, V, _), Ops), written_key(N, P, V, X) ), Xs0),
+    sort(Xs0, Xs),
+    forall(member(X, Xs), flag(memory_generation(X), G, G + 1)).
+
+written_key(_, P, O, O) :- rdf_equal(P, mem:object).
+written_key(_, P, Place, Place) :- rdf_equal(P, mem:place).
+written_key(N, P, _, X) :-
+    ( rdf_equal(P, mem:until) ; rdf_equal(P, mem:lastSeen) ),
+    ( rdf(N, mem:object, X) ; rdf(N, mem:place, X) ).
 
 %!  memory_touched(+Ops) is semidet.
 %
@@ -268,6 +273,19 @@ rank(Pairs, Ranked) :-
 open_state(O, Open) :-
     object_keys(O, Keys),
     findall(P, ( member(key(_, none, _, N, _, _, 1), Keys),
+                 node_placement(N, O, P), open_placement(P) ), Stored),
+    findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
+            ( now_triple(O, Rel, Place),
+              \+ memberchk(pl(_, _, Rel, Place, _, _, _, _, _, _, _, _), Stored),
+              default_confidence(stated, C) ),
+            Virtual0),
+    sort(Virtual0, Virtual),
+    append(Stored, Virtual, Open).
+
+%   open_state_stored(+O, -Open): as open_state/2, from the triples (the write
+%   path: the keys it would build go stale with the write anyway).
+open_state_stored(O, Open) :-
+    findall(P, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _),
                  node_placement(N, O, P), open_placement(P) ), Stored),
     findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
             ( now_triple(O, Rel, Place),
@@ -387,7 +405,7 @@ memory_write_ops(Events, Ops, NowTriples) :-
 
 object_ops(Events, O, Ops0-Now0, Ops-Now) :-
     include([ev(X, _, _, _, _, _, _, _)]>>(X == O), Events, Mine),
-    open_state(O, Open0),
+    open_state_stored(O, Open0),
     foldl(apply_event, Mine, s(Open0, [], [], 0)-none, s(Open, Closed, Edits, _)-LastT),
     emit(Open, Closed, Edits, PlOps),
     now_ops(O, Open, LastT, NowOps, Added),
