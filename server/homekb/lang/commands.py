@@ -102,8 +102,8 @@ water"): the verbs and the function words. The grammar's WORD terminal is built 
 this set; a test checks that every keyword terminal of the grammar is in it."""
 
 HELP = (
-    "I can bring, deliver, find, go to, get, place and take things: "
-    'for example "Bring me the book" or "Go to the kitchen".'
+    "I can bring, deliver, find, go to, get, place and take things (also fetch, grab, carry, "
+    'put away): for example "Bring me the book" or "Go to the kitchen".'
 )
 
 END = "the end of the command"
