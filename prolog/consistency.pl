@@ -17,6 +17,11 @@ break it. Rules:
   * datatype_range: a data value that is not of the property's datatype
   * functional_property: two different values of a functional property
   * unsatisfiable_class: a class that can have no instances
+  * non_simple_property: a property whose values are counted (functional,
+    inverse-functional, a cardinality restriction) that is transitive, has
+    a transitive sub-property or a property chain, or is the inverse of one:
+    OWL 2 DL forbids it (a reasoner can decide nothing about such a count),
+    so the KB refuses it rather than keep an ontology no OWL tool reads
 */
 
 :- use_module(library(semweb/rdf_db)).
@@ -100,6 +105,52 @@ violation_(F, unsatisfiable_class, Msg, Triples) :-
     findall(t(C, rdfs:subClassOf, D), rdf(C, rdfs:subClassOf, D), Ts0),
     maplist(global_triple, Ts0, Triples),
     fmt(Msg, 'class ~w can have no instances', [C]).
+
+violation_(P, non_simple_property, Msg, [Counted|Why]) :-
+    counted_property(P, Counted, How),
+    once(non_simple(P, Why, Reason)),
+    fmt(Msg, '~w cannot be ~w: ~w, and OWL 2 DL counts the values of simple properties only',
+        [P, How, Reason]).
+
+% counted_property(?P, -Triple, -How): the stated triple that counts P's values.
+counted_property(P, t(P, rdf:type, owl:'FunctionalProperty'), functional) :-
+    rdf(P, rdf:type, owl:'FunctionalProperty'),
+    object_property(P).
+counted_property(P, t(P, rdf:type, owl:'InverseFunctionalProperty'), 'inverse-functional') :-
+    rdf(P, rdf:type, owl:'InverseFunctionalProperty').
+counted_property(P, G, 'used in a cardinality restriction') :-
+    member(Card, [owl:maxCardinality, owl:minCardinality, owl:cardinality,
+                  owl:maxQualifiedCardinality, owl:minQualifiedCardinality,
+                  owl:qualifiedCardinality]),
+    rdf(R, Card, _),
+    rdf(R, owl:onProperty, P),
+    global_triple(t(R, owl:onProperty, P), G).
+
+% non_simple(+P, -Triples, -Reason): why P is not simple (OWL 2 structural spec 11.2).
+non_simple(P, [t(Q, rdf:type, owl:'TransitiveProperty')], Reason) :-
+    subproperty_of(Q, P),
+    transitive_property(Q),
+    (   Q == P
+    ->  Reason = 'it is transitive'
+    ;   format(atom(Reason), 'its sub-property ~w is transitive', [Q])
+    ).
+non_simple(P, Triples, Reason) :-
+    subproperty_of(Q, P),
+    rdf(Q, owl:propertyChainAxiom, Chain),
+    global_triple(t(Q, owl:propertyChainAxiom, Chain), T),
+    Triples = [T],
+    format(atom(Reason), '~w is defined by a property chain', [Q]).
+non_simple(P, [Inverse|Why], Reason) :-
+    (   rdf(P, owl:inverseOf, Q), Inverse = t(P, owl:inverseOf, Q)
+    ;   rdf(Q, owl:inverseOf, P), Inverse = t(Q, owl:inverseOf, P)
+    ),
+    Q \== P,
+    non_simple_direct(Q, Why),
+    format(atom(Reason), 'it is the inverse of ~w, which is transitive', [Q]).
+
+non_simple_direct(Q, [t(T, rdf:type, owl:'TransitiveProperty')]) :-
+    subproperty_of(T, Q),
+    transitive_property(T).
 
 % The most specific class of X that conflicts with C (one report a triple).
 domain_range_conflict(X, C, S, P, O, Other, Why) :-

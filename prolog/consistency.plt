@@ -156,4 +156,33 @@ test(consistent_again_after_drop, Vs == []) :-
     kb_sync,
     kb_violations(Vs).
 
+
+% Found by the differential test against HermiT (tests/kb/test_differential_hermit.py).
+owl_text(Body, Vs) :-
+    string_concat("@prefix owl: <http://www.w3.org/2002/07/owl#> .\n\c
+                   @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n", Body, Text),
+    broken_text(Text, Vs).
+
+test(functional_transitive_is_not_dl, Rules == [non_simple_property]) :-
+    owl_text(":dt_p a owl:ObjectProperty, owl:TransitiveProperty, owl:FunctionalProperty .", Vs),
+    rules(Vs, Rules).
+test(functional_over_transitive_sub_property, Rules == [non_simple_property]) :-
+    owl_text(":dt_q a owl:ObjectProperty, owl:TransitiveProperty ; rdfs:subPropertyOf :dt_r .
+              :dt_r a owl:ObjectProperty, owl:FunctionalProperty .", Vs),
+    rules(Vs, Rules).
+test(functional_simple_property_is_fine, Vs == []) :-
+    owl_text(":dt_s a owl:ObjectProperty, owl:FunctionalProperty .", Vs).
+test(two_inverses_of_one_property_are_one, Rules == [disjoint_classes]) :-
+    owl_text(":dt_p1 a owl:ObjectProperty . :dt_p2 a owl:ObjectProperty ; rdfs:range :DtR .
+              :dt_x a owl:ObjectProperty ; owl:inverseOf :dt_p1, :dt_p2 .
+              :DtR a owl:Class ; owl:disjointWith :DtA . :DtA a owl:Class .
+              :dt_b a :DtA . :dt_a :dt_p1 :dt_b .", Vs),
+    rules(Vs, Rules).
+test(some_value_outside_the_range, Rules == [unsatisfiable_class]) :-
+    owl_text(":dt_v a owl:ObjectProperty ; rdfs:range :DtRange .
+              :DtRange a owl:Class ; owl:disjointWith :DtFiller . :DtFiller a owl:Class .
+              :DtNeedy a owl:Class ; rdfs:subClassOf [ a owl:Restriction ; owl:onProperty :dt_v ;
+                                                        owl:someValuesFrom :DtFiller ] .", Vs),
+    rules(Vs, Rules).
+
 :- end_tests(consistency).

@@ -216,6 +216,13 @@ subproperty_of(P, Q) :-
     ;   rdf(M, owl:equivalentProperty, P)
     ),
     subproperty_of(M, Q).
+% inverse(P) ⊑ inverse(Q) when P ⊑ Q: so two properties declared the inverse of
+% one third property are each other's sub-property (the same property).
+subproperty_of(P, Q) :-
+    inverse_prop(P, P1),
+    subproperty_of(P1, Q1),
+    inverse_prop(Q1, Q2),
+    subproperty_of(Q2, Q).
 
 inverse_prop(P, Q) :- rdf(P, owl:inverseOf, Q).
 inverse_prop(P, Q) :- rdf(Q, owl:inverseOf, P).
@@ -237,12 +244,16 @@ prop_sub(inverse(P), Q) :- atom(Q), inverse_prop(P, R), subproperty_of(R, Q).
 %   class of S.
 holds(S, P, O) :-
     subproperty_of(P1, P),
-    (   rdf(S, P1, O),
-        atom(O)
-    ;   inverse_prop(P1, Q),
-        rdf(O, Q, S),
-        atom(S)
-    ).
+    rdf(S, P1, O),
+    atom(O).
+% Through an inverse, of any value of it (not only a stated one): two properties
+% declared the inverse of a third are the same property, so a value of one is a
+% value of the other (the differential test against HermiT found this).
+holds(S, P, O) :-
+    subproperty_of(P1, P),
+    inverse_prop(P1, Q),
+    holds(O, Q, S),
+    atom(S).
 holds(S, P, O) :-
     subproperty_of(P1, P),
     symmetric_property(P1),
@@ -702,7 +713,36 @@ class_unsatisfiable(C) :-
         X \= class(_),
         ce_subsumed(class(C), X),
         ce_subsumed(class(C), Y)
+    ->  true
+    ;   subclass_of(C, A),
+        told_superexpr(A, R),
+        needs_a_value(R, P, D),
+        impossible_value(C, P, D)
     ).
+
+% needs_a_value(+Restriction, -P, -D): every instance has a P value in D.
+needs_a_value(some(P, D), P, D).
+needs_a_value(min(N, P, D), P, D) :- N >= 1.
+needs_a_value(exactly(N, P, D), P, D) :- N >= 1.
+needs_a_value(value(P, V), P, oneof([V])) :- atom(V).
+
+% impossible_value(+C, +P, +D): no instance of C can have a P value in D: the
+% value would be in a range of P (or of a super-property) disjoint with D, or
+% the instance in a domain disjoint with C.
+impossible_value(_, P, D) :-
+    atom(P),
+    subproperty_of(P, P2),
+    rdf(P2, rdfs:range, R0),
+    object_property(P2),
+    rdf_expr(R0, R),
+    D \= oneof(_),
+    ce_disjoint(D, R).
+impossible_value(C, P, _) :-
+    atom(P),
+    subproperty_of(P, P2),
+    rdf(P2, rdfs:domain, D0),
+    rdf_expr(D0, Dom),
+    ce_disjoint(class(C), Dom).
 
 		 /*******************************
 		 *           ANSWERS            *
