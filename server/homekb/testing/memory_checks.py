@@ -20,6 +20,7 @@ after "I put the laptop on the bed"). ``expect`` keys, all optional:
 from __future__ import annotations
 
 from homekb.api.goals import Interpretation
+from homekb.testing.verdicts import Verdict
 
 
 def _local(iri: str | None) -> str | None:
@@ -28,7 +29,6 @@ def _local(iri: str | None) -> str | None:
 
 def check_statement(case, result: Interpretation):
     """The verdict on the last sentence of a statement case (see the module docstring)."""
-    from homekb.testing.sentences import Verdict  # sentences imports this module's checker
 
     want = case.expect
     kind = want.get("kind", "statement")

@@ -14,6 +14,7 @@ order to the robot's questions, and judged by its kind's checker in ``CHECKERS``
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,9 +22,13 @@ from pathlib import Path
 import yaml
 
 from homekb.api.goals import Goal, Interpretation
+from homekb.api.questions import ScriptedUser
+from homekb.dialog.conversation import Conversation
+from homekb.kb.knowledge import KnowledgeBase
 from homekb.paths import ROOT, WORLDS_DIR as WORLD_DIR
 from homekb.testing.memory_checks import check_statement
 from homekb.testing.question_checks import check_question
+from homekb.testing.verdicts import Verdict
 
 SENTENCE_DIR = ROOT / "tests" / "dialog" / "sentences"
 KINDS = ("command", "question", "answer", "statement", "out_of_scope")
@@ -43,12 +48,6 @@ class Case:
     @property
     def text(self) -> str:
         return " / ".join(self.say)
-
-
-@dataclass(frozen=True)
-class Verdict:
-    status: str  # right | refused | misread | wrong
-    why: str = ""
 
 
 Checker = Callable[[Case, Interpretation], Verdict]
@@ -189,12 +188,6 @@ class Tally:
 def run_cases(cases: list[Case], data_root: Path) -> Iterator[Outcome]:
     """Say every case, house by house (one KB each, under ``data_root``), each case in a
     fresh conversation. A kind with no checker yet is judged wrong, not skipped."""
-    import time
-
-    from homekb.api.questions import ScriptedUser
-    from homekb.dialog.conversation import Conversation
-    from homekb.kb.knowledge import KnowledgeBase
-
     by_house: dict[str, list[Case]] = {}
     for case in cases:
         by_house.setdefault(case.house, []).append(case)
