@@ -209,3 +209,11 @@ def test_put_away_asks_which_when_its_kind_has_several_places(house_kb):
 def test_put_away_what_has_no_usual_place_says_so(house_kb):
     result, user = say(house_kb, "put away the keys", "on the lobby table")
     assert not result.ok and "I don't know where the keys are kept" in result.message
+
+
+def test_it_after_a_question_about_the_home_is_its_subject(house_kb):
+    conversation = Conversation(house_kb)
+    asked = conversation.say("Where is the remote control?", ScriptedUser([]))
+    assert asked.kind == "question"
+    result = conversation.say("Bring it to me", ScriptedUser([]))
+    assert result.ok and acts(result) == ["grasp:remote_control", "hand_over:remote_control"]

@@ -60,7 +60,7 @@ def parse_goals(kb: KnowledgeBase, text: str, grounder: Grounder | None = None,
     except CommandSyntaxError as exc:
         raise CommandRefused(_refusal(text, str(exc), exc)) from None
     parsed = resolve_pronouns(parsed, keep_open=True)
-    antecedents = _antecedents(earlier)
+    antecedents = _antecedents(earlier, grounder)
     goals = []
     for clause in _expand_them(parsed, antecedents):
         goals.append(_goal(grounder, clause, parsed, confirm, antecedents))
@@ -73,10 +73,17 @@ def _refusal(text: str, message: str, exc: Exception | None = None) -> str:
     return reason if reason is not None else message
 
 
-def _antecedents(earlier: Sequence[Interpretation]) -> tuple[Referent, ...]:
+def _antecedents(earlier: Sequence[Interpretation], grounder: Grounder) -> tuple[Referent, ...]:
     """What "it" / "them" may mean from the conversation's turns: the things the last turn
-    that was about things acted on (its plan's objects), or else the things its goals named."""
+    that was about things acted on (its plan's objects), or else the things its goals
+    named, or the thing a question was about ("Where is the remote?" / "Bring it to me")."""
     for turn in reversed(earlier):
+        subject = getattr(turn.answer, "subject_entity", None)  # a question about the home
+        if subject is not None:
+            try:
+                return (grounder.ground(NounPhrase(subject.label, "the"), "object"),)
+            except GroundingError:
+                continue  # a question about a place, not a thing
         objs: list[Entity] = []
         for sub in turn.plan:
             if sub.obj is not None and sub.obj.iri not in {o.iri for o in objs}:

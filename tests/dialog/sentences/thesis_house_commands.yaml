@@ -500,6 +500,24 @@ cases:
       object: milk
     places:
     - fridge
+- say:
+  - Where is the remote control?
+  - bring it to me
+  expect:
+    goals:
+    - action: bring
+      object: remote_control
+    objects:
+    - remote_control
+- say:
+  - where's the laptop
+  - could you fetch it for me
+  expect:
+    goals:
+    - action: bring
+      object: laptop
+    objects:
+    - laptop
 - say: could you put away the orange juice
   expect:
     goals:
