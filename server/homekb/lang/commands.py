@@ -307,7 +307,7 @@ def _also_terminal() -> str:
     by the word after it: a verb, "then", "please" or "can you" starts a clause."""
     verbs = sorted({w for v in VERBS for w in (v.words.split()[0], v.gerund)})
     clause_start = "|".join([*verbs, "and", "then", "please", "thanks", "thank", "cheers", "i", "it", "them", "robot",
-                             r"(?:can|could|would|will|do)\s+you"])
+                             r"(?:can|could|would|will|do)\s+you", r"(?:can|could|may)\s+i"])
     after = rf"(?=\s*(?!(?:{clause_start})(?![^\W_]|['’-][^\W_]))[^\W\d_])"
     return "ALSO.3: /(?:," + r"\s*and(?=\s)|and(?=\s)|,)" + after + "/i\n"
 
@@ -392,6 +392,12 @@ class _ToCommand(PhraseBuilder):
         return _Many(tuple(x for x in c if isinstance(x, NounPhrase)))
 
     np_plain_list = np_list
+
+    def np_also(self, c: list[Any]) -> NounPhrase:
+        return self.np(c)
+
+    def np_plain_also(self, c: list[Any]) -> NounPhrase:
+        return c[0]
 
     def use(self, c: list[Any]) -> NounPhrase:
         toks = [t for t in c if isinstance(t, Token)]
