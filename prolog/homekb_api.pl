@@ -22,6 +22,7 @@ homekb.lang.manchester produces.
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(library(time)).
+:- use_module(library(assoc)).
 :- use_module(kb_store).
 :- use_module(kb_journal, [journal_take_appended/1, journal_sync_mode/1, mark_read_only/1]).
 :- use_module(owl_rdf).
@@ -768,13 +769,13 @@ placement_dict(pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label
     ( AJ0 == null -> AJ = null ; atom_string(AJ0, AJ) ),
     ( LbJ0 == null -> LbJ = null ; atom_string(LbJ0, LbJ) ).
 
-entity_once(I, E) :-                        % the last two, while the store is unchanged
+entity_once(I, E) :-                        % once per store version and thread
     kb_version(V),
-    (   nb_current(homekb_entity_memo, V-I-E0) -> E = E0
-    ;   nb_current(homekb_entity_memo2, V-I-E1) -> E = E1
+    (   nb_current(homekb_entity_memo, V-A) -> true ; empty_assoc(A) ),
+    (   get_assoc(I, A, E0) -> E = E0
     ;   entity(I, E),
-        ( nb_current(homekb_entity_memo, Old) -> nb_setval(homekb_entity_memo2, Old) ; true ),
-        nb_setval(homekb_entity_memo, V-I-E)
+        put_assoc(I, A, E, A1),
+        nb_setval(homekb_entity_memo, V-A1)
     ).
 
 null_none(none, null) :- !.

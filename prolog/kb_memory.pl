@@ -306,11 +306,19 @@ now_triple(O, Rel, Place) :-
 %   summary holds it when Time lies between its first and last time). When
 %   memory has nothing of Object at all, its stated place.
 memory_at(O, T, Ps) :-
+    % The placements that held then; where only compacted history covers the time,
+    % its summaries (each spans a run's first to last time), the largest five.
     object_keys(O, Keys),
-    (   Keys \== []
-    ->  findall(P, ( member(key(Since, Until, _, N, _, _, _), Keys), covers(T, Since, Until),
-                     node_placement(N, O, P) ), Ps)
-    ;   open_state(O, Ps)
+    (   Keys == []
+    ->  open_state(O, Ps)
+    ;   findall(N, ( member(key(Since, Until, _, N, _, _, 1), Keys), covers(T, Since, Until) ), Exact),
+        (   Exact \== []
+        ->  Ns = Exact
+        ;   findall(C-N, ( member(key(Since, Until, _, N, _, _, C), Keys), C > 1, covers(T, Since, Until) ), Cs),
+            sort(1, @>=, Cs, Sorted), pairs_values(Sorted, Ns0),
+            ( length(Ns0, L), L > 5 -> length(Ns, 5), append(Ns, _, Ns0) ; Ns = Ns0 )
+        ),
+        findall(P, ( member(N, Ns), node_placement(N, O, P) ), Ps)
     ).
 
 covers(T, Since, Until) :-
@@ -321,12 +329,17 @@ covers(T, Since, Until) :-
 %
 %   The sighting of Object with the latest time ([] when never seen).
 memory_last_seen(O, Ps) :-
+    % The robot's sightings follow one another (each closes the one before), so
+    % the last seen is the sighting that began last: the last of the sorted keys.
     object_keys(O, Keys),
-    findall(K-N, ( member(key(_, _, saw, N, _, _, _), Keys), seen_time(N, K) ), Pairs),
-    (   Pairs == []
-    ->  Ps = []
-    ;   max_member(_-Best, Pairs), node_placement(Best, O, P), Ps = [P]
+    (   last_saw(Keys, none, N), N \== none
+    ->  node_placement(N, O, P), Ps = [P]
+    ;   Ps = []
     ).
+
+last_saw([], N, N).
+last_saw([key(_, _, Src, N0, _, _, _)|Ks], N1, N) :-
+    ( Src == saw -> last_saw(Ks, N0, N) ; last_saw(Ks, N1, N) ).
 
 seen_time(N, K) :-
     opt_num(N, mem:lastSeen, Last),
