@@ -217,3 +217,19 @@ def test_it_after_a_question_about_the_home_is_its_subject(house_kb):
     assert asked.kind == "question"
     result = conversation.say("Bring it to me", ScriptedUser([]))
     assert result.ok and acts(result) == ["grasp:remote_control", "hand_over:remote_control"]
+
+
+def test_it_keeps_the_place_an_earlier_answer_settled(house_kb):
+    """"Find the book" / "the bedroom one" / "Bring it to me": no "which shelf?" again."""
+    conversation = Conversation(house_kb)
+    conversation.say("Find the book", ScriptedUser(["the bedroom one"]))
+    user = ScriptedUser([])
+    result = conversation.say("Bring it to me", user)
+    assert result.ok and user.asked == []
+    assert [s.target.name for s in result.plan if s.action == "find"] == ["bedroom_shelf"]
+
+
+def test_a_refusal_without_a_user_asks_and_does_not_offer_to_teach(house_kb):
+    with pytest.raises(CommandRefused) as info:
+        parse_goals(house_kb, "find the bottel of wine")
+    assert "learn" not in str(info.value)

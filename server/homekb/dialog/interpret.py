@@ -31,7 +31,9 @@ from homekb.api.questions import User, did_you_mean
 from homekb.api.steps import Exchange
 from homekb.api.types import Entity
 from homekb.dialog.actions import ACTIONS, Planner
-from homekb.dialog.refine import Refiner, TaskFailed
+from homekb.api.plan import Subtask
+from homekb.api.questions.english import be
+from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang import scope
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
@@ -96,6 +98,34 @@ def _antecedents(earlier: Sequence[Interpretation], grounder: Grounder) -> tuple
     return ()
 
 
+def _settled_before(goals: list[Goal], earlier: Sequence[Interpretation], refiner: Refiner,
+                    grounder: Grounder) -> None:
+    """ "it" from an earlier sentence is where that sentence's plan found or put it, when the
+    KB itself knows no place for it (only usual ones): "Find the book" / "the bedroom one" /
+    "Bring it to me" does not ask "which shelf?" again. A place the KB knows (stated or
+    seen since) is fresher, and is left to the search."""
+    turn = next((t for t in reversed(earlier) if any(s.obj is not None for s in t.plan)), None)
+    if turn is None:
+        return
+    where: dict[str, Subtask] = {}
+    for sub in turn.plan:
+        if sub.action in ("find", "place") and sub.obj is not None and sub.target is not None:
+            where[sub.obj.iri] = sub
+    for goal in goals:
+        kw = goal.object
+        if kw is None or kw.said not in _PRONOUNS or kw.referent.kind != "individual":
+            continue
+        sub = where.get(kw.referent.entity.iri)
+        if sub is None or grounder.facts.of(kw.referent.entity).known:
+            continue
+        refiner.remember(kw.referent, Hyp(kw.referent.entity, sub.target, sub.room, "told"))
+        refiner.record.add("check", f"I know where the {kw.referent.entity.label} "
+                           f"{be(kw.referent.entity.label)} from before: the {sub.target.label}")
+
+
+_PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those"})
+
+
 def _expand_them(parsed: ParsedCommand, antecedents: tuple[Referent, ...]) -> list[Clause]:
     """ "Bring them to me" after "Find the keys and the wallet": one clause per thing."""
     out: list[Clause] = []
@@ -151,7 +181,8 @@ def _ground(grounder: Grounder, np: NounPhrase, role: str, text: str, confirm: C
         if suggestion is None:
             raise CommandRefused(_refusal(text, str(exc))) from None
         if confirm is None:
-            raise CommandRefused(f"{exc} Did you mean the {suggestion}?") from None
+            known = str(exc).split(" You can teach me")[0]  # not "teach me" and "did you mean" at once
+            raise CommandRefused(f"{known} Did you mean the {suggestion}?") from None
         if not confirm(exc.words, suggestion):
             raise CommandRefused(_not_meant(exc)) from None
         return _ground(grounder, _replace_words(np, exc.words, suggestion), role, text, confirm)
@@ -218,6 +249,7 @@ class Interpreter:
             result.message = str(exc)
             return result
         refiner = Refiner(self.kb, user, result.record, self.policy, grounder)
+        _settled_before(result.goals, earlier, refiner, grounder)
         planner = Planner(self.kb, refiner, result, grounder.facts)
         held = None
         try:

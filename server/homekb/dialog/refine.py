@@ -80,6 +80,11 @@ class Refiner:
         """The hypothesis an earlier clause of this command settled for the same phrase."""
         return self.memory.get(_key(ref))
 
+    def remember(self, ref: Referent, hyp: Hyp) -> None:
+        """Settle ``ref`` as ``hyp`` before the search: what an earlier sentence of the
+        conversation found out ("Find the book" / "the bedroom one" / "Bring it to me")."""
+        self.memory[_key(ref)] = hyp
+
     def fallback_for(self, hyp: Hyp) -> tuple[Entity, ...]:
         """Where to look when the object is not where the user said: the KB's places."""
         return self.fallbacks.get(hyp.obj.iri, ())

@@ -501,6 +501,17 @@ cases:
     places:
     - fridge
 - say:
+  - Find the book
+  - bring it to me
+  answers:
+  - the living room one
+  expect:
+    goals:
+    - action: bring
+      object: book
+    places:
+    - living_room_shelf
+- say:
   - Where is the remote control?
   - bring it to me
   expect:
