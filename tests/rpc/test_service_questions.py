@@ -8,8 +8,9 @@ after a plan in the same stream.
 from __future__ import annotations
 
 from homekb.api.home_answer import AnswerItem, HomeAnswer
+from homekb.api.memory import MemoryAnswer
 from homekb.api.questions import ScriptedUser
-from homekb.api.types import Entity
+from homekb.api.types import Entity, Placement
 from homekb.dialog.conversation import Conversation
 from homekb.rpc import protoconv as pc
 
@@ -54,3 +55,27 @@ def test_answer_messages_round_trip_every_field():
                                     (shelf,), "pages bound together"), AnswerItem(status="unknown")),
                         e, shelf, 3)
     assert pc.home_answer(pc.home_answer_pb(answer)) == answer
+
+
+def test_memory_replies_cross_the_stream_as_data(remote):
+    """A statement and a question about the past: the client gets the MemoryAnswer itself
+    (kind, thing, place, time, the placements), not only its sentence."""
+    with remote.conversation() as conv:
+        told = conv.say("I put the book on the dining table")
+        asked = conv.say("Where did you see the book last?")
+        claim = conv.say("Where is the book?")
+    assert told.kind == "statement" and told.ok
+    assert isinstance(told.answer, MemoryAnswer) and told.answer.kind == "statement"
+    assert told.answer.about.name == "book" and told.answer.place.name == "dining_table"
+    assert isinstance(asked.answer, MemoryAnswer) and asked.answer.about.name == "book"
+    assert claim.kind == "question" and "dining table" in claim.message
+
+
+def test_memory_answer_messages_round_trip_every_field():
+    book = Entity("https://w3id.org/homekb/world#book", "book", "book")
+    table = Entity("https://w3id.org/homekb/world#dining_table", "dining_table", "dining table")
+    seen = Placement(book, "on", table, "saw", "robot", 0.9, 100.0, 200.0, 150.0, 1, "step 3", 0.5)
+    answer = MemoryAnswer("was_at", "The book was on the dining table.", book, table, 120.0, (seen,))
+    assert pc.memory_answer(pc.memory_answer_pb(answer)) == answer
+    bare = MemoryAnswer("last_seen", "I have not seen the book.", book)
+    assert pc.memory_answer(pc.memory_answer_pb(bare)) == bare

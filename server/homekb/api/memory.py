@@ -54,8 +54,8 @@ class MemoryAnswer:
     """What the robot said to a statement or a history question, as data: ``kind`` (statement,
     was_at, last_seen, where_seen, seen_at, happened), the ``text`` it says, the object
     (``about``) and the place it is about, the time asked about or told (``at``), and the
-    placements the answer rests on. (Helper Q's ``HomeAnswer`` covers questions about now;
-    the two are to be aligned.)"""
+    placements the answer rests on. ``HomeAnswer`` covers questions about now; over gRPC
+    this one is the Command service's ``Result.memory``."""
 
     kind: str
     text: str

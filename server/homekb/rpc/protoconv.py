@@ -22,7 +22,7 @@ from homekb.api.plan import Subtask
 from homekb.api.protocol import Declared
 from homekb.api.questions import Question
 from homekb.api.steps import Exchange, Record, Step
-from homekb.api.memory import PlaceEvent
+from homekb.api.memory import MemoryAnswer, PlaceEvent
 from homekb.api.types import (DLAnswer, Entity, Facts, GraphInfo, LiteralValue, Place, PlaceCandidate, Placement,
                               QueryAnswer, Triple, Value, Violation)
 from homekb.v1 import command_pb2 as cmd
@@ -439,7 +439,8 @@ def result_pb(result: Interpretation) -> cmd.Result:
         steps=[cmd.Step(kind=s.kind, description=s.description) for s in result.record.steps],
         transcript=[_exchange_pb(e) for e in result.record.transcript],
         counts=cmd.StepCounts(**counts), kind=result.kind,
-        answer=home_answer_pb(result.answer) if isinstance(result.answer, HomeAnswer) else None)
+        answer=home_answer_pb(result.answer) if isinstance(result.answer, HomeAnswer) else None,
+        memory=memory_answer_pb(result.answer) if isinstance(result.answer, MemoryAnswer) else None)
 
 
 def _set_entity(m, field: str, e: Entity | None) -> None:
@@ -470,6 +471,30 @@ def home_answer(m: cmd.HomeAnswer) -> HomeAnswer:
                       count=m.count)
 
 
+def memory_answer_pb(a: MemoryAnswer) -> cmd.MemoryAnswer:
+    """A reply from memory as its message (every field: the client's equals the server's)."""
+    m = cmd.MemoryAnswer(kind=a.kind, text=a.text, placements=[placement_pb(p) for p in a.placements])
+    _set_entity(m, "about", a.about)
+    _set_entity(m, "place", a.place)
+    if a.at is not None:
+        m.at = a.at
+    return m
+
+
+def memory_answer(m: cmd.MemoryAnswer) -> MemoryAnswer:
+    return MemoryAnswer(kind=m.kind, text=m.text, about=maybe_entity(m, "about"), place=maybe_entity(m, "place"),
+                        at=m.at if m.HasField("at") else None,
+                        placements=tuple(placement(p) for p in m.placements))
+
+
+def _reply(result: cmd.Result) -> HomeAnswer | MemoryAnswer | None:
+    if result.HasField("answer"):
+        return home_answer(result.answer)
+    if result.HasField("memory"):
+        return memory_answer(result.memory)
+    return None
+
+
 def _exchange_pb(e: Exchange) -> cmd.Exchange:
     m = cmd.Exchange(label=e.label, question=e.question)
     if e.answer is not None:
@@ -486,5 +511,4 @@ def interpretation(plan: cmd.Plan, result: cmd.Result) -> Interpretation:
     return Interpretation(command=result.command, goals=[goal(g) for g in result.goals],
                           plan=[subtask(s) for s in plan.subtasks], record=record, ok=result.ok,
                           message=result.message, chosen=[_choice(c) for c in result.chosen],
-                          kind=result.kind or "command",
-                          answer=home_answer(result.answer) if result.HasField("answer") else None)
+                          kind=result.kind or "command", answer=_reply(result))

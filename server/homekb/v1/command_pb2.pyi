@@ -1,4 +1,5 @@
 from google.protobuf import empty_pb2 as _empty_pb2
+from homekb.v1 import knowledge_pb2 as _knowledge_pb2
 from homekb.v1 import types_pb2 as _types_pb2
 from google.protobuf.internal import containers as _containers
 from google.protobuf.internal import enum_type_wrapper as _enum_type_wrapper
@@ -187,7 +188,7 @@ class StepCounts(_message.Message):
     def __init__(self, ask: _Optional[int] = ..., check: _Optional[int] = ..., infer: _Optional[int] = ..., act: _Optional[int] = ...) -> None: ...
 
 class Result(_message.Message):
-    __slots__ = ("command", "ok", "message", "goals", "chosen", "steps", "transcript", "counts", "kind", "answer")
+    __slots__ = ("command", "ok", "message", "goals", "chosen", "steps", "transcript", "counts", "kind", "answer", "memory")
     COMMAND_FIELD_NUMBER: _ClassVar[int]
     OK_FIELD_NUMBER: _ClassVar[int]
     MESSAGE_FIELD_NUMBER: _ClassVar[int]
@@ -198,6 +199,7 @@ class Result(_message.Message):
     COUNTS_FIELD_NUMBER: _ClassVar[int]
     KIND_FIELD_NUMBER: _ClassVar[int]
     ANSWER_FIELD_NUMBER: _ClassVar[int]
+    MEMORY_FIELD_NUMBER: _ClassVar[int]
     command: str
     ok: bool
     message: str
@@ -208,7 +210,24 @@ class Result(_message.Message):
     counts: StepCounts
     kind: str
     answer: HomeAnswer
-    def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ..., kind: _Optional[str] = ..., answer: _Optional[_Union[HomeAnswer, _Mapping]] = ...) -> None: ...
+    memory: MemoryAnswer
+    def __init__(self, command: _Optional[str] = ..., ok: _Optional[bool] = ..., message: _Optional[str] = ..., goals: _Optional[_Iterable[_Union[Goal, _Mapping]]] = ..., chosen: _Optional[_Iterable[_Union[Choice, _Mapping]]] = ..., steps: _Optional[_Iterable[_Union[Step, _Mapping]]] = ..., transcript: _Optional[_Iterable[_Union[Exchange, _Mapping]]] = ..., counts: _Optional[_Union[StepCounts, _Mapping]] = ..., kind: _Optional[str] = ..., answer: _Optional[_Union[HomeAnswer, _Mapping]] = ..., memory: _Optional[_Union[MemoryAnswer, _Mapping]] = ...) -> None: ...
+
+class MemoryAnswer(_message.Message):
+    __slots__ = ("kind", "text", "about", "place", "at", "placements")
+    KIND_FIELD_NUMBER: _ClassVar[int]
+    TEXT_FIELD_NUMBER: _ClassVar[int]
+    ABOUT_FIELD_NUMBER: _ClassVar[int]
+    PLACE_FIELD_NUMBER: _ClassVar[int]
+    AT_FIELD_NUMBER: _ClassVar[int]
+    PLACEMENTS_FIELD_NUMBER: _ClassVar[int]
+    kind: str
+    text: str
+    about: _types_pb2.Entity
+    place: _types_pb2.Entity
+    at: float
+    placements: _containers.RepeatedCompositeFieldContainer[_knowledge_pb2.Placement]
+    def __init__(self, kind: _Optional[str] = ..., text: _Optional[str] = ..., about: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., place: _Optional[_Union[_types_pb2.Entity, _Mapping]] = ..., at: _Optional[float] = ..., placements: _Optional[_Iterable[_Union[_knowledge_pb2.Placement, _Mapping]]] = ...) -> None: ...
 
 class HomeAnswer(_message.Message):
     __slots__ = ("kind", "subject", "text", "items", "subject_entity", "place", "count")
