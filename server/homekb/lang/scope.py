@@ -21,6 +21,8 @@ from __future__ import annotations
 import functools
 import re
 
+from homekb.lang.wordnet import wordnet
+
 __all__ = ["PEOPLE", "sentence_reason", "is_person"]
 
 PEOPLE = ("I can't do things with people (take, follow, guide or count people): "
@@ -66,16 +68,12 @@ def is_person(words: str, said: str = "", first: bool = False) -> bool:
 def _names_person(word: str) -> bool:
     """WordNet: the word's first (most frequent) noun sense is a person ("guest", "kids",
     "mom"; not "dog", whose person senses are rare slang) or a named one ("Mary")."""
-    from homekb.lang.wordnet import wordnet
-
     wn = wordnet()
     senses = wn.synsets(word, pos="n")
     return bool(senses) and _under_person(senses[0])
 
 
 def _under_person(sense) -> bool:
-    from homekb.lang.wordnet import wordnet
-
     person = wordnet().synset("person.n.01")
     return sense == person or person in set(sense.closure(lambda s: s.hypernyms() + s.instance_hypernyms()))
 
@@ -83,8 +81,6 @@ def _under_person(sense) -> bool:
 @functools.lru_cache(maxsize=4096)
 def _a_name(word: str) -> bool:
     """Whether some sense of ``word`` is a named person ("John": an apostle), said with a capital."""
-    from homekb.lang.wordnet import wordnet
-
     return any(s.instance_hypernyms() and _under_person(s) for s in wordnet().synsets(word, pos="n"))
 
 
@@ -96,6 +92,4 @@ _THINGS = frozenset({"noun.artifact", "noun.food", "noun.object", "noun.substanc
 def _names_thing(word: str) -> bool:
     """Whether WordNet knows ``word`` as a thing, a food, a plant, an animal or a place
     ("Durian" said with a capital is still a fruit; "Michael" is not a thing)."""
-    from homekb.lang.wordnet import wordnet
-
     return any(s.lexname() in _THINGS for s in wordnet().synsets(word, pos="n"))
