@@ -12,7 +12,7 @@ import pytest
 from homekb.api.memory import MemoryAnswer, PlaceEvent
 from homekb.api.questions import ScriptedUser
 from homekb.dialog.conversation import READERS, Conversation
-from homekb.dialog.memory_talk import parse_memory, read_memory
+from homekb.dialog.memory_talk import _parser, may_be_memory, parse_memory, read_memory
 from homekb.kb.knowledge import KnowledgeBase
 
 NOW = dt.datetime(2026, 3, 4, 15, 0).timestamp()
@@ -44,6 +44,23 @@ def test_the_grammar_reads_statements_and_history_questions(text, kind, thing, p
                                   "I " * 400, "Is the soda on the table?", "the soda"])
 def test_anything_else_is_left_to_the_next_reader(text):
     assert parse_memory(text, now=NOW) is None
+
+
+@pytest.mark.parametrize("text", ["I left the stapler on the desk", "i have just put my keys on the table",
+                                  "I threw away the milk", "the milk's all gone", "There's no more soda",
+                                  "Robot, we're out of milk", "the keys are in the drawer now",
+                                  "When have you last seen the keys?", "What happened to the soda?"])
+def test_the_cheap_filter_lets_every_memory_sentence_through(text):
+    _parser().parse(text.replace("'", " '"))   # the grammar takes it (contractions split)
+    assert may_be_memory(text) and parse_memory(text, now=NOW) is not None
+
+
+@pytest.mark.parametrize("text", ["Bring me the soda", "Find a drink", "Put the soda on the table",
+                                  "Could you fetch me the keys please", "Go to the kitchen and find a toy",
+                                  "I need the book", "Can I have a cup"])
+def test_a_command_is_not_parsed_as_memory_at_all(text):
+    """Commands are offered to the memory reader first: they skip its 10-15 ms Earley parse."""
+    assert not may_be_memory(text)
 
 
 @pytest.mark.parametrize("text, hour, minute, day", [

@@ -86,9 +86,33 @@ def _normalise(text: str) -> str:
     return re.sub(r"(\w)'(s|re|ve)\b", r"\1 '\2", text)
 
 
+def _anchors() -> re.Pattern:
+    """Words every sentence of grammar/memory.lark has: a history question starts with where /
+    when / what; a statement has a form of "be", "we", "there", or "I [have] [just]" and one of
+    the grammar's own PUT / MOVE / FINISH verbs (read from the grammar, so the two agree).
+    The Earley parse costs 10-15 ms and every sentence of a conversation is offered to this
+    reader first: one without such a word is not parsed at all."""
+    grammar = (GRAMMAR_DIR / "memory.lark").read_text(encoding="utf-8")
+    verbs = []
+    for token in ("PUT", "MOVE", "FINISH"):
+        found = re.search(rf"^{token}: /\(\?:([^)]*)\)", grammar, re.MULTILINE)
+        verbs += found.group(1).split("|") if found else []
+    return re.compile(r"\b(?:where|when|what|is|are|was|we|there|gone)\b|'(?:s|re)\b"
+                      r"|\bi(?:\s*'ve|\s+have)?\s+(?:just\s+)?(?:" + "|".join(map(re.escape, verbs)) + r")\b",
+                      re.IGNORECASE)
+
+
+_ANCHORS = _anchors()
+
+
+def may_be_memory(text: str) -> bool:
+    """Whether ``text`` has a word that every memory sentence has (else it cannot be one)."""
+    return _ANCHORS.search(text.replace("\u2019", "'")) is not None
+
+
 def parse_memory(text: str, now: float | None = None) -> MemoryTalk | None:
     """The memory sentence ``text`` is, or None when the grammar does not take it."""
-    if not text or len(text) > MAX_CHARS:
+    if not text or len(text) > MAX_CHARS or not may_be_memory(text):
         return None
     try:
         tree = _parser().parse(_normalise(text.strip()))
