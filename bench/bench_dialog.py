@@ -130,6 +130,17 @@ def main() -> int:
                 assert result.ok, (text, result.message)
         print(f"\ninterpretation latency (text to plan, {len(times)} runs of {len(LATENCY)} commands): "
               f"p50 {pct(times, 50):.1f} ms, p99 {pct(times, 99):.1f} ms, mean {statistics.mean(times):.1f} ms")
+        # the same commands as every door says them: through a conversation, whose other
+        # readers (questions, memory) are offered each sentence first
+        talked = []
+        for _ in range(args.repeat):
+            for text, answers in LATENCY:
+                t = time.perf_counter()
+                result = Conversation(kb).say(text, ScriptedUser(list(answers)))
+                talked.append((time.perf_counter() - t) * 1000)
+                assert result.ok and result.kind == "command", (text, result.message)
+        print(f"  through a conversation: p50 {pct(talked, 50):.1f} ms, p99 {pct(talked, 99):.1f} ms; "
+              f"ratio of p50s conversation/interpreter {pct(talked, 50) / pct(times, 50):.2f}")
 
         answers: dict[str, list[float]] = {}
         for text in QUESTIONS:  # once first: WordNet's glosses load on the first "what is"
