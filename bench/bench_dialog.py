@@ -7,7 +7,8 @@ question policy of the thesis (fixed order: class, then an open "where") and our
 Prints questions and steps per command for both, the average, their ratio, the
 interpretation latency (text to plan, scripted answers) at p50 / p99, and beside it, in
 the same run, the latency of questions about the home (text to answer, through a
-Conversation as every door uses it; "why" timed after its plan) with their ratio to it.
+Conversation as every door uses it; "why" timed after its plan) with their ratio to it;
+then both again over the answer cache that `homekb serve` runs the KB with.
 
     .venv/bin/python bench/bench_dialog.py [--repeat 20]
 """
@@ -27,6 +28,8 @@ from homekb.api.questions import ScriptedUser  # noqa: E402
 from homekb.testing.users import TruthfulUser  # noqa: E402
 from homekb.dialog.conversation import Conversation  # noqa: E402
 from homekb.dialog.interpret import Interpreter  # noqa: E402
+from homekb.kb.answer_cache import CachingEngine  # noqa: E402
+from homekb.kb.engine import get_engine  # noqa: E402
 from homekb.kb.knowledge import KnowledgeBase  # noqa: E402
 
 #: (command, the object the user wants)
@@ -164,6 +167,28 @@ def main() -> int:
               f"p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms, mean {statistics.mean(every):.1f} ms; "
               f"ratio of p50s answer/plan {pct(every, 50) / pct(times, 50):.2f}")
         print("  p50 by kind: " + ", ".join(f"{k} {pct(v, 50):.1f} ms" for k, v in sorted(answers.items())))
+    # the same, as `homekb serve` runs it: the KB over the answer cache (kb/answer_cache.py),
+    # which a dialog's reads fill and only a write empties
+    with tempfile.TemporaryDirectory() as tmp, \
+            KnowledgeBase(Path(tmp) / "data", engine=CachingEngine(get_engine())) as kb:
+        cached_plan, cached_answer = [], []
+        for rep in range(args.repeat + 1):  # the first round fills the cache
+            for text, answers_said in LATENCY:
+                t = time.perf_counter()
+                result = Conversation(kb).say(text, ScriptedUser(list(answers_said)))
+                if rep:
+                    cached_plan.append((time.perf_counter() - t) * 1000)
+                assert result.ok, (text, result.message)
+            for text in QUESTIONS:
+                t = time.perf_counter()
+                result = Conversation(kb).say(text, ScriptedUser([]))
+                if rep:
+                    cached_answer.append((time.perf_counter() - t) * 1000)
+                assert result.ok, (text, result.message)
+    print(f"\nwith the server's answer cache: text to plan p50 {pct(cached_plan, 50):.1f} ms "
+          f"(p99 {pct(cached_plan, 99):.1f}), text to answer p50 {pct(cached_answer, 50):.1f} ms "
+          f"(p99 {pct(cached_answer, 99):.1f}); ratio of p50s to uncached: plan "
+          f"{pct(cached_plan, 50) / pct(talked, 50):.2f}, answer {pct(cached_answer, 50) / pct(every, 50):.2f}")
     return 0
 
 
