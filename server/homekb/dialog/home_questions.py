@@ -187,9 +187,12 @@ class HomeQuestions:
         except UnknownWord as exc:
             said = q.text[np.span[0]:np.span[1]]
             named = said.split()[-1][:1].isupper() if said.split() else False
-            if named and scope.is_person(exc.words, said, first=q.text[:np.span[0]].strip() == ""):
-                # "where is Michael?": a name, no word to teach. Only a capitalised word is
-                # asked about: WordNet's senses make a person of "dog" (a frump) too.
+            bare_name = np.determiner is None and scope.only_person(exc.words)
+            if (named or bare_name) and scope.is_person(exc.words, said, first=q.text[:np.span[0]].strip() == "",
+                                                        article=np.determiner is not None):
+                # "where is Michael?": a name, no word to teach. A capitalised word, or one
+                # WordNet files only under people ("where is michael"): its senses make a
+                # person of "dog" (a frump) too, so not any word with a person sense.
                 raise QuestionRefused(_PEOPLE) from None
             meant = self._did_you_mean(exc.words, "object")
             if meant is None:
@@ -278,7 +281,7 @@ class HomeQuestions:
 
     def _unknown(self, kind: str, words: str) -> HomeAnswer:
         self._step("check", f"No concept for '{words}' in the KB")
-        text = (f"I don't know what {a(words)} is. You can teach me with a picture: "
+        text = (f"I don't know what {a(words)} {are(words)}. You can teach me with a picture: "
                 f"'homekb learn --name {words.split()[-1]} --image PICTURE'.")
         return HomeAnswer(kind, words, text, (AnswerItem(status="unknown"),))
 

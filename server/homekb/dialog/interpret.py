@@ -175,7 +175,8 @@ def _ground(grounder: Grounder, np: NounPhrase, role: str, text: str, confirm: C
     except UnknownWord as exc:
         said = text[np.span[0]:np.span[1]]
         first = not text[:np.span[0]].strip(" ,.!?").split()
-        if exc.role == "object" and scope.is_person(exc.words, _said_words(said, exc.words), first):
+        if exc.role == "object" and scope.is_person(exc.words, _said_words(said, exc.words), first,
+                                                    article=np.determiner is not None):
             raise CommandRefused(scope.PEOPLE) from None
         suggestion = None if isinstance(exc, UnknownUse) else grounder.suggest(exc.words, exc.role)
         if suggestion is None:

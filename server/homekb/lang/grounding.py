@@ -11,6 +11,7 @@ individual is called that), and a class comes with the individuals it covers.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from homekb.api import errors
@@ -67,6 +68,15 @@ class UnknownPlace(UnknownWord):
     """A room or piece of furniture the house does not have: the house's places come from
     its world file, so this is not something to teach with a picture (learning makes
     objects, not rooms)."""
+
+
+class CountedThings(UnknownWord):
+    """ "two apples", "3 cups": the robot fetches one thing at a time and does not count out."""
+
+
+#: a phrase that starts with a count: "two apples", "3 cups", "a couple of books"
+_COUNTED = re.compile(r"^(?:\d+|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|a couple of|"
+                      r"couple of|a few|few|several|both|all the|all)\s+(.+)$")
 
 
 class UnknownUse(UnknownWord):
@@ -168,6 +178,13 @@ class Grounder:
             return UnknownUse(words, role, f"I don't know anything {words.removeprefix('something ')}: "
                               f"no kind of thing in my ontology is for that. I know things {known}."
                               if known else f"I don't know anything {words.removeprefix('something ')}.")
+        counted = _COUNTED.match(words)
+        if counted and role not in PLACE_ROLES:
+            found, singular = self._lookup(counted.group(1))
+            if found:
+                one = english.a(singular or counted.group(1))
+                return CountedThings(words, role, f"I carry one thing at a time and do not count things "
+                                     f"out: ask me for {one}, then for the next one.")
         if role in PLACE_ROLES:
             rooms = sorted({r.label for r in self.kb.ask(f"<{ROOM}>").results})
             what = "room or piece of furniture" if role != "room" else "room"

@@ -23,7 +23,7 @@ import re
 
 from homekb.lang.wordnet import wordnet
 
-__all__ = ["PEOPLE", "sentence_reason", "is_person"]
+__all__ = ["PEOPLE", "sentence_reason", "is_person", "only_person"]
 
 PEOPLE = ("I can't do things with people (take, follow, guide or count people): "
           "I fetch, find, carry and put away things, and go to places.")
@@ -50,12 +50,17 @@ def sentence_reason(text: str) -> str | None:
     return None
 
 
-def is_person(words: str, said: str = "", first: bool = False) -> bool:
+def is_person(words: str, said: str = "", first: bool = False, article: bool = True) -> bool:
     """Whether the phrase ``words`` (lower-cased) names a person; ``said`` is the phrase as
     typed (its case), ``first`` whether it began the sentence (a capital there proves
-    nothing)."""
+    nothing), ``article`` whether it was said with one ("the unicorn", not "michael")."""
     last = words.split()[-1] if words.split() else ""
     if last in _PERSON_PRONOUNS or _names_person(last):
+        return True
+    if not article and len(words.split()) == 1 and only_person(last):
+        # a person's name said in lower case, with no article ("take michael to the exit";
+        # "the unicorn" is a thing asked for): every WordNet sense of it is filed under
+        # people (noun.person), none under things
         return True
     said_words = _WORD.findall(said)
     if said_words and not first:
@@ -76,6 +81,15 @@ def _names_person(word: str) -> bool:
 def _under_person(sense) -> bool:
     person = wordnet().synset("person.n.01")
     return sense == person or person in set(sense.closure(lambda s: s.hypernyms() + s.instance_hypernyms()))
+
+
+@functools.lru_cache(maxsize=4096)
+def only_person(words: str) -> bool:
+    """Whether every noun sense WordNet has of the phrase's last word is in its people file
+    (noun.person): "michael", "plumber"; not "dog" or "book"."""
+    word = words.split()[-1] if words.split() else ""
+    senses = wordnet().synsets(word, pos="n")
+    return bool(senses) and all(s.lexname() == "noun.person" for s in senses)
 
 
 @functools.lru_cache(maxsize=4096)

@@ -135,3 +135,17 @@ cases:
   expect:
     says:
     - not something i can pick up
+# a person's name in lower case is still a person, never a word to teach; counts are refused
+# plainly, never as a thing called "two apples"
+- say: take michael to the exit
+  expect: {says: [people], never: [learn]}
+- say: where is michael
+  expect: {says: [people], never: [learn]}
+- say: could you take the plumber to the front door
+  expect: {says: [people], never: [learn]}
+- say: bring me two apples
+  expect: {says: [one thing at a time, an apple], never: [learn]}
+- say: fetch 3 cups please
+  expect: {says: [one thing at a time, a cup], never: [learn]}
+- say: Can you grab a couple of books for me?
+  expect: {says: [one thing at a time, a book], never: [learn]}

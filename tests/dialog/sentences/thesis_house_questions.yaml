@@ -53,6 +53,8 @@ cases:
     expect: {answer: where, about: fridge, places: [kitchen]}
   - say: Where is the durian?
     expect: {answer: where, status: unknown, says: [don't know what a durian is, learn]}
+  - say: Where do towels go?
+    expect: {answer: usual_place, status: unknown, says: [don't know what towels are]}
   - say: tell me where the dictionary is
     expect: {answer: where, about: dictionary, places: [bedroom_shelf]}
   - say: I wonder where the apple is
