@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib.util
 import threading
+import time
 from collections import Counter
 from pathlib import Path
 from types import ModuleType
@@ -211,6 +212,17 @@ def test_every_knowledge_rpc_answers(remote, stub):
     assert list(asked.vars) == ["C"] and asked.rows[0].values[0].entity.name == "SaladBowl"
     assert call("Tell", kn.TellRequest(statements="is_at(hw:hammer, hw:lobby_table)")).asserted == 1
     assert call("RetractFacts", kn.RetractRequest(facts=[fact])).count == 1
+    # memory: a sighting ten minutes ago, then what each memory read makes of it
+    seen = time.time() - 600
+    event = kn.PlaceEvent(object="hw:hammer", place="hw:lobby_table", at=seen)
+    assert call("Remember", kn.RememberRequest(events=[event])).recorded == 1
+    assert call("Beliefs", ind(individual="hammer")).placements[0].place.name == "lobby_table"
+    was = call("WhereWas", kn.WhereWasRequest(individual="hammer", at=seen + 60)).placements
+    assert [p.place.name for p in was] == ["lobby_table"]
+    assert call("LastSeen", ind(individual="hammer")).placements[0].place.name == "lobby_table"
+    assert "hammer" in {p.object.name for p in call("SeenAt", kn.SeenAtRequest(individual="lobby_table")).placements}
+    assert "lobby_table" in {p.place.name for p in call("History", kn.HistoryRequest(individual="hammer")).placements
+                             if p.HasField("place")}
     service = kn.DESCRIPTOR.services_by_name["Knowledge"]
     assert called == {m.name for m in service.methods}
 
