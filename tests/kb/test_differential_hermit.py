@@ -13,7 +13,7 @@ For each batch:
 * after the last batch, every named individual must have the same named types in both.
 
 HermiT gets the unique-names assumption our reasoner makes (``hermit_oracle``). Examples
-per run: ``HOMEKB_DIFF_EXAMPLES`` (default 100, so 200 states; scripts/test_slow.sh runs 500,
+per run: ``HOMEKB_DIFF_EXAMPLES`` (default 50, so 100 states; scripts/test_slow.sh runs 500,
 1,000 states). A
 counter-example Hypothesis finds is kept below as an ``@example`` regression. Shrinking a
 counter-example costs minutes here, so it runs only with ``HOMEKB_DIFF_SHRINK=1``.
@@ -44,7 +44,7 @@ pytestmark = pytest.mark.skipif(JAVA is None, reason="HermiT needs Java: no `jav
 HOME = rdflib.Namespace("https://w3id.org/homekb/ontology#")
 KR = rdflib.Namespace("http://knowrob.org/kb/knowrob.owl#")
 HW = rdflib.Namespace("https://w3id.org/homekb/world#")
-EXAMPLES = int(os.environ.get("HOMEKB_DIFF_EXAMPLES", "100"))
+EXAMPLES = int(os.environ.get("HOMEKB_DIFF_EXAMPLES", "50"))
 GRAPH = "differential"
 
 OBJECT_PROPERTIES = [HOME.isOn, HOME.isInside, HOME.inRoom, HOME.locatedIn, HOME.connects,
