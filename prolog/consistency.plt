@@ -185,4 +185,12 @@ test(some_value_outside_the_range, Rules == [unsatisfiable_class]) :-
                                                         owl:someValuesFrom :DtFiller ] .", Vs),
     rules(Vs, Rules).
 
+test(some_value_outside_the_inverse_domain, Rules == [unsatisfiable_class]) :-
+    owl_text(":dt_w a owl:ObjectProperty . :dt_w_inv a owl:ObjectProperty ; owl:inverseOf :dt_w ;
+              rdfs:domain :DtHolder .
+              :DtHolder a owl:Class ; owl:disjointWith :DtItem . :DtItem a owl:Class .
+              :DtStore a owl:Class ; rdfs:subClassOf [ a owl:Restriction ; owl:onProperty :dt_w ;
+                                                       owl:someValuesFrom :DtItem ] .", Vs),
+    rules(Vs, Rules).
+
 :- end_tests(consistency).

@@ -13,7 +13,7 @@ For each batch:
 * after the last batch, every named individual must have the same named types in both.
 
 HermiT gets the unique-names assumption our reasoner makes (``hermit_oracle``). Examples
-per run: ``HOMEKB_DIFF_EXAMPLES`` (default 50, so 100 states; scripts/test_slow.sh runs 500,
+per run: ``HOMEKB_DIFF_EXAMPLES`` (default 100, so 200 states; scripts/test_slow.sh runs 500,
 1,000 states). A
 counter-example Hypothesis finds is kept below as an ``@example`` regression. Shrinking a
 counter-example costs minutes here, so it runs only with ``HOMEKB_DIFF_SHRINK=1``.
@@ -44,7 +44,7 @@ pytestmark = pytest.mark.skipif(JAVA is None, reason="HermiT needs Java: no `jav
 HOME = rdflib.Namespace("https://w3id.org/homekb/ontology#")
 KR = rdflib.Namespace("http://knowrob.org/kb/knowrob.owl#")
 HW = rdflib.Namespace("https://w3id.org/homekb/world#")
-EXAMPLES = int(os.environ.get("HOMEKB_DIFF_EXAMPLES", "50"))
+EXAMPLES = int(os.environ.get("HOMEKB_DIFF_EXAMPLES", "100"))
 GRAPH = "differential"
 
 OBJECT_PROPERTIES = [HOME.isOn, HOME.isInside, HOME.inRoom, HOME.locatedIn, HOME.connects,
@@ -214,6 +214,10 @@ PHASES = (tuple(Phase) if os.environ.get("HOMEKB_DIFF_SHRINK")
 @example(first=[(NEW_PROPERTY, OWL.inverseOf, HOME.inRoom), (NEW_PROPERTY, OWL.inverseOf, HOME.storagePlaceFor)],
          second=[(HW.extra_1, RDF.type, HOME.Furniture)])
 @example(first=[(HW.furniture_0, RDF.type, KR.Apple)], second=[(KR.Ball, RDFS.subClassOf, KR.Apple)])
+# a domain on the inverse of storagePlaceFor: 'Cupboard storagePlaceFor some FoodVessel' then
+# needs a FoodVessel that is a cabinet (owl_reasoner.pl impossible_value, through an inverse)
+@example(first=[(KR.storedAtPlace, RDFS.domain, KR["Cabinet-PieceOfFurniture"]),
+                (HW.furniture_2, HOME.inRoom, HW.room_1)], second=[(HW.extra_1, RDF.type, HOME.Furniture)])
 def test_same_consistency_and_types_as_hermit(kb, oracle, first, second):
     kb.drop_graph(GRAPH)
     accepted: list[tuple] = []
