@@ -727,40 +727,35 @@ needs_a_value(exactly(N, P, D), P, D) :- N >= 1.
 needs_a_value(value(P, V), P, oneof([V])) :- atom(V).
 
 % impossible_value(+C, +P, +D): no instance of C can have a P value in D: the
-% value would be in a range of P (or of a super-property, or a domain of its
-% inverse) disjoint with D, or the instance in a domain (or the inverse's range)
-% disjoint with C.
+% value would be in a class every value of P is in, disjoint with D, or the
+% instance in a class every subject of P is in, disjoint with C.
 impossible_value(_, P, D) :-
-    atom(P),
-    subproperty_of(P, P2),
-    rdf(P2, rdfs:range, R0),
-    object_property(P2),
-    rdf_expr(R0, R),
     D \= oneof(_),
+    value_class(P, R),
     ce_disjoint(D, R).
 impossible_value(C, P, _) :-
-    atom(P),
-    subproperty_of(P, P2),
-    rdf(P2, rdfs:domain, D0),
-    rdf_expr(D0, Dom),
+    subject_class(P, Dom),
     ce_disjoint(class(C), Dom).
-% through an inverse Q of P: a value of P is in Q's domain, the instance in Q's range
-impossible_value(_, P, D) :-
+
+% value_class(+P, -R): every value of P is in R: the range of P or of a
+% super-property, or the domain of the inverse of one.
+value_class(P, R) :-
     atom(P),
     subproperty_of(P, P2),
-    inverse_prop(P2, Q),
-    rdf(Q, rdfs:domain, R0),
-    rdf_expr(R0, R),
-    D \= oneof(_),
-    ce_disjoint(D, R).
-impossible_value(C, P, _) :-
+    (   rdf(P2, rdfs:range, R0), object_property(P2)
+    ;   inverse_prop(P2, Q), rdf(Q, rdfs:domain, R0)
+    ),
+    rdf_expr(R0, R).
+
+% subject_class(+P, -Dom): every subject of P is in Dom: the domain of P or of a
+% super-property, or the range of the inverse of one.
+subject_class(P, Dom) :-
     atom(P),
     subproperty_of(P, P2),
-    inverse_prop(P2, Q),
-    rdf(Q, rdfs:range, D0),
-    object_property(Q),
-    rdf_expr(D0, Dom),
-    ce_disjoint(class(C), Dom).
+    (   rdf(P2, rdfs:domain, D0)
+    ;   inverse_prop(P2, Q), rdf(Q, rdfs:range, D0), object_property(Q)
+    ),
+    rdf_expr(D0, Dom).
 
 		 /*******************************
 		 *           ANSWERS            *
