@@ -8,6 +8,7 @@ the place not chosen is where the robot looks next.
 from __future__ import annotations
 
 from homekb.api.questions.base import Question, QuestionType, Truth
+from homekb.api.questions.english import be, them
 
 
 def ago(seconds: float) -> str:
@@ -27,7 +28,7 @@ def ask(about: str, said_place: str, said_relation: str, who: str, seen_place: s
     """``first``: "seen" or "said", the place offered first (the better-ranked belief).
     The options are the two places, the one offered first first."""
     you = "You said" if who in ("", "user", "you") else f"{who} said"
-    text = (f"{you} the {about} is {said_relation} the {said_place}; I saw it {seen_relation} the "
+    text = (f"{you} the {about} {be(about)} {said_relation} the {said_place}; I saw {them(about)} {seen_relation} the "
             f"{seen_place} {ago(seen_ago)}. Shall I look {seen_relation if first == 'seen' else said_relation} "
             f"the {seen_place if first == 'seen' else said_place} first?")
     options = (seen_place, said_place) if first == "seen" else (said_place, seen_place)
