@@ -12,7 +12,7 @@ import pytest
 
 from homekb.api.questions import (TYPES, ScriptedUser, ask_aspect, ask_class, ask_did_you_mean, ask_general_pos,
                                   ask_options_pos, ask_specific_pos, ask_where_else, numbered, restate)
-from homekb.api.questions import class_, options_pos
+from homekb.api.questions import class_, memory_conflict, options_pos
 from homekb.api.questions.english import a, be, is_mass, is_plural, it, there_is_no
 from homekb.dialog.interpret import Interpreter
 
@@ -70,6 +70,7 @@ def _templates(noun: str) -> list:
         options_pos.ask_which_place("shelf", ["bedroom", "living room"], about),
         ask_specific_pos(about, "living room"), ask_specific_pos(about, "living room", ["sofa", "armchair"]),
         ask_where_else(about), ask_where_else(about, f"I do not see {about} on the table."),
+        memory_conflict.ask(noun, "coffee table", "on", "user", "sofa", "on", 600.0, "seen"),
     ]
     asked += [restate(q) for q in asked[:1]] + [numbered(q) for q in asked if q.options]
     return asked

@@ -32,7 +32,8 @@ ASKED = [
 
 
 def test_labels_are_the_types_in_table_order():
-    assert LABELS == ("aspect", "class", "general_pos", "options_pos", "specific_pos", "where_else")
+    assert LABELS == ("aspect", "class", "general_pos", "options_pos", "specific_pos", "where_else",
+                      "memory_conflict")
     assert all(TYPES[label].label == label for label in LABELS)
 
 

@@ -1,8 +1,9 @@
 """Questions the robot asks (thesis Table 2.3) and the users who answer them.
 
 A question has a label (aspect, class, general_pos, options_pos, specific_pos,
-did_you_mean for a word close to one the KB knows, or where_else when the robot did not
-see the object where it expected), its text filled
+did_you_mean for a word close to one the KB knows, where_else when the robot did not
+see the object where it expected, or memory_conflict when what a user said and what the
+robot saw disagree), its text filled
 with KB concepts, the type of answer it expects, and the options it offers. Each
 question type is one module of this package (its templates, the answer types it
 expects, how a truthful simulated user answers it) and one entry of ``TYPES``. Users
@@ -12,7 +13,8 @@ are anything with ``answer(question) -> str | None``: a scripted list, a termina
 
 from __future__ import annotations
 
-from homekb.api.questions import aspect, class_, did_you_mean, general_pos, options_pos, specific_pos, where_else
+from homekb.api.questions import (aspect, class_, did_you_mean, general_pos, memory_conflict, options_pos, specific_pos,
+                                  where_else)
 from homekb.api.questions.base import Question, QuestionType, Truth, at_its_place, join_or, numbered, restate
 from homekb.api.questions.users import KeyedUser, ScriptedUser, TerminalUser, User, scripted
 
@@ -24,12 +26,13 @@ __all__ = [
 
 TYPES: dict[str, QuestionType] = {t.label: t for t in (
     aspect.TYPE, class_.TYPE, did_you_mean.TYPE, general_pos.TYPE, options_pos.TYPE, specific_pos.TYPE, where_else.TYPE,
+    memory_conflict.TYPE,
 )}
 """Every question type of a command dialog, by label."""
 
 LABELS = tuple(label for label in TYPES if label != "did_you_mean")
-"""The labels of thesis Table 2.3's types and where_else, in table order (what an episode
-file's answers are keyed by); did_you_mean, asked about a word before any of them, is in
+"""The labels of thesis Table 2.3's types, where_else and memory_conflict (issue 16), in table
+order (what an episode file's answers are keyed by); did_you_mean, asked about a word before any of them, is in
 ``TYPES`` but not here."""
 
 ask_aspect = aspect.ask
