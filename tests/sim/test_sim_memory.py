@@ -75,3 +75,15 @@ def test_a_bad_move_is_named_with_its_place_in_the_file(tmp_path, moves, message
     with pytest.raises(EpisodeError) as exc:
         load_episode(path)
     assert message in str(exc.value) and "commands[0].moves" in str(exc.value)
+
+
+def test_an_episode_keys_an_answer_to_the_memory_conflict_question(tmp_path):
+    # memory_conflict is a question label: an episode's keyed user answers it (no: look
+    # where the user said first); an unknown label is still refused.
+    path = tmp_path / "keyed.yaml"
+    path.write_text("episode: keyed\nworld: thesis_house\ncommands:\n  - say: Find the soda.\n"
+                    "    user: {keyed: {memory_conflict: [no], where_else: [on the sideboard]}}\n")
+    assert load_episode(path).commands[0].user.keyed["memory_conflict"] == ("no",)
+    path.write_text(path.read_text().replace("memory_conflict", "memory_conflct"))
+    with pytest.raises(EpisodeError, match="did you mean 'memory_conflict'"):
+        load_episode(path)
