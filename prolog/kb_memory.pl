@@ -270,23 +270,19 @@ rank(Pairs, Ranked) :-
 
 %   open_state(+O, -Open): the open placements of O, with its now triples that
 %   no open placement accounts for as virtual `stated` ones (Node new(stated)).
+%   open_state_stored/2 finds the open nodes in the triples instead of the keys
+%   (the write path: the keys it would build go stale with the write anyway).
 open_state(O, Open) :-
     object_keys(O, Keys),
-    findall(P, ( member(key(_, none, _, N, _, _, 1), Keys),
-                 node_placement(N, O, P), open_placement(P) ), Stored),
-    findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
-            ( now_triple(O, Rel, Place),
-              \+ memberchk(pl(_, _, Rel, Place, _, _, _, _, _, _, _, _), Stored),
-              default_confidence(stated, C) ),
-            Virtual0),
-    sort(Virtual0, Virtual),
-    append(Stored, Virtual, Open).
+    findall(N, member(key(_, none, _, N, _, _, 1), Keys), Ns),
+    open_state(O, Ns, Open).
 
-%   open_state_stored(+O, -Open): as open_state/2, from the triples (the write
-%   path: the keys it would build go stale with the write anyway).
 open_state_stored(O, Open) :-
-    findall(P, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _),
-                 node_placement(N, O, P), open_placement(P) ), Stored),
+    findall(N, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _) ), Ns),
+    open_state(O, Ns, Open).
+
+open_state(O, Nodes, Open) :-
+    findall(P, ( member(N, Nodes), node_placement(N, O, P), open_placement(P) ), Stored),
     findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
             ( now_triple(O, Rel, Place),
               \+ memberchk(pl(_, _, Rel, Place, _, _, _, _, _, _, _, _), Stored),
