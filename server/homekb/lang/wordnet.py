@@ -9,11 +9,68 @@ The data is Debian's WordNet 3.0, copied into ``.venv/nltk_data/corpora/wordnet/
 from __future__ import annotations
 
 import functools
+import io
 import warnings
 
 from homekb.paths import NLTK_DATA_DIR
 
 __all__ = ["lemma", "wordnet"]
+
+
+class _Lines:
+    """A WordNet data file read by byte offset, as NLTK's reader uses it (seek, tell,
+    readline, discard_line), without NLTK's pure-Python seekable decoder: WordNet 3.0's
+    files are ASCII, so a byte offset is a character offset. Loading the reader through
+    NLTK's stream took 13-17 s on the shared cores; through this, about 3 s."""
+
+    def __init__(self, path: str) -> None:
+        self.name = path
+        self._f = io.open(path, "rb")
+
+    def readline(self) -> str:
+        return self._f.readline().decode("utf-8")
+
+    def discard_line(self) -> None:
+        self._f.readline()
+
+    def read(self, size: int = -1) -> str:
+        return self._f.read(size).decode("utf-8")
+
+    def seek(self, offset: int, whence: int = 0) -> int:
+        return self._f.seek(offset, whence)
+
+    def tell(self) -> int:
+        return self._f.tell()
+
+    def __iter__(self):
+        for line in self._f:
+            yield line.decode("utf-8")
+
+    def close(self) -> None:
+        self._f.close()
+
+    def __enter__(self) -> "_Lines":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def _reader_class():
+    from nltk.corpus.reader.wordnet import WordNetCorpusReader
+
+    class _Reader(WordNetCorpusReader):
+        """NLTK's reader with plain byte-offset files (``_Lines``), and no mapping of the
+        data onto WordNet 3.0 for the Open Multilingual Wordnet: it is 3.0, and no OMW is
+        installed, but NLTK builds the map anyway (index.sense read twice, 4-8 s)."""
+
+        def open(self, file):
+            return _Lines(self._root.join(file).path)
+
+        def map_wn(self, version="wordnet"):
+            return None
+
+    return _Reader
 
 
 @functools.cache
@@ -23,7 +80,6 @@ def wordnet():
     Raises RuntimeError, naming the folder looked in, when setup has not installed the data.
     """
     import nltk
-    from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
     root = NLTK_DATA_DIR / "corpora" / "wordnet"
     if not (root / "lexnames").is_file() or not (root / "data.noun").is_file():
@@ -36,7 +92,7 @@ def wordnet():
         with warnings.catch_warnings():
             # No Open Multilingual Wordnet is installed: English only, which is what we want.
             warnings.filterwarnings("ignore", message=".*multilingual functions are not available.*")
-            return WordNetCorpusReader(pointer, None)
+            return _reader_class()(pointer, None)
     except (LookupError, OSError) as exc:
         raise RuntimeError(
             f"WordNet data not found in {root} ({exc.__class__.__name__}: "
