@@ -30,7 +30,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from homekb.api import errors
 from homekb.api.goals import Interpretation, Referent
 from homekb.api.home_answer import AnswerItem, HomeAnswer
 from homekb.api.questions import User, did_you_mean
@@ -408,10 +407,7 @@ class HomeQuestions:
         """Who says the thing is where the KB believes it now: the user ("you told me so ten
         minutes ago") or the robot ("I saw it there just now"), from the memory's best
         belief (``KnowledgeBase.beliefs``); nothing for the house's description as given."""
-        try:
-            beliefs = self.kb.beliefs(obj.iri)
-        except (errors.KBError, AttributeError):  # a KB without memory: the facts alone
-            return found, ""
+        beliefs = self.grounder.facts.of(obj).beliefs  # the facts carry the memory's beliefs, best first
         best = next((b for b in beliefs if b.place is not None and b.is_open), None)
         if best is None or best.source not in ("said", "saw"):
             return found, ""

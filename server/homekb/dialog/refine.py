@@ -160,6 +160,9 @@ class Refiner:
         unknown = [h.obj for h in hyps if h.how == "unknown"]
         if unknown:
             self.record.add("infer", "No known or usual place for " + _labels(unknown))
+        # every place a hypothesis names, in one call: the plan moves to one of them and the
+        # questions name their rooms (one call each, else)
+        facts.prefetch([h.place for h in hyps if h.place is not None])
         return hyps
 
     def _restrict_to_source(self, hyps: list[Hyp], ref: Referent, source: Referent) -> list[Hyp]:

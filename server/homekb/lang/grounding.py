@@ -103,6 +103,8 @@ class Grounder:
     _supers: dict[str, set[str]] = field(default_factory=dict)
     _plurals: dict[str, Entity] | None = None
     _lexicon: list[tuple[str, str, str]] | None = None
+    #: words -> the individuals they name, as looked up by ``_one_named`` (not asked twice)
+    _known_individuals: dict[str, list[Entity]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.facts is None:
@@ -115,6 +117,10 @@ class Grounder:
         if np.location is not None:
             located = self.ground(np.location.phrase, "location")
         words = np.text
+        if np.use is None and np.determiner in (None, "the", "my", "this", "that"):
+            one = self._one_named(np, role, located)
+            if one is not None:
+                return one
         entities, singular = self._lookup(words) if np.use is None else (self._candidates(words), None)
         said_plural = singular is not None
         if said_plural:
@@ -164,6 +170,24 @@ class Grounder:
         thing = (individuals or classes)[0]
         raise WrongType(f"the {words} {english.be(words)} not {what}" if individuals
                         else f"{plural(words)} are not {what}", details=thing)
+
+    def _one_named(self, np: NounPhrase, role: str, located: Referent | None) -> Referent | None:
+        """A definite phrase that names exactly one individual of the role's type ("the
+        book", "the kitchen"): its referent, from the individuals' names and facts alone
+        (two calls to the KB). The classes of the same name are not looked up: the full
+        search would choose that individual anyway. None when it does not apply."""
+        individuals = self.kb.candidates(np.text, kind="individual")
+        if not individuals:
+            return None
+        self._known_individuals[np.text] = individuals
+        self.facts.prefetch(individuals)
+        allowed = ROLE_TYPES[role][0]
+        members = tuple(e for e in individuals if self._fits(e, allowed))
+        if located is not None:
+            members = self._filter_located(members, located) or members
+        if len(members) != 1:
+            return None
+        return Referent(np.text, "individual", members[0], members, role, located, True)
 
     # ------------------------------------------------------------------ unknown words
 
@@ -252,8 +276,11 @@ class Grounder:
         return self._plurals.get(" ".join(words.lower().split()))
 
     def _candidates(self, words: str) -> list[tuple[Entity, str]]:
-        return [(e, kind) for kind in ("individual", "class")
-                for e in self.kb.candidates(words, kind=kind)]
+        individuals = self._known_individuals.get(words)
+        if individuals is None:
+            individuals = self.kb.candidates(words, kind="individual")
+        return [(e, "individual") for e in individuals] + \
+            [(e, "class") for e in self.kb.candidates(words, kind="class")]
 
     def _fits(self, e: Entity, allowed: tuple[str, ...]) -> bool:
         return any(self._member(e.iri, cls, e) for cls in allowed)

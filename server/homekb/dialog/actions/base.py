@@ -17,10 +17,14 @@ from homekb.api.goals import Goal, Interpretation, Referent
 from homekb.api.plan import Subtask
 from homekb.api.questions.english import be, is_plural, them
 from homekb.api.types import Entity
+from homekb.api.vocab import HW_NS
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang.factcache import FactCache
 from homekb.lang.grounding import plural as plural_of
+
+#: the individual a world file's ``person:`` makes: who "bring" and "deliver" hand things to
+PERSON = HW_NS + "person"
 
 
 @dataclass
@@ -175,7 +179,7 @@ class Planner:
         """The person to hand things to; a house whose world file has no ``person:`` makes
         "bring" fail with a message, not with the KB's NotFound."""
         try:
-            return self.kb.get_one_individual("hw:person")
+            return self.facts.of(Entity(PERSON, "person", "person")).entity
         except errors.NotFound:
             raise TaskFailed("I don't know where you are: this house has no person "
                              "(the world file's 'person:')") from None
