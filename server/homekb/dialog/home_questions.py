@@ -32,16 +32,15 @@ from typing import Protocol
 
 from homekb.api.goals import Interpretation, Referent
 from homekb.api.home_answer import AnswerItem, HomeAnswer
-from homekb.api.questions import User, did_you_mean
+from homekb.api.questions import User
 from homekb.api.questions.memory_conflict import ago
-from homekb.api.steps import Exchange
 from homekb.api.types import Entity, Facts
 from homekb.api.vocab import HOME_NS
+from homekb.dialog.confirm import confirm_word
 from homekb.dialog.home_words import (a, are, count_phrase, is_container, is_mass, is_plural, join_and, join_or_words, plural_of,
                                       upper_first)
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang import scope
-from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.grounding import Grounder, GroundingError, UnknownWord, WrongType
 from homekb.lang.phrases import NounPhrase
 from homekb.lang.query import MAX_ROWS
@@ -230,22 +229,7 @@ class HomeQuestions:
         suggestion = self.grounder.suggest(words, role)
         if suggestion is None or self.user is None:
             return None
-        question = did_you_mean.ask(words, suggestion)
-        for _ in range(2):
-            text = self.user.answer(question)
-            self.result.record.transcript.append(Exchange(question.label, question.text, text))
-            self._step("ask", f'Ask "{question.text}" Answer: "{text}"' if text is not None
-                       else f'Ask "{question.text}" (no answer)')
-            if text is None:
-                return None
-            try:
-                answer = parse_answer(text, expects="yes_no")
-            except AnswerSyntaxError:
-                answer = None
-            if answer is not None and answer.kind in ("yes", "no"):
-                return suggestion if answer.kind == "yes" else None
-            question = dataclasses.replace(question, text=f"Please say yes or no: did you mean the {suggestion}?")
-        return None
+        return suggestion if confirm_word(self.user, self.result.record, words, suggestion) else None
 
     def _is_person(self, np: NounPhrase) -> bool:
         return any(self.kb.individual_belongs_to_class(e.iri, PERSON)

@@ -7,7 +7,8 @@ everywhere (``homekb.api.questions.english``: the head word's spelling, and a li
 uncountable nouns of a home), so an answer and a question of the robot agree; here is
 what answers need beside: counts, lists, bare nouns in a list ("milk and an apple"), and
 whether a piece of furniture holds things in it or on it (for its default places, which
-no isOn / isInside fact says).
+no isOn / isInside fact says). Number, articles and agreement are ``english``'s, not
+rewritten here: ``a`` is ``english.a`` without its "some", ``are`` is ``english.be``.
 """
 
 from __future__ import annotations
@@ -19,14 +20,9 @@ __all__ = ["CONTAINER_WORDS", "a", "are", "count_phrase", "is_container", "is_ma
            "join_or_words", "plural_of", "the", "upper_first"]
 
 
-def is_plural(label: str) -> bool:
-    """"keys", "chips", "toiletries"; not "glass", "bag of chips" (``api.questions.english``)."""
-    return english.is_plural(label)
-
-
-def is_mass(label: str) -> bool:
-    """"milk", "orange juice"; not "bottle of wine" (``api.questions.english``)."""
-    return english.is_mass(label)
+is_plural = english.is_plural
+is_mass = english.is_mass
+are = english.be
 
 
 #: furniture one puts things in, not on ("in the fridge", "in the kitchen cabinet")
@@ -47,15 +43,9 @@ def the(label: str) -> str:
 
 
 def a(label: str) -> str:
-    """"a cup", "an apple", "milk" (a mass noun), "keys" (a plural)."""
-    if is_mass(label) or is_plural(label):
-        return label
-    return f"{'an' if label[:1].lower() in 'aeiou' else 'a'} {label}"
-
-
-def are(label: str) -> str:
-    """The verb that agrees with a label: "is" or "are"."""
-    return "are" if is_plural(label) else "is"
+    """"a cup", "an apple"; in an answer's lists a mass noun or a plural is bare: "milk",
+    "keys" (``english.a`` without its "some")."""
+    return english.a(label, some=False)
 
 
 def count_phrase(n: int, label: str) -> str:

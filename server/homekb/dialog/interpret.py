@@ -27,16 +27,15 @@ from dataclasses import dataclass
 
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation, Keyword, Referent
-from homekb.api.questions import User, did_you_mean
-from homekb.api.steps import Exchange
+from homekb.api.questions import User
 from homekb.api.types import Entity
 from homekb.dialog.actions import ACTIONS, Planner
+from homekb.dialog.confirm import confirm_word
 from homekb.api.plan import Subtask
 from homekb.api.questions.english import be
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang import scope
-from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.commands import (Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, parse_command,
                                   resolve_pronouns)
 from homekb.lang.grounding import Grounder, GroundingError, UnknownUse, UnknownWord, WrongType
@@ -242,7 +241,7 @@ class Interpreter:
         grounder = Grounder(self.kb)
 
         def confirm(said: str, suggestion: str) -> bool:
-            return _confirm(user, result, said, suggestion)
+            return confirm_word(user, result.record, said, suggestion)
 
         try:
             result.goals = parse_goals(self.kb, text, grounder, confirm, earlier)
@@ -265,27 +264,3 @@ class Interpreter:
         result.ok = True
         result.message = "Done: " + "; ".join(dict.fromkeys(g.text for g in result.goals))
         return result
-
-
-def _confirm(user: User, result: Interpretation, said: str, suggestion: str) -> bool:
-    """Ask "Did you mean the <suggestion>?" (once more, saying yes or no, when the answer was
-    neither); True only for a yes."""
-    question = did_you_mean.ask(said, suggestion)
-    for attempt in range(2):
-        text = user.answer(question)
-        result.record.transcript.append(Exchange(question.label, question.text, text))
-        result.record.add("ask", f'Ask "{question.text}" Answer: "{text}"' if text is not None
-                          else f'Ask "{question.text}" (no answer)')
-        if text is None:
-            return False
-        try:
-            answer = parse_answer(text, expects="yes_no")
-        except AnswerSyntaxError:
-            answer = None
-        if answer is not None and answer.kind in ("yes", "no"):
-            return answer.kind == "yes"
-        if answer is not None and answer.phrase is not None and answer.phrase.text == suggestion:
-            return True  # "yes, the bottle of wine" / "the bottle of wine"
-        question = dataclasses.replace(question, text=f'Please say yes or no: did you mean the {suggestion}, '
-                                       f'not the "{said}"?')
-    return False

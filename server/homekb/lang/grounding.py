@@ -22,6 +22,7 @@ from homekb.api.types import Entity
 from homekb.api.vocab import HOME_NS
 from homekb.lang.commands import NounPhrase
 from homekb.lang.factcache import FactCache
+from homekb.lang.spelling import nearness
 
 HOME = HOME_NS
 GRASPABLE = HOME + "GraspableObject"
@@ -225,23 +226,19 @@ class Grounder:
 
     def suggest(self, words: str, role: str) -> str | None:
         """The name of the KB's lexicon nearest to ``words`` (a misspelling, a near miss:
-        "bottel of wine" -> "bottle of wine") that names something of the ``role``'s type,
-        or None. Nearness is the edit distance with transpositions (NLTK), at most one
-        edit for a short word and two for a longer one; ties go to the closer length."""
-        from nltk.metrics.distance import edit_distance
-
+        "bottel of wine" -> "bottle of wine"; a word spelt as heard: "bokks" -> "book")
+        that names something of the ``role``'s type, or None. Near by letters (edit
+        distance with transpositions: one edit up to six letters, two above) or alike in
+        sound (``homekb.lang.spelling``); by letters first, ties to the closer length."""
         said = " ".join(words.lower().split())
-        limit = 1 if len(said) <= 6 else 2
-        if len(said) < 4:
+        if len(said) < 3:
             return None
-        scored: list[tuple[int, int, str]] = []
+        scored: list[tuple[tuple[int, int, int], str]] = []
         for key in {k for k, _iri, _kind in self.lexicon()}:
-            if abs(len(key) - len(said)) > limit or key == said:
-                continue
-            d = edit_distance(said, key, transpositions=True)
-            if d <= limit:
-                scored.append((d, abs(len(key) - len(said)), key))
-        for _d, _len, key in sorted(scored):
+            near = nearness(said, key)
+            if near is not None:
+                scored.append((near, key))
+        for _near, key in sorted(scored):
             try:
                 self.ground(NounPhrase(key, "the"), role)
             except GroundingError:

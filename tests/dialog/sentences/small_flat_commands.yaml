@@ -270,3 +270,20 @@ cases:
     goals:
     - action: bring
       object: towel
+# words spelt as they sound: "Did you mean the stapler?", the plan only after a yes
+- say: Bring me the stapplar
+  answers:
+  - 'yes'
+  expect:
+    goals:
+    - action: bring
+      object: stapler
+    objects:
+    - stapler
+- say: find the banaana
+  answers:
+  - yes please
+  expect:
+    goals:
+    - action: find
+      object: banana

@@ -23,6 +23,9 @@ cases:
     expect: {answer: where, about: novel, places: [nightstand], status: known}
   - say: Where is the towel?
     expect: {answer: where, about: towel, places: [bathroom_shelf], status: known}
+  - say: where is the spunge
+    answers: ['yes']
+    expect: {answer: where, about: sponge, places: [sink_cabinet], status: known}
   - say: where is the rag
     expect: {answer: where, about: rag, places: [worktop], status: known}
   - say: Where can I find the milk?

@@ -553,3 +553,30 @@ cases:
     goals:
     - action: bring
       object: bread
+# words spelt as they sound (a phonetic key, not only the letters): asked, never corrected
+- say: Find the bokks
+  answers:
+  - 'yes'
+  - in the bedroom
+  expect:
+    goals:
+    - action: find
+      object: book
+    places:
+    - bedroom_shelf
+- say: could you fetch me the kup
+  answers:
+  - yeah
+  - the red one
+  expect:
+    objects:
+    - red_cup
+- say: hand me the fone
+  answers:
+  - 'yes'
+  expect:
+    # the cellphone's place is unknown: the plan then asks where, unanswered here
+    ok: false
+    goals:
+    - action: bring
+      object: cellphone

@@ -68,6 +68,9 @@ cases:
   - say: Where's the remote controll?
     answers: [yes please]
     expect: {answer: where, about: remote_control, places: [coffee_table]}
+  - say: where is the kup
+    answers: ['yes']
+    expect: {answer: where, places: [dining_table, kitchen_table], says: [2 cups]}
   - say: Where is Michael?
     expect: {ok: false, says: [people]}
 

@@ -49,10 +49,12 @@ def is_mass(label: str) -> bool:
     return _head(label) in MASS_NOUNS and "of" not in label.lower().split()[1:]
 
 
-def a(label: str) -> str:
-    """The label with its indefinite article: "a cup", "an apple", "some milk", "some keys"."""
+def a(label: str, some: bool = True) -> str:
+    """The label with its indefinite article: "a cup", "an apple", "some milk", "some keys".
+    ``some=False`` leaves a mass noun or a plural bare, as in a list: "milk and an apple",
+    "there are keys and a cup"."""
     if is_mass(label) or is_plural(label):
-        return f"some {label}"
+        return f"some {label}" if some else label
     first = label.lower()
     vowel = first[:1] in "aeiou" and not first.startswith(("uni", "use", "usu", "one", "eu"))
     return f"{'an' if vowel or first.startswith(('hour', 'honest')) else 'a'} {label}"
