@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import io
+import re
 import warnings
 
 from homekb.paths import NLTK_DATA_DIR
@@ -56,8 +57,24 @@ class _Lines:
         self.close()
 
 
+class _TrustedRegex:
+    """What NLTK's WordNet reader calls its ``redos`` module for, by the standard ``re``.
+    The reader runs those patterns only on WordNet's own files (a synset's gloss, its
+    lemma names, the licence line), never on a user's text; NLTK's ReDoS guard puts each
+    call under a timer, 1 ms a synset, which made reading the 15,000 kinds of "organism"
+    take 17 s."""
+
+    sub = staticmethod(re.sub)
+    findall = staticmethod(re.findall)
+    match = staticmethod(re.match)
+    search = staticmethod(re.search)
+
+
 def _reader_class():
+    import nltk.corpus.reader.wordnet as nltk_wordnet
     from nltk.corpus.reader.wordnet import WordNetCorpusReader
+
+    nltk_wordnet.redos = _TrustedRegex  # see _TrustedRegex: WordNet's data only
 
     class _Reader(WordNetCorpusReader):
         """NLTK's reader with plain byte-offset files (``_Lines``), and no mapping of the
