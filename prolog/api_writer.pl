@@ -1,6 +1,6 @@
 :- module(api_writer,
           [ writer_submit/2,        % +Id, +RequestJSON
-            writer_done/1,          % -Done: list of done(Id, ResponseJSON, Sync)
+            writer_next/3,          % -Id, -ResponseJSON, -Sync
             writer_stop/0
           ]).
 /** <module> Writes on a Prolog thread of their own, so reads go on meanwhile
@@ -11,7 +11,7 @@ reads itself. rdf_db transactions are isolated: while a write is applied and
 checked here, reads on the engine thread see the store as it was before it,
 and after the commit as it is (kb_sync/0 drops their tabled answers then).
 Tables are private to each thread, so the check here never disturbs the
-readers' tables. Python collects the answers with writer_done/1.
+readers' tables. Python collects the answers with writer_next/3.
 */
 
 :- use_module(library(lists)).
@@ -25,20 +25,12 @@ writer_submit(Id, Request) :-
     ensure_writer,
     thread_send_message(homekb_writer, job(Id, Request)).
 
-%!  writer_done(-Done) is det.
+%!  writer_next(-Id, -Response, -Sync) is semidet.
 %
-%   The answers finished since the last call: done(Id, Response, Sync),
-%   Sync as api/3 gives it. Never waits.
-writer_done(Done) :-
-    (   catch(message_queue_property(homekb_writer_done, size(_)), _, fail)
-    ->  collect(Done)
-    ;   Done = []
-    ).
-
-collect([D|Ds]) :-
-    thread_get_message(homekb_writer_done, D, [timeout(0)]), !,
-    collect(Ds).
-collect([]).
+%   One answer finished since the last call: the request's Id, its Response
+%   and Sync as api/3 gives them. Fails when there is none; never waits.
+writer_next(Id, Response, Sync) :-
+    catch(thread_get_message(homekb_writer_done, done(Id, Response, Sync), [timeout(0)]), _, fail).
 
 %!  writer_stop is det.
 %

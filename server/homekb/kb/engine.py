@@ -4,7 +4,8 @@ pyswip is not thread-safe (pyswip #3, #120, #126, #140), so every call into
 Prolog goes through a single owner thread that serves a queue; callers on any
 thread get the answer through a future. Requests and answers cross as JSON
 text, which Prolog parses as data (prolog/homekb_api.pl): no text ever becomes
-Prolog source.
+Prolog source. The crossing itself is SWI-Prolog's C interface, text in and
+text out (kb/prolog_door.py), not pyswip's term objects.
 
 A write comes back from Prolog with the journal file it appended to; its
 caller is answered only after that file is fsync'd. The fsync runs on a second
@@ -34,6 +35,7 @@ from typing import Any
 
 from homekb.api import errors
 from homekb.api.protocol import read_only_prolog_methods
+from homekb.kb.prolog_door import PrologDoor
 from homekb.paths import PROLOG_DIR
 
 _STOP = object()
@@ -88,50 +90,33 @@ class PrologEngine:
 
     def _serve(self) -> None:
         try:
-            from pyswip import Atom, Functor, Prolog, Query, Variable
+            from pyswip import Prolog
 
             prolog = Prolog()
             for _ in prolog.query("set_prolog_flag(verbose_load, silent)"):
                 pass
             prolog.consult(str(PROLOG_DIR / "homekb.pl"))
-            colon = Functor(":", 2)
-            call = Functor("call", 1)  # Query needs a plain goal, not Module:Goal
-            api = Functor("api", 3)
-            module = "homekb_api"
+            api = PrologDoor("homekb_api", "api", 3)
+            submit = PrologDoor("api_writer", "writer_submit", 2)
+            next_done = PrologDoor("api_writer", "writer_next", 3)
+            stop_writer = PrologDoor("api_writer", "writer_stop", 0)
         except BaseException as exc:  # the engine cannot start: tell the constructor
             self._ready.set_exception(exc)
             return
         self._ready.set_result(True)
-        submit, done_of = Functor("writer_submit", 2), Functor("writer_done", 1)
         writes: dict[int, Future] = {}
         ids = itertools.count(1)
 
-        def run(functor, *args, where: str = module) -> list:
-            """Call ``where:functor(args...)``; the values its Variable arguments have in the
-            first solution."""
-            q = Query(call(colon(where, functor(*args))))
-            try:
-                if not q.nextSolution():
-                    raise errors.EngineError("the reasoner found no answer")
-                return [a.value for a in args if isinstance(a, Variable)]
-            finally:
-                q.closeQuery()
-
-        def text(term) -> str:
-            return term.value if isinstance(term, Atom) else str(term)
-
-        def answer(future: Future, response, sync) -> None:
-            journal = text(sync)
+        def answer(future: Future, response: str, journal: str) -> None:
             if journal == "none":
-                future.set_result(text(response))
+                future.set_result(response)
             else:
-                self._durable.submit(journal, future, text(response))
+                self._durable.submit(journal, future, response)
 
         def collect() -> None:
-            (done,) = run(done_of, Variable(), where="api_writer")
-            for item in done:  # done(Id, Response, Sync)
-                ident, response, sync = item.args
-                answer(writes.pop(int(ident)), response, sync)
+            while (done := next_done()) is not None:
+                ident, response, journal = done
+                answer(writes.pop(int(ident)), str(response), str(journal))
 
         while True:
             try:  # while writes are out, look for their answers between reads
@@ -142,8 +127,8 @@ class PrologEngine:
                 while writes:
                     collect()
                     time.sleep(0.001)
-                run(Functor("writer_stop", 0), where="api_writer")
-                self._shutdown(Query, Functor, call, colon, module, api, Variable)
+                stop_writer()
+                self._shutdown(api)
                 break
             if item is not None:
                 request, future, is_read = item
@@ -151,11 +136,14 @@ class PrologEngine:
                     ident = next(ids)
                     try:
                         if is_read:
-                            response, sync = run(api, _utf8_string(request), Variable(), Variable())
-                            answer(future, response, sync)
+                            out = api(request)
+                            if out is None:
+                                raise errors.EngineError("the reasoner found no answer")
+                            answer(future, str(out[0]), str(out[1]))
                         else:
                             writes[ident] = future
-                            run(submit, ident, _utf8_string(request), where="api_writer")
+                            if submit(ident, request) is None:
+                                raise errors.EngineError("the writer thread did not take the request")
                     except BaseException as exc:
                         writes.pop(ident, None)
                         future.set_exception(exc)
@@ -167,18 +155,13 @@ class PrologEngine:
                         future.set_exception(errors.EngineError(f"the writer thread failed: {exc}"))
                     writes.clear()
 
-
     @staticmethod
-    def _shutdown(Query, Functor, call, colon, module, api, Variable) -> None:
+    def _shutdown(api: PrologDoor) -> None:
         """Detach the data directory and shut Prolog down from the thread that started it."""
         from pyswip.core import _lib
 
         try:
-            q = Query(call(colon(module, api('{"m": "close", "a": {}}', Variable(), Variable()))))
-            try:
-                q.nextSolution()
-            finally:
-                q.closeQuery()
+            api(b'{"m": "close", "a": {}}')
         finally:
             _lib.PL_cleanup(0)  # this thread initialised Prolog, so it must clean it up
 
@@ -240,21 +223,6 @@ class _Durability:
             fd = self._fds[journal] = os.open(journal, os.O_RDONLY)
         os.fsync(fd)
 
-
-def _utf8_string(data: bytes):
-    """UTF-8 ``data`` as a Prolog string term (pyswip's own conversion of a Python str is
-    Latin-1, which cannot carry every character a user may type)."""
-    from pyswip.core import PL_new_term_ref, PL_put_chars
-    from pyswip.easy import Term
-
-    ref = PL_new_term_ref()
-    if not PL_put_chars(ref, _PL_STRING | _REP_UTF8, len(data), data):
-        raise errors.EngineError("could not pass the request to Prolog")
-    return Term(ref)
-
-
-_PL_STRING = 6          # SWI-Prolog.h: PL_STRING
-_REP_UTF8 = 0x00100000  # SWI-Prolog.h: REP_UTF8
 
 _engine: PrologEngine | None = None
 _engine_lock = threading.Lock()
