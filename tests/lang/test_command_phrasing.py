@@ -166,3 +166,15 @@ def test_a_misspelt_verb_is_said_back_with_the_nearest_verb():
     e = _refuse("brnig me the book")
     assert "I don't know the verb 'brnig'; did you mean 'bring'?" in str(e)
     assert "did you mean" not in str(_refuse("sing a song"))
+
+
+@pytest.mark.parametrize("text,want", [
+    ("hand over the book", [("bring", "hand over", "book", None, None, "me")]),
+    ("Hand me over the remote control", [("bring", "hand me", "remote control", None, None, "me")]),
+    ("pass the salt over", [("bring", "pass over", "salt", None, None, "me")]),
+    ("bring over the cup from the kitchen", [("bring", "bring over", "cup", "kitchen", None, "me")]),
+    ("hand the book over here", [("bring", "hand", "book", None, None, "me")]),
+])
+def test_handing_over(text, want):
+    """ "hand over the X", "hand me over the X", "pass the X over": a hand-over to the speaker."""
+    assert clauses(text) == want

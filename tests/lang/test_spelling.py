@@ -52,3 +52,4 @@ def test_nearness_ranks_a_slip_of_the_keys_before_a_sound_and_refuses_strangers(
     assert nearness("book", "book") is None                           # a known word is no suggestion
     assert nearness("durian", "curtain") is None
     assert nearness("xq", "ox") is None
+    assert nearness("tea", "toy") is None                             # one consonant: too many alike

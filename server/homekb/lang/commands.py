@@ -433,6 +433,10 @@ class _ToCommand(PhraseBuilder):
     def give_plain(self, c: list[Any]) -> tuple[Clause, ...]:
         return _bring_or_deliver(_verb(c), c)
 
+    def hand_over(self, c: list[Any]) -> tuple[Clause, ...]:
+        """ "hand over the book", "pass the salt over": handed to the speaker."""
+        return _clauses("bring", _verb(c) + " over", c, recipient="me")
+
     def get_me(self, c: list[Any]) -> tuple[Clause, ...]:
         return _clauses("bring", _verb(c) + " me", c, recipient="me")
 

@@ -11,6 +11,7 @@ individual is called that), and a class comes with the individuals it covers.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from dataclasses import dataclass, field
 
@@ -80,6 +81,13 @@ _COUNTED = re.compile(r"^(?:\d+|two|three|four|five|six|seven|eight|nine|ten|ele
                       r"couple of|a few|few|several|both|all the|all)\s+(.+)$")
 
 
+#: a serving of something, said by its vessel: "a glass of water", "a cup of tea", "a piece of
+#: cake". When the KB has no name for the whole phrase (it has "bottle of wine"), the thing
+#: meant is what is served: the robot fetches the water, it does not pour a glass.
+_SERVING = re.compile(r"^(?:glass|cup|mug|bottle|can|carton|jug|bowl|plate|piece|slice|bit|box|bag|jar|packet|"
+                      r"pack|tin|pot|spoonful|handful|bar|loaf|bunch) of (?:the |some )?(.+)$")
+
+
 class UnknownUse(UnknownWord):
     """ "something to wear": no class of the ontology is named for that use."""
 
@@ -127,6 +135,9 @@ class Grounder:
         if said_plural:
             words = singular
         if not entities:
+            served = _SERVING.match(words) if np.use is None else None
+            if served is not None:  # "a glass of water": the water is what is wanted
+                return self.ground(dataclasses.replace(np, text=served.group(1)), role)
             raise self._unknown(np, role)
         if np.use is not None:  # said as the robot says the class: "a drink", not "a something to drink"
             words = entities[0][0].label or words

@@ -118,15 +118,17 @@ def nearness(said: str, name: str) -> tuple[int, int, int] | None:
     """How near ``name`` (a name of the KB's lexicon) is to what was ``said``, as a sort key
     (smaller is nearer: by letters within the limit first, then alike in sound, then the
     closer length), or None when it is near by neither measure. Alike in sound counts
-    only within two edits by letters and for three letters or more, so that the keys of
-    short words (one or two consonants) do not make every short name alike."""
+    only within two edits by letters, for three letters or more and a key of two
+    consonants or more, so that short keys do not make every short name alike ("tea" and
+    "toy" are both T)."""
     if name == said:
         return None
     limit = letter_limit(said)
     d = edit_distance(said, name, max(limit, 2))
     if d <= limit and len(said) >= 4:
         return (0, d, abs(len(name) - len(said)))
-    if d <= 2 and len(said) >= 3 and phonetic_key(said) == phonetic_key(name) and phonetic_key(said):
+    key = phonetic_key(said)
+    if d <= 2 and len(said) >= 3 and len(key.replace(" ", "").replace("A", "")) >= 2 and key == phonetic_key(name):
         return (1, d, abs(len(name) - len(said)))
     return None
 

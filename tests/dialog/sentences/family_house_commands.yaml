@@ -133,3 +133,18 @@ cases:
       object: remote
     objects:
     - remote
+# a serving said by its vessel, and handing over
+- say: could you bring me a glass of juice
+  expect:
+    objects:
+    - orange_juice
+- say: hand over the teddy bear
+  expect:
+    goals:
+    - action: bring
+      object: teddy_bear
+- say: pass me over the remote
+  expect:
+    goals:
+    - action: bring
+      object: remote

@@ -287,3 +287,13 @@ cases:
     goals:
     - action: find
       object: banana
+# a serving said by its vessel, and handing over
+- say: fetch me a glass of milk
+  expect:
+    objects:
+    - milk
+- say: hand over the stapler
+  expect:
+    goals:
+    - action: bring
+      object: stapler

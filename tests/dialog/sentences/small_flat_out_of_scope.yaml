@@ -83,3 +83,10 @@ cases:
   expect:
     says:
     - not something i can pick up
+# a serving of something the flat has not: the thing served is what is unknown
+- say: fetch me a cup of coffee
+  expect:
+    says:
+    - coffee
+    never:
+    - cup of coffee

@@ -580,3 +580,51 @@ cases:
     goals:
     - action: bring
       object: cellphone
+# a serving said by its vessel: what is served is fetched ("a glass of water": the water)
+- say: bring me a glass of water
+  answers:
+  - the bottle of water
+  expect:
+    goals:
+    - action: bring
+      object: Water
+    objects:
+    - bottle_of_water
+- say: Could I have a glass of milk please
+  expect:
+    objects:
+    - milk
+- say: get me a glass of the orange juice
+  expect:
+    goals:
+    - action: bring
+      object: juice
+- say: I'd love a bowl of cereal
+  expect:
+    objects:
+    - cereal
+# handing over: "hand over the X", "hand me over the X", "pass the X over"
+- say: hand over the remote control
+  expect:
+    goals:
+    - action: bring
+      object: remote_control
+- say: Hand me over the lipstick please
+  expect:
+    goals:
+    - action: bring
+      object: lipstick
+- say: could you pass the pen over
+  expect:
+    goals:
+    - action: bring
+      object: pen
+- say: hand the book over
+  answers:
+  - the bedroom one
+  expect:
+    goals:
+    - action: bring
+      object: book
+    places:
+    - bedroom_shelf

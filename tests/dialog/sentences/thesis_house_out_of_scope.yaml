@@ -149,3 +149,6 @@ cases:
   expect: {says: [one thing at a time, a cup], never: [learn]}
 - say: Can you grab a couple of books for me?
   expect: {says: [one thing at a time, a book], never: [learn]}
+# a serving of something the house has not: the thing served is what is unknown
+- say: I'd like a cup of tea
+  expect: {says: [tea], never: [cup of tea, did you mean]}
