@@ -95,21 +95,6 @@ half_life_movable(21600.0).             % 6 hours
 %   not stored yet; Place, Agent, Since, Until, LastSeen, Label may be `none`;
 %   Relation is a property IRI or `gone`; Count is 1 but for summaries.
 
-%!  memory_placements(+Object, -Placements) is det.
-%
-%   Every placement of Object, by time (those from before memory began first).
-memory_placements(O, Ps) :-
-    object_keys(O, Keys),
-    findall(P, ( member(key(_, _, _, N, _, _, _), Keys), node_placement(N, O, P) ), Ps).
-
-sort_by_time(Ps0, Ps) :-
-    map_list_to_pairs(time_key, Ps0, Keyed),
-    keysort(Keyed, Sorted),
-    pairs_values(Sorted, Ps).
-
-time_key(pl(_, _, _, _, _, _, _, Since, _, _, _, _), K) :-
-    ( Since == none -> K = -1.0e300 ; K = Since ).
-
 node_placement(N, O, pl(N, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label)) :-
     rdf(N, mem:relation, Rel0),
     ( rdf_equal(Rel0, mem:gone) -> Rel = gone ; Rel = Rel0 ),
@@ -160,58 +145,149 @@ movable(O) :- home('GraspableObject', G), instance_of(O, G), !.
 		 *            INDEXES           *
 		 *******************************/
 
-%   Reading every placement of an object (or every sighting at a place) from
-%   the triples costs microseconds each, thousands with a long history; the
-%   keys of each are kept per object and per place, sorted by time, and
-%   rebuilt only when that object's or place's placements change:
-%   memory_written/1 (after a remember write) makes the objects and places it
-%   touched stale, any other write to the memory graph all of them (kb_store's
-%   kb_write/2 asks memory_touched/1), opening another store too (the epoch).
-%   Shared by the threads (dynamic); a reader that raced a write gets a stamp
-%   that no longer matches, so the next read rebuilds.
+%   Reading a placement from the triples costs some ten rdf/3 lookups, and an
+%   object with a long history has thousands: each object's placements, and
+%   each place's sightings, are kept read in an index, rebuilt only when that
+%   object's or place's placements change: memory_written/1 (after a remember
+%   write) makes the objects and places it touched stale, any other write to
+%   the memory graph all of them (kb_store's kb_write/2 asks
+%   memory_touched/1), opening another store too (the epoch).
+%
+%   An index is a span: its placements by time, one clause each
+%   (ix_entry(Key, TimeKey, Placement), Key = Base + position: first-argument
+%   indexing finds one in constant time, and a query copies only the
+%   placements it reads, never the whole history), and a head
+%   span(Base, N, Longest, Rest). No closed single placement lasted longer
+%   than Longest, so only those that began in [From - Longest, To] can meet
+%   [From, To], and two binary searches over the positions find them. Rest
+%   holds the others (open ones, those from before memory began, summaries),
+%   few, checked one by one.
+%
+%   ix_head(Object, Stamp, obj(Span, Open, LastSaw, Runs)): with the open
+%   placements, the last sighting (or none) and, per place of the closed
+%   placements, run(Place, Count, BestLog, BestConfidence, LatestUntil), what
+%   memory_elsewhere/4 ranks with no pass over the history.
+%   ix_head(place(Place), Stamp, Span): the robot's sightings at Place.
+%   Rebuilds are serialized (a mutex); a rebuild drops the entries of the
+%   index before the one it replaces, so a reader on another thread that
+%   still holds the replaced head reads whole entries.
 
-:- dynamic object_index/3, place_index/3.   % object_index(O, Stamp, Keys)
+:- dynamic ix_head/3, ix_entry/3, ix_dropped/2.
 
-%   key(Since, Until, Source, Node, Place, Confidence, Count), Since/Until
-%   `none` or seconds.
 stamp(What, E-A-V) :-
     flag(kb_store_epoch, E, E),
     flag(memory_generation, A, A),
     flag(memory_generation(What), V, V).
 
-object_keys(O, Keys) :-
+object_ix(O, Ix) :-
     stamp(O, St),
-    (   object_index(O, St, Keys0)
-    ->  Keys = Keys0
-    ;   findall(K-key(Since, Until, Src, N, Place, C, Count),
-                ( rdf(N, mem:object, O), light(N, Since, Until, Src, Place, C, Count),
-                  ( Since == none -> K = -1.0e300 ; K = Since ) ),
-                Keyed),
-        keysort(Keyed, Sorted), pairs_values(Sorted, Keys),
-        retractall(object_index(O, _, _)),
-        assertz(object_index(O, St, Keys))
+    (   ix_head(O, St, Ix0) -> Ix = Ix0
+    ;   with_mutex(kb_memory_index, rebuild(O, St, Ix))
     ).
 
-place_keys(Place, Keys) :-
+place_ix(Place, Span) :-
     stamp(Place, St),
-    (   place_index(Place, St, Keys0)
-    ->  Keys = Keys0
-    ;   findall(K-(key(Since, Until, saw, N, Place, C, Count)-O),
-                ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw), rdf(N, mem:object, O),
-                  light(N, Since, Until, _, _, C, Count),
-                  ( Since == none -> K = -1.0e300 ; K = Since ) ),
-                Keyed),
-        keysort(Keyed, Sorted), pairs_values(Sorted, Keys),
-        retractall(place_index(Place, _, _)),
-        assertz(place_index(Place, St, Keys))
+    (   ix_head(place(Place), St, Span0) -> Span = Span0
+    ;   with_mutex(kb_memory_index, rebuild(place(Place), St, Span))
     ).
 
-light(N, Since, Until, Src, Place, C, Count) :-
-    opt_num(N, mem:since, Since), opt_num(N, mem:until, Until),
-    ( rdf(N, mem:source, SrcI), memory_iri(Src, SrcI) -> true ; Src = imported ),
-    ( rdf(N, mem:place, Place0) -> Place = Place0 ; Place = none ),
-    opt_num(N, mem:confidence, C0), ( C0 == none -> default_confidence(Src, C) ; C = C0 ),
-    opt_num(N, mem:count, K0), ( K0 == none -> Count = 1 ; Count = K0 ).
+rebuild(What, St, Head) :-
+    (   ix_head(What, St, Head0)
+    ->  Head = Head0                            % built while this thread waited
+    ;   St = E-A-_,
+        (   ix_dropped(E, A) -> true            % a new store or a write to all of memory:
+        ;   retractall(ix_head(_, _, _)), retractall(ix_entry(_, _, _)),  % every index is stale
+            retractall(ix_dropped(_, _)), assertz(ix_dropped(E, A))
+        ),
+        index_placements(What, Ps0),
+        sort_by_time(Ps0, Ps),
+        flag(kb_memory_ix, Id, Id + 1),
+        Base is (Id + 1) << 32,
+        foldl([P, I0, I]>>( I is I0 + 1, K is Base + I, time_key(P, T), assertz(ix_entry(K, T, P)) ),
+              Ps, 0, N),
+        partition(closed_single, Ps, Closed, Rest),
+        foldl([pl(_, _, _, _, _, _, _, S, U, _, _, _), L0, L]>>(L is max(L0, U - S)), Closed, 0.0, Longest),
+        Span = span(Base, N, Longest, Rest),
+        index_head(What, Ps, Span, Head),
+        (   retract(ix_head(replaced(What), _, Older)) -> drop_entries(Older) ; true ),
+        (   retract(ix_head(What, _, Old)) -> assertz(ix_head(replaced(What), St, Old)) ; true ),
+        assertz(ix_head(What, St, Head))
+    ).
+
+index_placements(place(Place), Ps) :- !,
+    findall(P, ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw), rdf(N, mem:object, O),
+                 node_placement(N, O, P) ), Ps).
+index_placements(O, Ps) :-
+    findall(P, ( rdf(N, mem:object, O), node_placement(N, O, P) ), Ps).
+
+index_head(place(_), _, Span, Span) :- !.
+index_head(_, Ps, Span, obj(Span, Open, LastSaw, Runs)) :-
+    include(open_placement, Ps, Open),
+    foldl([P, L0, L]>>( P = pl(_, _, _, _, saw, _, _, _, _, _, _, _) -> L = P ; L = L0 ), Ps, none, LastSaw),
+    runs(Ps, Runs).
+
+drop_entries(Head) :-
+    ( Head = obj(span(Base, N, _, _), _, _, _) -> true ; Head = span(Base, N, _, _) ),
+    forall(between(1, N, I), ( K is Base + I, retractall(ix_entry(K, _, _)) )).
+
+closed_single(pl(_, _, _, _, _, _, _, S, U, _, 1, _)) :- S \== none, U \== none.
+
+%   entries(+Span, +From, +To, -Placements): the placements at positions From..To.
+entries(span(Base, _, _, _), From, To, Ps) :-
+    findall(P, ( between(From, To, I), K is Base + I, ix_entry(K, _, P) ), Ps).
+
+%   span_select(+Span, +From, +To, :Test, -Placements): by time, the
+%   placements of Span for which call(Test, Since, Until) holds; Test must
+%   imply until >= From and since =< To (`none`: unbounded).
+span_select(span(Base, N, Longest, Rest), From, To, Test, Ps) :-
+    Last is N + 1,
+    (   From == none -> Lo = 1
+    ;   X is From - Longest, first_index(Base, ge, X, 1, Last, Lo)
+    ),
+    (   To == none -> Hi = N
+    ;   first_index(Base, gt, To, 1, Last, H1), Hi is H1 - 1
+    ),
+    findall(P, ( between(Lo, Hi, I), K is Base + I, ix_entry(K, _, P), closed_single(P),
+                 P = pl(_, _, _, _, _, _, _, S, U, _, _, _), call(Test, S, U) ),
+            InRange),
+    findall(P, ( member(P, Rest), P = pl(_, _, _, _, _, _, _, S, U, _, _, _), call(Test, S, U) ), InRest),
+    (   InRest == [] -> Ps = InRange
+    ;   append(InRange, InRest, Ps0), sort_by_time(Ps0, Ps)
+    ).
+
+%   first_index(+Base, +Cmp, +X, +Lo, +Hi, -I): the first position in
+%   Lo..Hi-1 whose time is >= X (ge) or > X (gt); Hi when none is.
+first_index(_, _, _, Lo, Hi, Lo) :- Lo >= Hi, !.
+first_index(Base, Cmp, X, Lo, Hi, I) :-
+    Mid is (Lo + Hi) // 2,
+    K is Base + Mid,
+    ix_entry(K, T, _),
+    (   ( Cmp == ge -> T < X ; T =< X )
+    ->  Lo1 is Mid + 1, first_index(Base, Cmp, X, Lo1, Hi, I)
+    ;   first_index(Base, Cmp, X, Lo, Mid, I)
+    ).
+
+%   runs(+PlacementsByTime, -Runs): per place of the closed placements, how
+%   many there were, the best log2(confidence) + until / H (the half-life of a
+%   movable thing: its score decayed from when it ended is 2^(that - Now/H)),
+%   the best confidence (the score of a thing that does not decay) and the
+%   latest until.
+runs(Ps, Runs) :-
+    findall(Place-c(C, U, K), ( member(pl(_, _, _, Place, _, _, C, _, U, _, K, _), Ps),
+                                U \== none, Place \== none ), Pairs),
+    keysort(Pairs, ByPlace),
+    group_pairs_by_key(ByPlace, Groups),
+    half_life_movable(H),
+    findall(run(Place, Count, BestLog, BestC, Latest),
+            ( member(Place-Cs, Groups),
+              aggregate_all(sum(K), member(c(_, _, K), Cs), Count),
+              aggregate_all(max(C), member(c(C, _, _), Cs), BestC),
+              aggregate_all(max(U), member(c(_, U, _), Cs), Latest),
+              (   aggregate_all(max(L), ( member(c(C, U, _), Cs), C > 0, L is log(C) / log(2) + U / H ), BestLog0)
+              ->  BestLog = BestLog0
+              ;   BestLog = none
+              ) ),
+            Runs).
 
 %!  memory_written(+Ops) is det.
 %
@@ -251,6 +327,22 @@ touches(d(S, P, _, G)) :-
 		 *            QUERIES           *
 		 *******************************/
 
+%!  memory_placements(+Object, -Placements) is det.
+%
+%   Every placement of Object, by time (those from before memory began first).
+memory_placements(O, Ps) :-
+    object_ix(O, obj(Span, _, _, _)),
+    Span = span(_, N, _, _),
+    entries(Span, 1, N, Ps).
+
+sort_by_time(Ps0, Ps) :-
+    map_list_to_pairs(time_key, Ps0, Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Ps).
+
+time_key(pl(_, _, _, _, _, _, _, Since, _, _, _, _), K) :-
+    ( Since == none -> K = -1.0e300 ; K = Since ).
+
 %!  memory_beliefs(+Object, +Now, -Beliefs) is det.
 %
 %   What is believed of Object now, best first, as Score-Placement pairs: its
@@ -270,19 +362,19 @@ rank(Pairs, Ranked) :-
 
 %   open_state(+O, -Open): the open placements of O, with its now triples that
 %   no open placement accounts for as virtual `stated` ones (Node new(stated)).
-%   open_state_stored/2 finds the open nodes in the triples instead of the keys
-%   (the write path: the keys it would build go stale with the write anyway).
+%   open_state_stored/2 reads the open placements from the triples instead of
+%   the index (the write path: the index it would build goes stale with the
+%   write anyway).
 open_state(O, Open) :-
-    object_keys(O, Keys),
-    findall(N, member(key(_, none, _, N, _, _, 1), Keys), Ns),
-    open_state(O, Ns, Open).
+    object_ix(O, obj(_, Stored, _, _)),
+    with_stated(O, Stored, Open).
 
 open_state_stored(O, Open) :-
-    findall(N, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _) ), Ns),
-    open_state(O, Ns, Open).
+    findall(P, ( rdf(N, mem:object, O), \+ rdf(N, mem:until, _),
+                 node_placement(N, O, P), open_placement(P) ), Stored),
+    with_stated(O, Stored, Open).
 
-open_state(O, Nodes, Open) :-
-    findall(P, ( member(N, Nodes), node_placement(N, O, P), open_placement(P) ), Stored),
+with_stated(O, Stored, Open) :-
     findall(pl(new(stated), O, Rel, Place, stated, none, C, none, none, none, 1, none),
             ( now_triple(O, Rel, Place),
               \+ memberchk(pl(_, _, Rel, Place, _, _, _, _, _, _, _, _), Stored),
@@ -304,17 +396,17 @@ now_triple(O, Rel, Place) :-
 memory_at(O, T, Ps) :-
     % The placements that held then; where only compacted history covers the time,
     % its summaries (each spans a run's first to last time), the largest five.
-    object_keys(O, Keys),
-    (   Keys == []
+    object_ix(O, obj(Span, _, _, _)),
+    (   Span = span(_, 0, _, _)
     ->  open_state(O, Ps)
-    ;   findall(N, ( member(key(Since, Until, _, N, _, _, 1), Keys), covers(T, Since, Until) ), Exact),
+    ;   span_select(Span, T, T, covers(T), Held),
+        include([pl(_, _, _, _, _, _, _, _, _, _, 1, _)]>>true, Held, Exact),
         (   Exact \== []
-        ->  Ns = Exact
-        ;   findall(C-N, ( member(key(Since, Until, _, N, _, _, C), Keys), C > 1, covers(T, Since, Until) ), Cs),
-            sort(1, @>=, Cs, Sorted), pairs_values(Sorted, Ns0),
-            ( length(Ns0, L), L > 5 -> length(Ns, 5), append(Ns, _, Ns0) ; Ns = Ns0 )
-        ),
-        findall(P, ( member(N, Ns), node_placement(N, O, P) ), Ps)
+        ->  Ps = Exact
+        ;   findall(C-P, ( member(P, Held), P = pl(_, _, _, _, _, _, _, _, _, _, C, _), C > 1 ), Cs),
+            sort(1, @>=, Cs, Sorted), pairs_values(Sorted, Ps0),
+            ( length(Ps0, L), L > 5 -> length(Ps, 5), append(Ps, _, Ps0) ; Ps = Ps0 )
+        )
     ).
 
 covers(T, Since, Until) :-
@@ -323,36 +415,20 @@ covers(T, Since, Until) :-
 
 %!  memory_last_seen(+Object, -Placements) is det.
 %
-%   The sighting of Object with the latest time ([] when never seen).
+%   The sighting of Object with the latest time ([] when never seen): the
+%   robot's sightings follow one another (each closes the one before), so it
+%   is the sighting that began last.
 memory_last_seen(O, Ps) :-
-    % The robot's sightings follow one another (each closes the one before), so
-    % the last seen is the sighting that began last: the last of the sorted keys.
-    object_keys(O, Keys),
-    (   last_saw(Keys, none, N), N \== none
-    ->  node_placement(N, O, P), Ps = [P]
-    ;   Ps = []
-    ).
-
-last_saw([], N, N).
-last_saw([key(_, _, Src, N0, _, _, _)|Ks], N1, N) :-
-    ( Src == saw -> last_saw(Ks, N0, N) ; last_saw(Ks, N1, N) ).
-
-seen_time(N, K) :-
-    opt_num(N, mem:lastSeen, Last),
-    (   Last \== none -> K = Last
-    ;   opt_num(N, mem:since, Since), Since \== none -> K = Since
-    ;   opt_num(N, mem:until, K0), K0 \== none -> K = K0
-    ;   K = 0.0
-    ).
+    object_ix(O, obj(_, _, Last, _)),
+    ( Last == none -> Ps = [] ; Ps = [Last] ).
 
 %!  memory_seen_at(+Place, +From, +To, -Placements) is det.
 %
 %   What the robot saw at Place in [From, To] (`none`: unbounded), by time:
 %   each sighting placement whose interval meets it.
 memory_seen_at(Place, From, To, Ps) :-
-    place_keys(Place, Keys),
-    findall(P, ( member(key(Since, Until, _, N, _, _, _)-O, Keys), meets(From, To, Since, Until),
-                 node_placement(N, O, P) ), Ps).
+    place_ix(Place, Span),
+    span_select(Span, From, To, meets(From, To), Ps).
 
 meets(From, To, Since, Until) :-
     ( From == none -> true ; Until == none -> true ; Until >= From ),
@@ -362,36 +438,47 @@ meets(From, To, Since, Until) :-
 %
 %   Object's placements by time, the last Limit of them.
 memory_history(O, Limit, Ps) :-
-    object_keys(O, Keys),
-    length(Keys, Len),
-    (   Len =< Limit -> Last = Keys
-    ;   Skip is Len - Limit, length(Front, Skip), append(Front, Last, Keys)
-    ),
-    findall(P, ( member(key(_, _, _, N, _, _, _), Last), node_placement(N, O, P) ), Ps).
+    object_ix(O, obj(Span, _, _, _)),
+    Span = span(_, N, _, _),
+    From is max(1, N - Limit + 1),
+    entries(Span, From, N, Ps).
 
 %!  memory_elsewhere(+Object, +Now, +Known, -Places) is det.
 %
 %   Where else to look for Object, best first: the places of its closed
 %   placements (not in Known), each ranked by its latest one's score taken
-%   from when it ended, and by how often it was there.
+%   from when it ended, and by how often it was there; the likeliest five (a
+%   robot that has missed at five places asks rather than tours the house,
+%   and a thing with a long history has been everywhere).
 memory_elsewhere(O, Now, Known, Places) :-
     (   movable(O) -> half_life_movable(H) ; H = inf ),
-    object_keys(O, Keys),
-    findall(Place-(S-K),
-            ( member(key(_, Until, _, _, Place, C, K), Keys), Until \== none, Place \== none,
-              \+ memberchk(Place, Known),
-              ( H == inf -> S = C ; S is C * 2 ** (-max(0.0, Now - Until) / H) ) ),
-            Pairs),
-    keysort(Pairs, ByPlace),
-    group_pairs_by_key(ByPlace, Groups),
+    object_ix(O, Ix),
+    Ix = obj(_, _, _, Runs),
     findall(Score-Place,
-            ( member(Place-SKs, Groups),
-              aggregate_all(sum(K), member(_-K, SKs), Count),
-              aggregate_all(max(S), member(S-_, SKs), Best),
+            ( member(Run, Runs), Run = run(Place, Count, _, _, _),
+              \+ memberchk(Place, Known),
+              run_best(Run, Ix, Now, H, Best),
               Score is Best * (1 - 0.5 ** Count) ),
             Scored),
     sort(1, @>=, Scored, Sorted),
-    pairs_values(Sorted, Places).
+    pairs_values(Sorted, Places0),
+    elsewhere_most(Most),
+    ( length(Places0, L), L > Most -> length(Places, Most), append(Places, _, Places0) ; Places = Places0 ).
+
+elsewhere_most(5).
+
+%   The best score at Now of a place's closed placements, each decayed from
+%   when it ended: from the run, unless one of them ends after Now (a clock
+%   that went back), when each is scored.
+run_best(run(_, _, _, BestC, _), _, _, inf, BestC) :- !.
+run_best(run(_, _, BestLog, _, Latest), _, Now, H, Best) :-
+    Now >= Latest, !,
+    ( BestLog == none -> Best = 0.0 ; Best is 2 ** (BestLog - Now / H) ).
+run_best(run(Place, _, _, _, _), obj(Span, _, _, _), Now, H, Best) :-
+    Span = span(_, N, _, _),
+    entries(Span, 1, N, All),
+    aggregate_all(max(S), ( member(pl(_, _, _, Place, _, _, C, _, U, _, _, _), All), U \== none,
+                            S is C * 2 ** (-max(0.0, Now - U) / H) ), Best).
 
 		 /*******************************
 		 *            WRITES            *
