@@ -259,20 +259,20 @@ call_method(remember, A, R) :-
 call_method(beliefs, A, R) :-
     ref_arg(A, object, individual, O), time_arg(A, now, Now),
     memory_beliefs(O, Now, Ranked),
-    maplist([S-P, D]>>placement_dict(P, S, D), Ranked, R).
+    placement_table(Ranked, R).
 call_method(where_was, A, R) :-
     ref_arg(A, object, individual, O),
     (   get_dict(at, A, T0), number(T0) -> T = T0
     ;   throw(error(type_error(time, A.get(at, null)), at))
     ),
-    memory_at(O, T, Ps), placement_dicts(Ps, R).
+    memory_at(O, T, Ps), placements_table(Ps, R).
 call_method(last_seen, A, R) :-
     ref_arg(A, object, individual, O),
-    memory_last_seen(O, Ps), placement_dicts(Ps, R).
+    memory_last_seen(O, Ps), placements_table(Ps, R).
 call_method(seen_at, A, R) :-
     ref_arg(A, place, individual, P),
     opt_time_arg(A, since, From), opt_time_arg(A, until, To),
-    memory_seen_at(P, From, To, Ps), placement_dicts(Ps, R).
+    memory_seen_at(P, From, To, Ps), placements_table(Ps, R).
 call_method(history, A, R) :-
     ref_arg(A, object, individual, O),
     (   get_dict(limit, A, Lim) -> true ; Lim = 100 ),
@@ -280,7 +280,7 @@ call_method(history, A, R) :-
     ;   format(string(Msg), "limit must be a whole number from 1 to 100000, not ~q", [Lim]),
         throw(homekb_error(invalid_argument, Msg))
     ),
-    memory_history(O, Lim, Ps), placement_dicts(Ps, R).
+    memory_history(O, Lim, Ps), placements_table(Ps, R).
 call_method(compact_history, A, R) :-
     (   get_dict(before, A, B), number(B) -> true
     ;   throw(error(type_error(time, A.get(before, null)), before))
@@ -754,7 +754,37 @@ class_valued(P) :- rdf_equal(P, owl:disjointWith).
 
 entities(Is, R) :- maplist(entity, Is, R).
 
-placement_dicts(Ps, R) :- maplist([P, D]>>placement_dict(P, null, D), Ps, R).
+placements_table(Ps, R) :-
+    findall(null-P, member(P, Ps), Scored),
+    placement_table(Scored, R).
+
+%   Placements (Score-Placement, Score null outside beliefs) as a table, what
+%   kb/knowledge.py reads: each entity once, and a row a placement, [object,
+%   relation, place, source, agent, confidence, since, until, last_seen,
+%   count, label, score] with object and place as positions in the entities.
+%   SWI-Prolog's JSON writer costs microseconds a value: a history of 20 as
+%   dicts (placement_dict/3, as Facts carries beliefs) was 7.6 KB and most of
+%   the query's time; as a table it has half the values.
+placement_table(Scored, _{entities: Es, rows: Rows}) :-
+    empty_assoc(A0),
+    foldl(placement_row, Scored, Rows, A0-0, A-_),
+    assoc_to_values(A, IEs),
+    keysort(IEs, Sorted),
+    pairs_values(Sorted, Es).
+
+placement_row(S-pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label),
+              [OI, RJ, PI, Src, AJ, C, SJ, UJ, LJ, Count, LbJ, S], T0, T) :-
+    entity_position(O, OI, T0, T1),
+    ( Place == none -> PI = null, T = T1 ; entity_position(Place, PI, T1, T) ),
+    ( Rel == gone -> RJ = gone ; now_property(RJ, Rel) -> true ; RJ = on ),
+    maplist(null_none, [Ag, Since, Until, Last, Label], [AJ0, SJ, UJ, LJ, LbJ0]),
+    ( AJ0 == null -> AJ = null ; atom_string(AJ0, AJ) ),
+    ( LbJ0 == null -> LbJ = null ; atom_string(LbJ0, LbJ) ).
+
+entity_position(I, Pos, A0-N0, A-N) :-
+    (   get_assoc(I, A0, Pos-_) -> A = A0, N = N0
+    ;   entity_once(I, E), Pos = N0, N is N0 + 1, put_assoc(I, A0, Pos-E, A)
+    ).
 
 %   A placement as JSON: the object and place as entities, the relation as
 %   on / in / room / gone, times as seconds or null. (An answer names the same
@@ -781,15 +811,16 @@ entity_once(I, E) :-                        % once per store version and thread
 null_none(none, null) :- !.
 null_none(X, X).
 
-% facts(+IRI, -Dict): what the dialog needs to know of one thing, in one go.
+% facts(+IRI, -Dict): what the dialog needs to know of one thing, in one go
+% (each entity made once per store version: a plan asks for the same few).
 thing_facts(I, _{iri: I, label: L, name: N, is: Is, room: RoomE, known: Known,
                  defaults: Defaults, colours: Colours, x: X, y: Y,
                  beliefs: Beliefs, elsewhere: Elsewhere}) :-
-    entity(I, _{iri: _, name: N, label: L}),
+    entity_once(I, _{iri: _, name: N, label: L}),
     findall(K, ( member(K-Local, [graspable-'GraspableObject', furniture-'Furniture',
                                   room-'Room']),
                  home_iri(Local, C), instance_of(I, C) ), Is),
-    (   room_of(I, Rm) -> entity(Rm, RoomE) ; RoomE = null ),
+    (   room_of(I, Rm) -> entity_once(Rm, RoomE) ; RoomE = null ),
     % Known places best belief first (kb_memory.pl's ranking), then any other
     % place the reasoner infers; where else to look, from the history.
     get_time(Now),
@@ -797,12 +828,12 @@ thing_facts(I, _{iri: I, label: L, name: N, is: Is, room: RoomE, known: Known,
     findall(P, ( member(_-pl(_, _, _, P, _, _, _, _, _, _, _, _), Ranked), P \== none ), Believed),
     findall(P, known_location(I, P, _), Inferred),
     append(Believed, Inferred, KnownIs0), list_to_set(KnownIs0, KnownIs),
-    maplist(entity, KnownIs, Known),
+    maplist(entity_once, KnownIs, Known),
     maplist([S-P, D]>>placement_dict(P, S, D), Ranked, Beliefs),
-    memory_elsewhere(I, Now, KnownIs, ElseIs), entities(ElseIs, Elsewhere),
+    memory_elsewhere(I, Now, KnownIs, ElseIs), maplist(entity_once, ElseIs, Elsewhere),
     findall(_{place: PE, room: RE},
-            ( default_location(I, P, _), entity(P, PE),
-              ( room_of(P, R) -> entity(R, RE) ; RE = null ) ), Defaults),
+            ( default_location(I, P, _), entity_once(P, PE),
+              ( room_of(P, R) -> entity_once(R, RE) ; RE = null ) ), Defaults),
     home_iri(colour, CP),
     findall(S, ( data_value(I, CP, Lit), literal_text_of(Lit, S) ), Colours),
     position(I, X, Y).

@@ -75,6 +75,10 @@ def _seconds(value: object, what: str) -> float:
     return float(value)
 
 
+def _float(value: float | None) -> float | None:
+    return None if value is None else float(value)
+
+
 def _file_digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -591,7 +595,14 @@ class KnowledgeBase:
         return HistoryCompaction(folded=int(d["folded"]), summaries=int(d["summaries"]))
 
     def _placements(self, method: str, **args: Any) -> list[Placement]:
-        return [Placement.from_json(d) for d in self._call(method, **args)]
+        """A memory answer comes as a table (``placement_table`` in prolog/homekb_api.pl: each
+        entity once, a row a placement), half the JSON of a list of dicts."""
+        table = self._call(method, **args)
+        entities = [Entity.from_json(e) for e in table["entities"]]
+        return [Placement(object=entities[o], relation=rel, place=entities[p] if p is not None else None,
+                          source=src, agent=agent, confidence=float(conf), since=_float(since), until=_float(until),
+                          last_seen=_float(last), count=count, label=label, score=_float(score))
+                for o, rel, p, src, agent, conf, since, until, last, count, label, score in table["rows"]]
 
     # ------------------------------------------------------------------ store
 
