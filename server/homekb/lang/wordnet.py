@@ -10,8 +10,11 @@ from __future__ import annotations
 
 import functools
 import io
+import marshal
+import os
 import re
 import warnings
+from pathlib import Path
 
 from homekb.paths import NLTK_DATA_DIR
 
@@ -70,7 +73,11 @@ class _TrustedRegex:
     search = staticmethod(re.search)
 
 
+_INDEX_COPY = "homekb-lemma-index.v1.marshal"
+
+
 def _reader_class():
+    import nltk
     import nltk.corpus.reader.wordnet as nltk_wordnet
     from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
@@ -86,6 +93,30 @@ def _reader_class():
 
         def map_wn(self, version="wordnet"):
             return None
+
+        def _load_lemma_pos_offset_map(self):
+            """The lemma index (which synsets each lemma has), from a copy kept beside the
+            data once built: parsing the four index files takes 3-4 s; the copy loads in
+            a tenth of that. Rebuilt when a file changes; kept only where it can be written."""
+            keep = Path(self._root.path) / _INDEX_COPY
+            stamp = [nltk.__version__] + [list(os.stat(self._root.join(f"index.{x}").path)[6:9:2])
+                                          for x in sorted(self._FILEMAP.values())]
+            try:
+                with open(keep, "rb") as f:
+                    saved = marshal.load(f)
+                if saved["stamp"] == stamp:
+                    self._lemma_pos_offset_map.update(saved["map"])
+                    return
+            except (OSError, EOFError, ValueError, TypeError, KeyError):
+                pass
+            super()._load_lemma_pos_offset_map()
+            tmp = keep.with_name(f".{keep.name}.{os.getpid()}.tmp")
+            try:
+                with open(tmp, "wb") as f:
+                    marshal.dump({"stamp": stamp, "map": dict(self._lemma_pos_offset_map)}, f)
+                os.replace(tmp, keep)
+            except OSError:
+                tmp.unlink(missing_ok=True)
 
     return _Reader
 
