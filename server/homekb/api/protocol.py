@@ -14,6 +14,10 @@ simulation run over either. A method's signature and docstring are its contract;
 ``read_only``
     its answer depends only on the KB's triples and the arguments, and it changes nothing:
     the engine's answer cache and the server's response memo may keep it until the next write;
+``clock``
+    a read whose answer also depends on when it is asked (a belief's score decays with its
+    age, ``prolog/kb_memory.pl``): the caches keep it for one short stretch of time only
+    (``homekb.kb.answer_cache.CLOCK_SECONDS``), so a cached score is never older than that;
 ``fields``
     request field names where they differ from the Python parameter names;
 ``text``
@@ -67,14 +71,15 @@ class _Marks:
     fields: Mapping[str, str]
     text: Mapping[str, Text]
     custom: bool
+    clock: bool = False
 
 
 def api(*, rpc: str, prolog: str | None, read_only: bool, fields: Mapping[str, str] | None = None,
-        text: Mapping[str, Text] | None = None, custom: bool = False) -> Callable[[_F], _F]:
+        text: Mapping[str, Text] | None = None, custom: bool = False, clock: bool = False) -> Callable[[_F], _F]:
     """Record how a method of :class:`KnowledgeAPI` travels (see the module docstring)."""
     def mark(fn: _F) -> _F:
         fn.__homekb_api__ = _Marks(rpc, prolog, read_only, MappingProxyType(dict(fields or {})),  # type: ignore[attr-defined]
-                                   MappingProxyType(dict(text or {})), custom)
+                                   MappingProxyType(dict(text or {})), custom, clock)
         return fn
     return mark
 
@@ -92,6 +97,7 @@ class Declared:
     text: Mapping[str, Text] = field(default_factory=dict)
     custom: bool = False
     doc: str = ""
+    clock: bool = False
 
     @property
     def parameters(self) -> tuple[inspect.Parameter, ...]:
@@ -123,10 +129,14 @@ class KnowledgeAPI(Protocol):
     # ------------------------------------------------------------------ DL queries
 
     @api(rpc="Query", prolog=None, read_only=True, text={"query": Text.EXPRESSION}, custom=True)
-    def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
+    def ask(self, query: str, kind: str = "instances", direct: bool = False,
+            limit: int | None = None, offset: int = 0, labels: bool = True) -> DLAnswer:
         """Answer a Manchester-syntax DL query: its instances, subclasses, superclasses or
         equivalent classes (``kind``); ``direct``: the most specific instances, the nearest
-        classes, the stated equivalences. Raises DLSyntaxError, NotFound, InvalidArgument."""
+        classes, the stated equivalences. With ``limit`` (1 to 100,000): one page of the
+        answer in IRI order from ``offset``, and ``total``, the number in all; ``labels``
+        False leaves the entities' labels out (cheaper for a large answer). Raises
+        DLSyntaxError, NotFound, InvalidArgument."""
         ...
 
     # ------------------------------------------------------------------ the KnowRob-style query language
@@ -346,7 +356,7 @@ class KnowledgeAPI(Protocol):
         """(place, property) pairs: where the KB knows the object is now."""
         ...
 
-    @api(rpc="Facts", prolog="facts", read_only=True)
+    @api(rpc="Facts", prolog="facts", read_only=True, clock=True)
     def facts(self, iris: Iterable[str]) -> dict[str, Facts]:
         """Types, room, known and default places, colours and position of each thing (by
         IRI), in one call to the reasoner; keyed by IRI."""
@@ -394,7 +404,7 @@ class KnowledgeAPI(Protocol):
         """The furniture of a room."""
         ...
 
-    @api(rpc="KnownPlaces", prolog=None, read_only=True, fields={"obj": "individual"})
+    @api(rpc="KnownPlaces", prolog=None, read_only=True, fields={"obj": "individual"}, clock=True)
     def known_places(self, obj: str) -> list[Place]:
         """Where the KB believes an object is now (stated or observed)."""
         ...
@@ -409,7 +419,7 @@ class KnowledgeAPI(Protocol):
         becomes its best-ranked belief. Raises InvalidArgument (what and which event), NotFound."""
         ...
 
-    @api(rpc="Beliefs", prolog="beliefs", read_only=True, fields={"obj": "individual"})
+    @api(rpc="Beliefs", prolog="beliefs", read_only=True, fields={"obj": "individual"}, clock=True)
     def beliefs(self, obj: str) -> list[Placement]:
         """What is believed of an object now and why, best first: its open placements (the
         robot's last sighting, each user's last claim) and a place the world file states, each
@@ -510,6 +520,7 @@ CLIENT_ONLY: Mapping[str, str] = MappingProxyType({
 ENGINE_METHODS: Mapping[str, bool] = MappingProxyType({
     "instances": True, "subclasses": True,         # ask's four kinds
     "superclasses": True, "equivalents": True,
+    "dl_page": True,                                # one page of ask's answer (limit, offset)
     "describe": True,                               # an entity's kinds and labels, for tools
     "methods": True,                                # the methods call_method/3 has (for the checks)
     "load_file": False, "load_text": False,         # the facade's source graphs and import_file
@@ -541,7 +552,7 @@ def declared_methods() -> tuple[Declared, ...]:
                 raise TypeError(f"KnowledgeAPI.{name}: {what} names no parameter: {set(names) - params}")
         out.append(Declared(name=name, signature=signature, rpc=marks.rpc, prolog=marks.prolog,
                             read_only=marks.read_only, fields=marks.fields, text=marks.text,
-                            custom=marks.custom, doc=inspect.getdoc(fn) or ""))
+                            custom=marks.custom, doc=inspect.getdoc(fn) or "", clock=marks.clock))
     return tuple(out)
 
 
@@ -580,5 +591,16 @@ def read_only_rpcs() -> frozenset[str]:
     return frozenset(d.rpc for d in declared_methods() if d.read_only)
 
 
+def clock_prolog_methods() -> frozenset[str]:
+    """The cacheable Prolog methods whose answers also depend on the time they are asked."""
+    return frozenset(d.prolog for d in declared_methods() if d.read_only and d.clock and d.prolog)
+
+
+def clock_rpcs() -> frozenset[str]:
+    """The read-only Knowledge RPCs whose answers also depend on the time they are asked."""
+    return frozenset(d.rpc for d in declared_methods() if d.read_only and d.clock)
+
+
 __all__ = ["CLIENT_ONLY", "ENGINE_METHODS", "EXTRA_RPCS", "FACADE_ONLY", "Declared", "KnowledgeAPI", "Text",
-           "api", "declared", "declared_methods", "fill_uniform", "read_only_prolog_methods", "read_only_rpcs"]
+           "api", "clock_prolog_methods", "clock_rpcs", "declared", "declared_methods", "fill_uniform",
+           "read_only_prolog_methods", "read_only_rpcs"]

@@ -12,22 +12,33 @@ engine): a write, an import, an open or close — any method not on the list —
 moves the generation and empties the cache, and an answer computed while a
 generation moved is never stored. Errors are never cached. Only one process
 writes a data directory (rdf_persistency locks it), so no change goes unseen.
+
+A few reads also depend on the clock (``clock`` in homekb.api.protocol: a belief's
+score decays with its age): their key carries the current stretch of CLOCK_SECONDS, so
+such an answer is kept that long at most, never until the next write.
 """
 
 from __future__ import annotations
 
 import json
 import threading
+import time
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from homekb.api.protocol import read_only_prolog_methods
+from homekb.api.protocol import clock_prolog_methods, clock_rpcs, read_only_prolog_methods
 from homekb.kb.engine import PrologEngine
 
 #: methods of prolog/homekb_api.pl that only read the store: the declared reads of the
 #: knowledge API (homekb.api.protocol) and the engine's own reads
 READ_ONLY = read_only_prolog_methods()
+
+#: reads whose answer also depends on when they are asked, kept for one stretch of
+#: CLOCK_SECONDS at most (a score decays by 0.03% in 10 s at memory's 6 h half-life)
+CLOCK = clock_prolog_methods()
+CLOCK_SECONDS = 10.0
 
 
 @dataclass
@@ -45,8 +56,10 @@ class CachingEngine:
     """Wraps a PrologEngine with the same ``call``; give it to ``KnowledgeBase(engine=...)``."""
 
     def __init__(self, engine: PrologEngine, *, max_entries: int = 4096,
-                 max_bytes: int = 32 * 1024 * 1024) -> None:
+                 max_bytes: int = 32 * 1024 * 1024, clock: Callable[[], float] = time.time) -> None:
+        """``clock``: what tells the time for the clock-dependent reads (tests move it)."""
         self._engine = engine
+        self._clock = clock
         self._max_entries = max_entries
         self._max_bytes = max_bytes
         self._lock = threading.Lock()
@@ -62,7 +75,8 @@ class CachingEngine:
                 return self._engine.call(method, args, timeout)
             finally:
                 self._invalidate()  # whatever ran in between saw the store before this change
-        key = json.dumps([method, args or {}], sort_keys=True, ensure_ascii=True)
+        when = self.stretch() if method in CLOCK else None
+        key = json.dumps([method, args or {}, when], sort_keys=True, ensure_ascii=True)
         with self._lock:
             blob = self._entries.get(key)
             if blob is not None:
@@ -87,6 +101,10 @@ class CachingEngine:
                     self.stats.bytes -= len(dropped)
                 self.stats.entries = len(self._entries)
         return result
+
+    def stretch(self) -> int:
+        """The stretch of CLOCK_SECONDS it is now: a clock-dependent answer is kept for one."""
+        return int(self._clock() // CLOCK_SECONDS)
 
     @property
     def generation(self) -> int:
@@ -118,8 +136,9 @@ class ResponseMemo:
         self._engine = engine
         self._max_entries = max_entries
         self._lock = threading.Lock()
-        self._entries: OrderedDict[tuple[str, bytes], bytes] = OrderedDict()
+        self._entries: OrderedDict[tuple[str, bytes, int | None], bytes] = OrderedDict()
         self._generation = engine.generation
+        self._clock_rpcs = clock_rpcs()
         self.hits = 0
 
     def get(self, method: str, request: bytes) -> tuple[bytes | None, int]:
@@ -129,9 +148,10 @@ class ResponseMemo:
             if generation != self._generation:
                 self._entries.clear()
                 self._generation = generation
-            answer = self._entries.get((method, request))
+            key = (method, request, self._engine.stretch() if method in self._clock_rpcs else None)
+            answer = self._entries.get(key)
             if answer is not None:
-                self._entries.move_to_end((method, request))
+                self._entries.move_to_end(key)
                 self.hits += 1
             return answer, generation
 
@@ -140,6 +160,6 @@ class ResponseMemo:
         with self._lock:
             if generation != self._engine.generation or generation != self._generation:
                 return
-            self._entries[(method, request)] = answer
+            self._entries[(method, request, self._engine.stretch() if method in self._clock_rpcs else None)] = answer
             while len(self._entries) > self._max_entries:
                 self._entries.popitem(last=False)
