@@ -28,6 +28,7 @@ from dataclasses import dataclass
 from homekb.api import errors
 from homekb.api.goals import Goal, Interpretation, Keyword, Referent
 from homekb.api.questions import User
+from homekb.api.steps import Step
 from homekb.api.types import Entity
 from homekb.dialog.actions import ACTIONS, Planner
 from homekb.dialog.confirm import confirm_word
@@ -36,6 +37,7 @@ from homekb.api.questions.english import be
 from homekb.dialog.refine import Hyp, Refiner, TaskFailed
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang import scope
+from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.commands import (Clause, CommandSyntaxError, Located, NounPhrase, ParsedCommand, parse_command,
                                   resolve_pronouns)
 from homekb.lang.grounding import Grounder, GroundingError, UnknownUse, UnknownWord, WrongType
@@ -237,6 +239,12 @@ class Interpreter:
         """Interpret ``text``, asking ``user`` when needed; ``earlier`` are the turns of the
         conversation before it (what "it" may mean). Never raises for bad input: a refused
         or failed command comes back with ok False and a message."""
+        if earlier and _says_the_other_one(text):
+            return self._the_other_one(text, user, earlier)
+        return self._run(text, user, earlier)
+
+    def _run(self, text: str, user: User, earlier: Sequence[Interpretation],
+             excluded: frozenset[tuple[str, str]] = frozenset()) -> Interpretation:
         result = Interpretation(command=text)
         grounder = Grounder(self.kb)
 
@@ -248,7 +256,7 @@ class Interpreter:
         except CommandRefused as exc:
             result.message = str(exc)
             return result
-        refiner = Refiner(self.kb, user, result.record, self.policy, grounder)
+        refiner = Refiner(self.kb, user, result.record, self.policy, grounder, excluded=excluded)
         _settled_before(result.goals, earlier, refiner, grounder)
         planner = Planner(self.kb, refiner, result, grounder.facts)
         held = None
@@ -264,3 +272,35 @@ class Interpreter:
         result.ok = True
         result.message = "Done: " + "; ".join(dict.fromkeys(g.text for g in result.goals))
         return result
+
+    def _the_other_one(self, text: str, user: User, earlier: Sequence[Interpretation]) -> Interpretation:
+        """ "The other one" / "not that one" after a plan: the command before, planned again
+        without what it chose (of two options, the remaining one; of more, the rest are
+        asked about: an answer given then may be the one now rejected, so none is reused)."""
+        chosen: frozenset[tuple[str, str]] = frozenset()
+        for i in range(len(earlier) - 1, -1, -1):
+            turn = earlier[i]
+            if turn.kind != "command":
+                continue
+            chosen |= {(s.obj.iri, s.target.iri) for s in turn.plan
+                       if s.action == "find" and s.obj is not None and s.target is not None}
+            if not _says_the_other_one(turn.command) and chosen:
+                break  # the command itself ("the other one" twice: neither of those)
+        else:
+            result = Interpretation(command=text)
+            result.message = (f"'{text}' has nothing to refer to: I have not chosen anything yet. "
+                              'Say which thing, for example "Bring me the book".')
+            return result
+        result = self._run(turn.command, user, earlier[:i], chosen)
+        result.command = text
+        result.record.steps.insert(0, Step("check", f'"{text}": not what I chose for "{turn.command}"'))
+        return result
+
+
+def _says_the_other_one(text: str) -> bool:
+    """ "the other one", "no, not that one": an answer that rejects what was chosen without
+    saying which is meant (the answer grammar's "other")."""
+    try:
+        return parse_answer(text, expects="thing").kind == "other"
+    except AnswerSyntaxError:
+        return False

@@ -69,6 +69,8 @@ class Refiner:
     memory: dict[frozenset[str], Hyp] = field(default_factory=dict)
     answered: dict[str, str] = field(default_factory=dict)
     fallbacks: dict[str, tuple[Entity, ...]] = field(default_factory=dict)
+    #: "the other one" after a plan: the (object, place) pairs that plan chose, not meant
+    excluded: frozenset[tuple[str, str]] = frozenset()
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -104,6 +106,8 @@ class Refiner:
         else:
             self.record.add("check", f"Check that the {ref.words} {be(ref.words)} in the KB: {ref.entity.label}")
         hyps = self._hypotheses(ref)
+        if self.excluded:
+            hyps = self._not_the_one_before(hyps, ref)
         if source is not None:
             hyps = self._restrict_to_source(hyps, ref, source)
         elif here is not None:
@@ -127,6 +131,21 @@ class Refiner:
         hyp = self._disambiguate(hyps, about, ref)
         self.memory[_key(ref)] = hyp
         return hyp
+
+    def _not_the_one_before(self, hyps: list[Hyp], ref: Referent) -> list[Hyp]:
+        """ "The other one": all but what the plan before chose (its object at its place);
+        of two options, the remaining one. Nothing else left: there is no other one."""
+        def chosen(h: Hyp) -> bool:
+            where = {e.iri for e in (h.place, h.room) if e is not None} | {""}
+            return any((h.obj.iri, w) in self.excluded for w in where) or \
+                (h.place is None and any(o == h.obj.iri for o, _w in self.excluded))
+        rest = [h for h in hyps if not chosen(h)]
+        if not rest:
+            raise TaskFailed(f"I know of no other {ref.words}: I chose "
+                             f"{_places([h for h in hyps if chosen(h)]).replace('nowhere', 'it')} already.")
+        self.record.add("infer", f"Not the one I chose before: {_places([h for h in hyps if chosen(h)])}; "
+                        f"the other {'one' if len(rest) == 1 else 'ones'}: {_places(rest)}")
+        return rest
 
     def _hypotheses(self, ref: Referent) -> list[Hyp]:
         hyps: list[Hyp] = []
@@ -493,7 +512,10 @@ class Refiner:
         spelled out already (the follow-up never repeats the question that failed)."""
         new = self._spelled_out(q, hyps, about)
         if new.text == q.text or (new.options and new.options == q.options):
-            return numbered(new) if new.options else restate(q)
+            if not new.options:
+                return restate(q)
+            # numbered, or numbered again in other words when the failed one was numbered
+            return numbered(dataclasses.replace(new, text=q.text) if q.options == new.options else new)
         return new
 
     def _spelled_out(self, q: Question, hyps: list[Hyp], about: str) -> Question:

@@ -128,3 +128,15 @@ cases:
     - cookbook
     places:
     - nightstand
+# "the other one" after a plan: the remaining option
+- say:
+  - find the cookbook
+  - the other one
+  answers:
+  - the bedroom one
+  expect:
+    goals:
+    - action: find
+      object: cookbook
+    places:
+    - office_shelf

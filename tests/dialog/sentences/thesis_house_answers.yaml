@@ -238,3 +238,34 @@ cases:
       object: salad_bowl
     places:
     - kitchen_cabinet
+# "the other one" / "not that one" after a plan: the remaining option, no question again
+- say:
+  - Find the book
+  - no, the other one
+  answers:
+  - the bedroom one
+  expect:
+    goals:
+    - action: find
+      object: book
+    places:
+    - living_room_shelf
+- say:
+  - bring me the book
+  - not that one
+  answers:
+  - in the living room
+  expect:
+    objects:
+    - book
+    places:
+    - bedroom_shelf
+- say:
+  - Bring me a cup
+  - the other one please
+  answers:
+  - the red one
+  - the blue one
+  expect:
+    objects:
+    - blue_cup

@@ -44,10 +44,18 @@ def restate(q: Question) -> Question:
 def numbered(q: Question) -> Question:
     """The question once more, its options by number ("1. the shelf in the bedroom; 2. ..."):
     the follow-up when the options said in words did not get an answer understood, so it
-    differs from the question that failed. An answer "the second", "2nd" picks by number."""
+    differs from the question that failed. An answer "the second", "2nd" picks by number.
+    Asked of a question that was numbered already, the words differ again (a follow-up
+    never repeats the question that failed): the numbers to say, and "I don't know"."""
     opts = "; ".join(f"{i}. {o}" for i, o in enumerate(q.options, 1))
-    return Question(q.label, f"Sorry, I did not get that; you can answer with a number. Which do you mean: {opts}?",
-                    q.expects, q.options, q.about)
+    if q.text.startswith(_NUMBERED):
+        numbers = join_or([str(i) for i in range(1, len(q.options) + 1)])
+        return Question(q.label, f"Please say just {numbers} (or that you don't know). Which do you mean: {opts}?",
+                        q.expects, q.options, q.about)
+    return Question(q.label, f"{_NUMBERED} Which do you mean: {opts}?", q.expects, q.options, q.about)
+
+
+_NUMBERED = "Sorry, I did not get that; you can answer with a number."
 
 
 @dataclass(frozen=True)
