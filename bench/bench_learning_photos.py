@@ -38,7 +38,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -52,7 +54,7 @@ sys.path.insert(0, str(REPO / "server"))
 from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, assess, decide,  # noqa: E402
                                     default_margin)
 from homekb.learning.classifier import ClassView, classes_under  # noqa: E402
-from homekb.learning.features import EfficientNetLite2, embed_files  # noqa: E402
+from homekb.learning.features import PACK_ENV, EfficientNetLite2, embed_files  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
 from homekb.learning.scoring import SenseScore  # noqa: E402
@@ -253,34 +255,50 @@ def summarise(runs: dict, cost: float) -> dict:
     return out
 
 
-def time_learning(photo: tuple[str, str, str], source_factory, data_dir: Path, log) -> dict:
-    """One learning cold (a fresh feature cache: every image through the network) and the
-    same again warm, with one source and learner as a running robot keeps them (the
-    caption index, copied from ``data_dir``, loads once: timed on its own)."""
-    path, word, truth = photo
+def time_learning(photo: tuple[str, str, str], log, packs: bool = True) -> dict:
+    """One learning cold in a fresh process and a new data directory, then the same again
+    warm in that process (features cached), as a robot's first learning after start. The
+    source is the default offline one (the caption index), as a robot has. ``packs``: with
+    the precomputed features and caption index of ``homekb images precompute`` where this
+    machine has them (pack.py), or with none (everything computed: truly cold)."""
+    path, word, _truth = photo
     tmp = Path(tempfile.mkdtemp(prefix="bench-learning-cold-"))
-    index = data_dir / "learning" / "captions.json"
-    if index.exists():   # the caption index is built once per machine, not per learning
-        (tmp / "learning").mkdir(parents=True)
-        shutil.copy(index, tmp / "learning" / "captions.json")
+    env = dict(os.environ)
+    if not packs:
+        env[PACK_ENV] = "off"
     try:
-        times = {}
         t = time.perf_counter()
-        source = source_factory(tmp)
-        source.search("washer seal", 1)           # loads the index
-        times["index_load"] = time.perf_counter() - t
-        log(f"  caption index loaded in {times['index_load']:.2f} s")
-        learner = Learner(None, data_dir=tmp, source=source)
-        for run in ("cold", "warm"):
-            t = time.perf_counter()
-            a = learner.analyse(word, path)
-            learner.assess(a)
-            times[run] = time.perf_counter() - t
-            log(f"  {run} learning of '{word}': {times[run]:.2f} s "
-                f"({a.features_computed} features computed, {a.features_cached} cached)")
+        proc = subprocess.run([sys.executable, __file__, "--cold-child", str(path), word, str(tmp)],
+                              capture_output=True, text=True, env=env, timeout=1800)
+        wall = time.perf_counter() - t
+        if proc.returncode != 0:
+            log(f"  cold learning failed: {proc.stderr.strip()[-500:]}")
+            return {}
+        times = json.loads(proc.stdout.strip().splitlines()[-1])
+        times["process"] = wall
+        log(f"  {'with' if packs else 'without'} the precomputed pack: cold learning of '{word}' "
+            f"{times['cold']:.2f} s in a fresh process ({wall:.1f} s with Python's start and imports; "
+            f"{times['computed']} features computed, {times['packed']} from the pack); "
+            f"warm {times['warm']:.2f} s")
         return times
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def cold_child(path: str, word: str, data_dir: str) -> int:
+    """The fresh process of ``time_learning``: prints its times as one JSON line."""
+    t = time.perf_counter()
+    learner = Learner(None, data_dir=data_dir)
+    out = {"setup": time.perf_counter() - t}
+    for run in ("cold", "warm"):
+        t = time.perf_counter()
+        a = learner.analyse(word, path)
+        learner.assess(a)
+        out[run] = time.perf_counter() - t
+        if run == "cold":
+            out.update(computed=a.features_computed, packed=a.features_packed, cached=a.features_cached)
+    print(json.dumps(out))
+    return 0
 
 
 def main() -> int:
@@ -299,7 +317,10 @@ def main() -> int:
                     help="re-summarise the trials of an earlier --json run (no learning)")
     ap.add_argument("--no-timing", action="store_true", help="skip the cold / warm learning times")
     ap.add_argument("--timing-only", action="store_true", help="only the cold / warm learning times")
+    ap.add_argument("--cold-child", nargs=3, metavar=("PHOTO", "WORD", "DATA_DIR"), help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.cold_child:
+        return cold_child(*args.cold_child)
     if args.from_json:
         data = json.loads(args.from_json.read_text())
         summarise(data["runs"], args.question_cost)
@@ -321,6 +342,11 @@ def main() -> int:
         by_wnid[t].append(p)
     log(f"{len(photos)} photos of {len({w for _p, w, _t in photos})} words with >= 2 noun senses; "
         f"skipped {skipped}")
+    if args.timing_only:
+        log("timing one learning, cold (a fresh process, a new data directory) then warm:")
+        for packs in (True, False):
+            time_learning(photos[0], log, packs=packs)
+        return 0
     photo_src = WordNetIdSource(args.photos, name="photos")
     net = EfficientNetLite2()
     t = time.perf_counter()
@@ -349,9 +375,9 @@ def main() -> int:
     if results["runs"]:
         results["figures"] = summarise(results["runs"], args.question_cost)
     if not args.no_timing and photos:
-        corpus = args.corpora.split(",")[0]
-        log("timing one learning, cold then warm:")
-        results["timing"] = time_learning(photos[0], lambda d: source_for(corpus, d), args.data_dir, log)
+        log("timing one learning, cold (a fresh process, a new data directory) then warm:")
+        results["timing"] = {"packed": time_learning(photos[0], log, packs=True),
+                             "unpacked": time_learning(photos[0], log, packs=False)}
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(results, indent=1, default=str))

@@ -84,7 +84,7 @@ def test_the_colour_histogram_baseline():
 
 
 def test_features_are_cached_by_content(tmp_path):
-    cache = FeatureCache(tmp_path / "features")
+    cache = FeatureCache(tmp_path / "features", packs=None)   # not this machine's precomputed pack
     copy = tmp_path / "copy-of-wrench.png"
     copy.write_bytes(WRENCH.read_bytes())
     net = EfficientNetLite2()

@@ -113,7 +113,8 @@ def test_bad_input_is_refused_before_anything_is_stored(fresh_kb, learning_cache
     assert not result.ok and "don't know" in result.message
 
 
-def test_cli_learn_and_images(tmp_path):
+def test_cli_learn_and_images(tmp_path, monkeypatch):
+    monkeypatch.setenv("HOMEKB_FEATURE_PACKS", "off")   # features computed, whatever this machine precomputed
     data = tmp_path / "data"
     done = run_homekb("learn", "--name", "wrench", "--image", str(WRENCH), "--images", "2",
                       "--where", "on the sideboard", "--answer", "a spanner", "--json",

@@ -23,6 +23,7 @@ from homekb.learning.captions import FolderRegistry
 from homekb.learning.features import BACKBONES, backbone_by_name
 from homekb.learning.imagenet import WordNetIdSource
 from homekb.learning.learner import Learner, LearnResult, Progress, default_source, learning_dir
+from homekb.learning.pack import precompute
 from homekb.learning.queries import SETTINGS
 from homekb.learning.scoring import describe_evidence
 from homekb.learning.sources import MultiSource
@@ -107,6 +108,21 @@ def add_parsers(sub: Subparsers) -> None:
     search.add_argument("--json", action="store_true")
     add_common(search)
     search.set_defaults(handler=_search)
+    pre = isub.add_parser(
+        "precompute", help="compute the corpora's image features once, so a first learning is quick",
+        description="Run the network once over every picture of the default corpora (Debian's "
+                    "clip-art and stamps) and keep their features in one pack file, with the caption "
+                    "index (default .venv/homekb_features, or $HOMEKB_FEATURE_PACKS). A learning in "
+                    "any data directory then computes the features of the user's picture only. "
+                    "Resumes where it stopped.")
+    pre.add_argument("--out", type=Path, default=None, metavar="DIR", help="where to write the pack")
+    pre.add_argument("--reuse", action="append", default=[], type=Path, metavar="DIR",
+                     help="a feature cache to take rows from instead of computing them "
+                          "(a data directory's learning/features); repeatable")
+    pre.add_argument("--workers", type=int, default=1, help="processes running the network (default 1)")
+    pre.add_argument("--backbone", choices=("efficientnet-lite2", "resnet152"), default="efficientnet-lite2")
+    pre.add_argument("--limit", type=int, default=0, help=argparse.SUPPRESS)
+    pre.set_defaults(handler=_precompute)
     info = isub.add_parser("info", help="the corpora and how many images each has")
     info.add_argument("--json", action="store_true")
     add_common(info)
@@ -299,4 +315,15 @@ def _info(args: argparse.Namespace) -> int:
         print(f"  {name}: {n} images")
     if not counts:
         print("  (no corpora installed: run scripts/setup.sh)")
+    return EXIT_OK
+
+
+def _precompute(args: argparse.Namespace) -> int:
+    def progress(done: int, total: int, msg: str) -> None:
+        print(f"[precompute] {msg}", file=sys.stderr, flush=True)
+
+    r = precompute(backbone_by_name(args.backbone), out_dir=args.out, reuse=args.reuse,
+                   workers=max(1, args.workers), progress=progress, limit=args.limit)
+    print(f"{r.file}: features of {r.images - r.failed} images ({r.computed} computed now, "
+          f"{r.reused} reused, {r.failed} unreadable) in {r.seconds:.0f} s")
     return EXIT_OK

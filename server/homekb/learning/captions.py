@@ -22,6 +22,7 @@ import html
 import json
 import os
 import re
+import shutil
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -261,13 +262,16 @@ class CaptionIndex:
     """A search index over captioned corpora (an ImageSource).
 
     ``cache_file``: where the built index is kept (rebuilt when a corpus changes).
+    ``seed_file``: an index built ahead (pack.py keeps the default corpora's beside the
+    feature packs), taken instead of building when its corpora are the same.
     """
 
     def __init__(self, corpora: Sequence[Corpus], cache_file: str | Path | None = None,
-                 name: str = "captions") -> None:
+                 name: str = "captions", seed_file: str | Path | None = None) -> None:
         self.name = name
         self.corpora = [c for c in corpora]
         self.cache_file = Path(cache_file) if cache_file else None
+        self.seed_file = Path(seed_file) if seed_file else None
         self._entries: list[CaptionEntry] | None = None
         self._postings: dict[str, list[int]] = {}
 
@@ -284,13 +288,14 @@ class CaptionIndex:
     def _load(self) -> None:
         sig = self._signature()
         entries = None
-        if self.cache_file and self.cache_file.exists():
-            try:
-                data = json.loads(self.cache_file.read_text())
-                if data.get("signature") == json.loads(json.dumps(sig)):
-                    entries = [CaptionEntry(e[0], e[1], tuple(e[2]), e[3], e[4]) for e in data["entries"]]
-            except (OSError, ValueError, KeyError, IndexError, TypeError):
-                entries = None
+        for f in (self.cache_file, self.seed_file):
+            if entries is None and f and f.exists():
+                entries = _read_index(f, sig)
+                if entries is not None and f == self.seed_file and self.cache_file:
+                    self.cache_file.parent.mkdir(parents=True, exist_ok=True)
+                    tmp = self.cache_file.with_name(self.cache_file.name + f".{os.getpid()}.tmp")
+                    shutil.copyfile(f, tmp)
+                    os.replace(tmp, self.cache_file)
         if entries is None:
             entries = []
             for corpus in self.corpora:
@@ -384,6 +389,17 @@ class CaptionIndex:
                 if len(result.hits) >= n:
                     break
         return result
+
+
+def _read_index(file: Path, signature: list) -> list[CaptionEntry] | None:
+    """A kept index's entries, or None when it is unreadable or of other corpora."""
+    try:
+        data = json.loads(file.read_text())
+        if data.get("signature") == json.loads(json.dumps(signature)):
+            return [CaptionEntry(e[0], e[1], tuple(e[2]), e[3], e[4]) for e in data["entries"]]
+    except (OSError, ValueError, KeyError, IndexError, TypeError):
+        pass
+    return None
 
 
 @functools.lru_cache(maxsize=4096)

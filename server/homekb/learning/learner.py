@@ -26,8 +26,10 @@ from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpo
 from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, Assessment, Decision, assess, decide,
                                     default_margin)
 from homekb.learning.classifier import ClassView, classes_under, sense_mass, softmax, top_classes
-from homekb.learning.features import Backbone, EfficientNetLite2, FeatureCache, class_logits, embed_files
+from homekb.learning.features import (Backbone, EfficientNetLite2, FeatureCache, class_logits, embed_files,
+                                      pack_dir)
 from homekb.learning.images import LoadedImage, load_image
+from homekb.learning.pack import CAPTIONS_SEED
 from homekb.learning.queries import HYPERNYM_SETS, images_per_query, queries_for
 from homekb.learning.scoring import SenseScore, background_of, score_sense
 from homekb.learning.senses import Sense, senses_of
@@ -65,6 +67,7 @@ class Analysis:
     images_found: int = 0
     features_computed: int = 0
     features_cached: int = 0
+    features_packed: int = 0      # of the cached, from the precomputed pack (pack.py)
     failed_images: dict[str, str] = field(default_factory=dict)
     seconds: float = 0.0
     classified_as: list[tuple[str, float]] = field(default_factory=list)  # the network's top classes
@@ -74,7 +77,8 @@ class Analysis:
                 "classified_as": [{"synset": c, "p": round(p, 4)} for c, p in self.classified_as],
                 "images_per_query": self.images_per_query, "queries": self.queries,
                 "images_found": self.images_found, "features_computed": self.features_computed,
-                "features_cached": self.features_cached, "failed_images": len(self.failed_images),
+                "features_cached": self.features_cached,
+                "features_packed": self.features_packed, "failed_images": len(self.failed_images),
                 "senses": [s.to_json() for s in self.scores], "seconds": round(self.seconds, 3)}
 
 
@@ -119,7 +123,9 @@ def default_source(data_dir: str | Path, web: str | None = None) -> ImageSource:
     off by default: offline stays the default)."""
     ld = learning_dir(data_dir)
     corpora = default_corpora() + [user_corpus(p) for p in FolderRegistry(ld).folders() if p.is_dir()]
-    index = CaptionIndex(corpora, cache_file=ld / "captions.json", name="captions")
+    packs = pack_dir()
+    index = CaptionIndex(corpora, cache_file=ld / "captions.json", name="captions",
+                         seed_file=packs / CAPTIONS_SEED if packs is not None else None)
     online = web_source(web if web is not None else os.environ.get(WEB_ENV), ld / "web")
     return MultiSource([index, online], name="captions+web") if online is not None else index
 
@@ -185,8 +191,9 @@ class Learner:
         calls (the benchmarks learn one word from several photos)."""
         t0 = time.perf_counter()
         say = progress or (lambda p: None)
-        senses = senses if senses is not None else senses_of(name)
         shown = image if isinstance(image, LoadedImage) else self.load(image)
+        self._prepare(shown)
+        senses = senses if senses is not None else senses_of(name)
         say(Progress("senses", len(senses), len(senses),
                      f"'{senses[0].word}' has {len(senses)} noun sense(s) in WordNet"))
         exclude = set(exclude) | {shown.path}
@@ -267,10 +274,17 @@ class Learner:
             f"sense {sc.sense.number}: {'-' if sc.score is None else f'{sc.score:.3f}'}" for sc in scores)))
         return Analysis(word=senses[0].word, senses=senses, scores=scores, backbone=self.backbone.name,
                         images_per_query=self.n, queries=total_q, images_found=n_images,
-                        features_computed=emb.computed, features_cached=emb.cached,
+                        features_computed=emb.computed, features_cached=emb.cached, features_packed=emb.packed,
                         failed_images={p: m for p, m in emb.failed.items() if p != shown.path},
                         seconds=time.perf_counter() - t0,
                         classified_as=top_classes(probs, 3) if probs is not None else [])
+
+    def _prepare(self, shown: LoadedImage) -> None:
+        """The picture needs the network (its features are in no cache): start loading
+        it now, so torch's import overlaps WordNet's and the image search."""
+        prepare = getattr(self.backbone, "prepare", None)
+        if prepare is not None and self.cache.get(self.backbone.key, shown.sha256) is None:
+            prepare()
 
     def assess(self, analysis: Analysis) -> Assessment:
         """The case of section 3.5.1 for these scores, with this learner's margin."""
@@ -294,6 +308,7 @@ class Learner:
         say = progress or (lambda p: None)
         senses = senses_of(name)                 # UnknownWord first: cheapest
         shown = self.load(image)                 # ImageError
+        self._prepare(shown)
         placement: Placement | None = parse_where(self.kb, where) if where else None
         analysis = self.analyse(name, shown, progress=progress, senses=senses)
         a = self.assess(analysis)
