@@ -219,9 +219,14 @@ call_method(get_owl_literal_of_datatype, A, R) :-
 
 % Home knowledge
 call_method(default_locations, A, R) :-
-    ref_arg(A, object, individual, O),
+    % an individual's usual places; a class's where no individual is meant ("where do
+    % mugs go?" in a house with no mug: home_knowledge:class_default_location/3)
+    (   catch(ref_arg(A, object, individual, O), homekb_error(not_found, _), fail)
+    ->  Usual = default_location(O)
+    ;   ref_arg(A, object, class, O), Usual = class_default_location(O)
+    ),
     findall(_{place: PE, room: RE, because: FE},
-            ( default_location(O, P, F),
+            ( call(Usual, P, F),
               entity(P, PE),
               ( room_of(P, Rm) -> entity(Rm, RE) ; RE = null ),
               filler_text(F, FE) ),
