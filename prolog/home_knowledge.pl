@@ -1,5 +1,6 @@
 :- module(home_knowledge,
           [ default_location/3,     % +Object, -Place, -Filler
+            class_default_location/3, % +Class, -Place, -Filler
             room_of/2,              % +Thing, -Room
             known_location/3,       % +Object, -Place, -Property
             home_iri/2              % +Local, -IRI
@@ -30,13 +31,50 @@ home_iri(Local, IRI) :-
 %   (e.g. the mug's Cabinet instances, by "Mug hasDefaultLocation some
 %   Cabinet"). Each Place once, with the most specific filler found.
 default_location(Obj, Place, Filler) :-
-    findall(P-F, default_location_(Obj, P, F), Pairs0),
+    findall(P-F, default_location_(Obj, P, F), Pairs),
+    most_specific(Pairs, Place, Filler).
+
+%!  class_default_location(+Class, -Place, -Filler) is nondet.
+%
+%   Where things of Class usually are, by the same axioms read from Class and
+%   its superclasses rather than from an individual's types: "Where do mugs
+%   go?" in a home that has no mug (the small flat: "Mug hasDefaultLocation
+%   some Cabinet", and its sink cabinet is a Cabinet). A world file's
+%   replacesDefaults sets the ontology's axioms aside as for an individual.
+class_default_location(Class, Place, Filler) :-
+    findall(P-F, class_default_location_(Class, P, F), Pairs),
+    most_specific(Pairs, Place, Filler).
+
+%   most_specific(+Pairs, -Place, -Filler): each Place once, with the most
+%   specific filler found for it (of equivalent fillers, the first).
+most_specific(Pairs0, Place, Filler) :-
     sort(Pairs0, Pairs),
     member(Place-Filler, Pairs),
     \+ ( member(Place-F2, Pairs), F2 \== Filler,
          ce_subsumed(F2, Filler), \+ ce_subsumed(Filler, F2) ),
     \+ ( member(Place-F3, Pairs), F3 @< Filler,        % equivalent fillers: the first
          ce_subsumed(F3, Filler), ce_subsumed(Filler, F3) ).
+
+class_default_location_(Class, Place, Filler) :-
+    location_property(P),
+    subclass_of(Class, A),
+    told_superexpr(A, some(P1, Filler)),
+    atom(P1),
+    subproperty_of(P1, P),
+    \+ class_set_aside(Class, A, some(P1, Filler)),
+    ce_instance(Place, Filler).
+class_default_location_(Class, Place, class(F)) :-
+    home_iri(storagePlaceFor, SP),
+    told_superexpr(F, some(P1, X)),
+    atom(P1), subproperty_of(P1, SP),
+    ce_subsumed(class(Class), X),
+    \+ class_set_aside(Class, F, some(P1, X)),
+    instance_of(Place, F).
+
+class_set_aside(Class, A, Expr) :-
+    home_iri(replacesDefaults, R),
+    once(( rdf(C, R, _), subclass_of(Class, C) )),
+    once(( rdf(A, rdfs:subClassOf, N, G), ontology_graph(G), rdf_expr(N, Expr) )).
 
 default_location_(Obj, Place, Filler) :-
     location_property(P),

@@ -116,4 +116,36 @@ test(known_location_follows_observation, L == [T]) :-
         ( kb_sync, findall(P, known_location(S, P, _), L) ),
         rdf_retractall(S, On, T, test_home)).
 
+%   Class-level defaults ("Where do mugs go?" with no mug in the house): the
+%   same places and fillers as an individual whose only type is the class.
+class_places_with(C, PFs) :-
+    kb_sync,
+    findall(P-F, class_default_location(C, P, F), PFs0), sort(PFs0, PFs).
+
+test(class_default_location_equals_its_individuals,
+     [ forall(member(C-I, ['TravelMug'-travel_mug1, 'Mug'-mug1, 'Book'-book1,
+                           'Plate'-plate1, 'Sock'-sock1])) ]) :-
+    home_iri(C, CI), rdf_global_id(hw:I, II),
+    class_places_with(CI, Class),
+    places_with(II, Individual),
+    assertion(Class == Individual).
+test(class_default_location_most_specific_filler, Fs == [Exp, Exp]) :-
+    abolish_all_tables,
+    kb_sync,
+    home_iri('Mug', M),
+    rdf_global_id(hw:cabinet1, C1), rdf_global_id(hw:cabinet2, C2),
+    findall(F, ( member(C, [C1, C2]), class_default_location(M, C, F) ), Fs),
+    g(class(home:'Cabinet'), Exp).
+test(class_default_location_of_a_class_with_no_individual, Ps == Exp) :-
+    % a class added for this test, below Plate, with no instance: Plate's cupboard
+    rdf_global_id(home:'SoupPlate', SP), rdf_global_id(home:'Plate', P),
+    setup_call_cleanup(
+        rdf_assert(SP, rdfs:subClassOf, P, test_home),
+        ( class_places_with(SP, PFs), findall(X, member(X-_, PFs), Ps) ),
+        rdf_retractall(SP, rdfs:subClassOf, P, test_home)),
+    g([hw:cupboard1], Exp).
+test(class_default_location_none, Ps == []) :-
+    home_iri('Sock', S),
+    class_places_with(S, Ps).
+
 :- end_tests(home_knowledge).

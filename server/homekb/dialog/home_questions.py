@@ -483,6 +483,8 @@ class HomeQuestions:
                 because = self._because(m, f)
                 items.extend(AnswerItem(m, p, room, "hasDefaultLocation", "default", 1, because.get(p.iri, ""))
                              for p, room in f.defaults)
+        if not ref.members and ref.kind == "class":
+            items = self._class_usual(ref.entity)
         self._step("infer", f"Infer where {ref.describe()} usually {'is' if ref.unique else 'are'}")
         label = ref.entity.label or ref.words
         if ref.kind == "individual":
@@ -509,6 +511,17 @@ class HomeQuestions:
             now = self._located(ref.entity, facts.of(ref.entity))
             text += f" Right now it is {self._where_text(now[0])}."
         return HomeAnswer(kind, ref.words, text, tuple(items), ref.entity)
+
+    def _class_usual(self, cls: Entity) -> list[AnswerItem]:
+        """Where things of a class usually go when the house has none of them ("Where do
+        mugs go?" with no mug): the class axioms' places, read from the class itself
+        (home_knowledge:class_default_location/3), each a default, never a thing's place."""
+        found = self.kb.default_locations(cls.iri)
+        if found:
+            self._step("infer", f"No {cls.label or cls.name} in this house: the usual places of the class "
+                       + join_or_words([f"the {c.place.label}" for c in found]))
+        return [AnswerItem(cls, c.place, c.room, "hasDefaultLocation", "default", 1,
+                           c.because.label if c.because else "") for c in found]
 
     # ------------------------------------------------------------------ contents
 

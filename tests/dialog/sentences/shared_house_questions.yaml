@@ -32,3 +32,6 @@ cases:
     expect: {answer: definition, says: [a vase is a kind of]}
   - say: Where is Chloe?
     expect: {ok: false, says: [people]}
+  # ---- a class with no individual here: its usual place from the class axioms, or none --
+  - say: where do plates go
+    expect: {answer: usual_place, about: Plate, status: unknown, says: [don't know of a usual place]}

@@ -26,6 +26,12 @@ cases:
   - say: where is the spunge
     answers: ['yes']
     expect: {answer: where, about: sponge, places: [sink_cabinet], status: known}
+  - say: where do mugs go
+    expect: {answer: usual_place, about: Mug, places: [sink_cabinet], status: default, says: [mugs usually go]}
+  - say: Where do you keep the plates?
+    expect: {answer: usual_place, about: Plate, places: [sink_cabinet], status: default}
+  - say: where do cups belong
+    expect: {answer: usual_place, about: Cup, says: [don't know of a usual place], not_places: [sink_cabinet]}
   - say: where is the rag
     expect: {answer: where, about: rag, places: [worktop], status: known}
   - say: Where can I find the milk?
