@@ -23,7 +23,7 @@ Every fact about where a thing is becomes a *placement*, a node of the
     _:p mem:object hw:soda ; mem:relation home:isOn ; mem:place hw:dining_table ;
         mem:source mem:saw ; mem:agent "robot" ; mem:confidence 1.0 ;
         mem:since 1765962000.0 ; mem:lastSeen 1765962600.0 ; mem:until 1765966200.0 ;
-        mem:timeLabel "episode 2, step 3" .
+        mem:timeLabel "step 3" .
 
 `since` is when it became true (absent: before memory began, e.g. the world
 file's place), `until` when it stopped being known to hold (absent: it is
@@ -512,9 +512,13 @@ object_ops(Events, O, Ops0-Now0, Ops-Now) :-
 %   State s(Open, Closed, Edits, NextId): Open placements, Closed ones (with
 %   their until), Edits (stored nodes: until(N, T), seen(N, T)).
 apply_event(ev(O, Rel, Place, saw, Ag, C, T, L), S0-_, S-T) :- !,
+    % Seen where it was seen last: that placement is refreshed, unless the
+    % sighting names another time point ("step 4" after "step 3"): each named
+    % time point the robot saw the thing at has a placement of its own.
     S0 = s(Open0, Closed0, Edits0, Id0),
     (   Place \== none,
-        select(pl(N, O, Rel, Place, saw, _, _, Since, none, _, 1, _), Open0, Rest),
+        select(pl(N, O, Rel, Place, saw, _, _, Since, none, _, 1, L0), Open0, Rest),
+        ( L == none ; L == L0 ),
         \+ later(Since, T)
     ->  close_all(Rest, T, Closed0, Closed, Edits0, Edits1),
         refresh(pl(N, O, Rel, Place, saw, Ag, C, Since, none, T, 1, L), Edits1, Edits, Kept),

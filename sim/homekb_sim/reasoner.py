@@ -113,12 +113,15 @@ def write_now_only(store: RobotAPI, observations: Sequence[Observation],
 class Reasoner:
     """What the simulation asks of the knowledge base, over any RobotAPI. ``memory`` False:
     the robot before issue 16, which keeps only "now" (sightings overwrite, nothing the user
-    tells it is kept): the peer the moving-objects episodes are measured against."""
+    tells it is kept): the peer the moving-objects episodes are measured against.
+    ``time_label``: the time point the robot's sightings are labelled with (the runner sets
+    "step N" for an episode's N-th command), so memory can say where things were then."""
 
     def __init__(self, api: RobotAPI, policy: str = "best", memory: bool = True) -> None:
         self.api = api
         self.policy = policy
         self.memory = memory
+        self.time_label: str | None = None
 
     def interpret(self, text: str, user: User) -> Interpretation:
         """Understand a command, asking ``user``; the plan's acts are left to the executor."""
@@ -145,8 +148,12 @@ class Reasoner:
         if not observations:
             return []
         facts = self.api.facts([o.object for o in observations])   # one call for all of them
-        write = write_observations if self.memory else write_now_only
-        return write(self.api, observations, lambda obj: [k.iri for k in facts[obj].known] if obj in facts else [])
+        def known_of(obj: str) -> list[str]:
+            return [k.iri for k in facts[obj].known] if obj in facts else []
+
+        if not self.memory:
+            return write_now_only(self.api, observations, known_of)
+        return write_observations(self.api, observations, known_of, label=self.time_label)
 
     def tell(self, text: str, user: User) -> Interpretation | None:
         """Say ``text`` to the robot (a statement: "I moved the soda to the coffee table");

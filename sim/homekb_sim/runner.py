@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from homekb.api.memory import step_label
 from homekb.api.questions import KeyedUser, Question, ScriptedUser, User
 from homekb.testing.users import TruthfulUser
 from homekb.api.goals import Interpretation
@@ -210,8 +211,10 @@ def _run(episode: Episode, reasoner: Reasoner, gui: bool,
     with Simulation(episode.world, episode.seed, episode.randomize, pins,
                     time_limit=episode.limits.sim_seconds, gui=gui) as sim:
         initial = {oid: sim.support(oid).holder for oid in sim.house.objects}
-        for command in episode.commands:
+        for step, command in enumerate(episode.commands, 1):
+            reasoner.time_label = step_label(step)         # what the robot sees now is "step N"
             run.commands.append(_command(command, episode, sim, reasoner, on_event))
+        reasoner.time_label = None
         found = {oid for c in run.commands for oid in c.execution.found.values()}
         run.checks = [check(e, sim, reasoner, found, None) for e in episode.expect]
         run.ok = all(c.ok for c in run.commands) and all(c.ok for c in run.checks)

@@ -166,3 +166,19 @@ def test_a_sighting_without_a_place_closes_what_was_believed(kb):
     kb.remember([PlaceEvent("cereal", None)])
     assert kb.beliefs("cereal") == [] and kb.known_places("cereal") == []
     assert [p.until is not None for p in kb.history("cereal")][-1]
+
+
+def test_a_sighting_at_another_named_time_point_starts_a_placement_of_its_own(kb):
+    # The simulator labels each step's sightings "step N": seen again where it was, at step 2,
+    # the mug gets a placement labelled step 2 (step 1's closes then), so memory can say
+    # where it was at each step; seen again with the same label (or none), it is refreshed.
+    t = time.time() - HOUR
+    kb.remember([PlaceEvent("mug", "kitchen counter", at=t, label="step 1"),
+                 PlaceEvent("mug", "kitchen counter", at=t + 60, label="step 1")])
+    kb.remember([PlaceEvent("mug", "kitchen counter", at=t + 120, label="step 2")])
+    kb.remember([PlaceEvent("mug", "kitchen counter", at=t + 180)])
+    seen = [p for p in kb.history("mug") if p.source == "saw"]
+    assert [(p.label, p.since, p.until, p.last_seen) for p in seen] == [
+        ("step 1", pytest.approx(t), pytest.approx(t + 120), pytest.approx(t + 60)),
+        ("step 2", pytest.approx(t + 120), None, pytest.approx(t + 180))]
+    assert [p.label for p in kb.where_was("mug", t + 90)] == ["step 1"]

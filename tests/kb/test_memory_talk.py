@@ -124,6 +124,23 @@ def test_where_was_the_soda_at_ten(kb):
         assert r.answer.place.label == "dining table"
 
 
+def test_where_was_it_at_a_step_answers_from_the_sightings_labelled_so(kb):
+    # An episode's steps are named time points: its sightings carry "step N" (the simulator
+    # labels them); "at step 3" asks about those, not about a clock time.
+    assert parse_memory("Where was the soda at step 3?", now=NOW).step == 3
+    assert parse_memory("where was the soda during step two", now=NOW).step == 2
+    assert parse_memory("Where was the soda at 3?", now=NOW).step is None
+    t = time.time() - 900
+    kb.remember([PlaceEvent("hw:apple", "dining table", at=t, label="step 1"),
+                 PlaceEvent("hw:apple", "kitchen counter", at=t + 60, label="step 2")])
+    one, two, nine, seen = say(kb, "Where was the apple at step 1?", "where was the apple during step two",
+                               "Where was the apple at step 9?", "What did you see on the kitchen counter at step 2?")
+    assert one.ok and one.message == "At step 1 the apple was on the dining table: I saw it there."
+    assert two.answer.place.label == "kitchen counter"
+    assert nine.message == "I did not see the apple at step 9."
+    assert "the apple" in seen.message and seen.answer.kind == "seen_at"
+
+
 def test_history_questions(kb):
     kb.remember([PlaceEvent("hw:banana", "dining table", at=time.time() - 600)])
     last, where, seen = say(kb, "When did you last see the banana?", "Where did you see the banana last?",

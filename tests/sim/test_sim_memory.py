@@ -7,8 +7,12 @@ from __future__ import annotations
 
 import pytest
 
+from homekb.brain import open_brain
 from homekb_sim.episode import EpisodeError, load_episode
+from homekb_sim.reasoner import Reasoner
 from homekb_sim.runner import run_episode
+
+SODA = "soda"
 
 EPISODE = """
 episode: test_soda_moves
@@ -45,8 +49,24 @@ def episode(tmp_path_factory):
     return load_episode(path)
 
 
-def test_memory_looks_where_it_saw_the_soda_before_asking(episode):
-    run = run_episode(episode)
+@pytest.fixture(scope="module")
+def remembered(episode, tmp_path_factory):
+    """The episode run with memory, and what its KB says afterwards of the soda's history
+    (asked before the KB closes: one KB open at a time)."""
+    with open_brain(tmp_path_factory.mktemp("brain"), world=episode.world_path) as brain:
+        run = run_episode(episode, Reasoner(brain, episode.policy))
+        history = brain.history(SODA)
+        by_step = {p.label: p for p in history if p.source == "saw"}
+        step2, step3 = by_step["step 2"], by_step["step 3"]
+        between = ((step2.last_seen or step2.since) + step3.since) / 2
+        answers = {q: brain.say(q, answers=[]) for q in
+                   ("Where was the soda at step 2?", "where was the soda during step three", "Where was the soda at step 9?")}
+        at_a_time = brain.where_was(SODA, between)
+    return run, history, at_a_time, answers
+
+
+def test_memory_looks_where_it_saw_the_soda_before_asking(remembered):
+    run = remembered[0]
     assert all(c.ok for c in run.commands), [c.message for c in run.commands]
     third, fourth = run.commands[2], run.commands[3]
     assert asks(third) == []                                   # the sideboard, from history
@@ -54,6 +74,20 @@ def test_memory_looks_where_it_saw_the_soda_before_asking(episode):
     assert fourth.told and "kitchen table" in fourth.told[0]
     assert "memory_conflict" in [e.label for e in fourth.interpretation.record.transcript]
     assert looks(fourth)[0].startswith("Look at the kitchen table")   # the user's word, chosen first
+
+
+def test_sightings_carry_their_step_and_history_answers_at_a_step_and_at_a_clock_time(remembered):
+    # Each step's sightings are labelled "step N" (a sighting at a new step starts a placement
+    # of its own); "where was the soda at step 2?" and where_was at a time between steps 2
+    # and 3 answer from history: the dining table, where a person had put it before step 2.
+    _, history, between, answers = remembered
+    seen = [(p.label, p.place.label) for p in history if p.source == "saw"]
+    assert ("step 2", "dining table") in seen and ("step 3", "sideboard") in seen
+    assert [p.place.label for p in between] == ["dining table"]
+    at2, at3, at9 = answers.values()
+    assert at2.ok and "At step 2 the soda was on the dining table: I saw it there" in at2.message
+    assert at3.ok and "At step 3 the soda was on the sideboard" in at3.message
+    assert at9.ok and at9.message == "I did not see the soda at step 9."
 
 
 def test_the_robot_that_keeps_only_now_asks_and_ignores_what_it_is_told(episode):

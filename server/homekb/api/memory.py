@@ -80,9 +80,15 @@ class HistoryCompaction:
     summaries: int
 
 
+def step_label(step: int) -> str:
+    """The time-point label of an episode's step ("step 3"): what the simulator gives the
+    sightings of that step, and what "Where was the soda at step 3?" asks about."""
+    return f"step {step}"
+
+
 def now() -> float:
     """The time a report without one is given: now, in seconds since the epoch."""
     return time.time()
 
 
-__all__ = ["RELATIONS", "SOURCES", "HistoryCompaction", "MemoryAnswer", "PlaceEvent", "Placement", "now"]
+__all__ = ["RELATIONS", "SOURCES", "HistoryCompaction", "MemoryAnswer", "PlaceEvent", "Placement", "now", "step_label"]

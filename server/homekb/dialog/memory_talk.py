@@ -29,7 +29,7 @@ from lark.exceptions import LarkError
 
 from homekb.api import errors
 from homekb.api.goals import Interpretation
-from homekb.api.memory import MemoryAnswer, PlaceEvent
+from homekb.api.memory import MemoryAnswer, PlaceEvent, step_label
 from homekb.api.questions.memory_conflict import ago
 from homekb.api.types import Entity, Placement
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
@@ -53,6 +53,9 @@ class Talk(Protocol):
 #: longest sentence the reader parses (longer ones are no memory talk: left to the others)
 MAX_CHARS = 300
 
+#: how far back in an object's history "at step 3" looks (its last placements)
+HISTORY_FOR_STEPS = 1000
+
 STATEMENTS = ("put", "moved", "is_at", "gone")
 QUESTIONS = ("was_at", "last_seen", "where_seen", "seen_at", "happened")
 
@@ -66,13 +69,15 @@ _UNIT_SECONDS = {"min": 60, "minute": 60, "hour": 3600, "day": 86400}
 class MemoryTalk:
     """One sentence as the grammar read it: its ``kind`` (a statement or a question of
     ``STATEMENTS`` / ``QUESTIONS``), the object and place phrases as said, the place's
-    preposition, and the time it names (seconds since the epoch; None: now / any time)."""
+    preposition, and the time it names (seconds since the epoch; None: now / any time) or the
+    episode step ("at step 3": a named time point, ``step``)."""
 
     kind: str
     thing: str
     place: str | None = None
     prep: str | None = None
     at: float | None = None
+    step: int | None = None
 
 
 @functools.cache
@@ -128,8 +133,10 @@ def parse_memory(text: str, now: float | None = None) -> MemoryTalk | None:
         prep_word = "to"
     else:
         prep_word = " ".join(str(t) for t in prep.children).lower() if prep is not None else None
+    step = _step(when) if when is not None else None
+    at = _time(when, time.time() if now is None else now) if when is not None and step is None else None
     return MemoryTalk(kind=str(kind), thing=thing, place=_words(place_tree) if place_tree is not None else None,
-                      prep=prep_word, at=_time(when, time.time() if now is None else now) if when is not None else None)
+                      prep=prep_word, at=at, step=step)
 
 
 def _child(node: Tree, name: str) -> Tree | None:
@@ -140,6 +147,15 @@ def _words(node: Tree | None) -> str:
     if node is None:
         return ""
     return " ".join(str(t) for t in node.scan_values(lambda v: isinstance(v, Token)))
+
+
+def _step(when: Tree) -> int | None:
+    """The step a ``when`` names ("at step 3"), or None."""
+    words = [str(t).lower() for t in when.scan_values(lambda v: isinstance(v, Token))]
+    if "step" not in words:
+        return None
+    n = words[-1]
+    return int(n) if n.isdigit() else _NUMBERS.get(n, 1)
 
 
 def _time(when: Tree, now: float) -> float:
@@ -284,6 +300,8 @@ class MemoryTalker:
     # ---- history questions
 
     def _was_at(self, talk: MemoryTalk, obj: Entity) -> MemoryAnswer:
+        if talk.step is not None:
+            return self._was_at_step(talk.step, obj)
         at = talk.at if talk.at is not None else time.time()
         found = self.kb.where_was(f"<{obj.iri}>", at)  # type: ignore[attr-defined]
         when = _clock(at)
@@ -296,6 +314,20 @@ class MemoryTalker:
         if others:
             text += " It may also have been " + " or ".join(_where(p) for p in others) + "."
         return MemoryAnswer("was_at", text, about=obj, place=best.place, at=at, placements=tuple(found))
+
+    def _was_at_step(self, step: int, obj: Entity) -> MemoryAnswer:
+        """Where the robot saw the object at a named time point: its placements labelled so
+        (a sighting at another time point starts a placement of its own, prolog/kb_memory.pl),
+        among the last HISTORY_FOR_STEPS of its history."""
+        label = step_label(step)
+        history = self.kb.history(f"<{obj.iri}>", limit=HISTORY_FOR_STEPS)  # type: ignore[attr-defined]
+        seen = [p for p in history if p.label == label]
+        if not seen:
+            return MemoryAnswer("was_at", f"I did not see the {obj.label} at {label}.", about=obj)
+        last = seen[-1]
+        text = f"At {label} the {obj.label} was {_where(last)}: {_how(last)}."
+        return MemoryAnswer("was_at", text, about=obj, place=last.place, at=last.last_seen or last.since,
+                            placements=tuple(seen))
 
     def _last_seen(self, talk: MemoryTalk, obj: Entity) -> MemoryAnswer:
         seen = self.kb.last_seen(f"<{obj.iri}>")  # type: ignore[attr-defined]
@@ -314,13 +346,16 @@ class MemoryTalker:
         if talk.at is not None:
             since, until = talk.at - 1800, talk.at + 1800
         found = self.kb.seen_at(f"<{place.iri}>", since, until)  # type: ignore[attr-defined]
+        if talk.step is not None:                  # "What did you see on the table at step 3?"
+            found = [p for p in found if p.label == step_label(talk.step)]
         latest: dict[str, Placement] = {}
         for p in found:
             latest[p.object.iri] = p
         word = "in" if talk.prep in ("in", "inside") else "on"
         if not latest:
-            return MemoryAnswer("seen_at", f"I have not seen anything {word} the {place.label}"
-                                + (f" around {_clock(talk.at)}." if talk.at is not None else "."), place=place,
+            when = f" around {_clock(talk.at)}" if talk.at is not None else \
+                f" at {step_label(talk.step)}" if talk.step is not None else ""
+            return MemoryAnswer("seen_at", f"I have not seen anything {word} the {place.label}{when}.", place=place,
                                 at=talk.at)
         items = [f"the {p.object.label} ({_moment(p.last_seen or p.since)})" for p in latest.values()]
         text = f"{word.capitalize()} the {place.label} I saw " + _and(items) + "."
