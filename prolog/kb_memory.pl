@@ -403,9 +403,7 @@ memory_at(O, T, Ps) :-
         include([pl(_, _, _, _, _, _, _, _, _, _, 1, _)]>>true, Held, Exact),
         (   Exact \== []
         ->  Ps = Exact
-        ;   findall(C-P, ( member(P, Held), P = pl(_, _, _, _, _, _, _, _, _, _, C, _), C > 1 ), Cs),
-            sort(1, @>=, Cs, Sorted), pairs_values(Sorted, Ps0),
-            ( length(Ps0, L), L > 5 -> length(Ps, 5), append(Ps, _, Ps0) ; Ps = Ps0 )
+        ;   largest_summaries(Held, Ps)
         )
     ).
 
@@ -425,10 +423,22 @@ memory_last_seen(O, Ps) :-
 %!  memory_seen_at(+Place, +From, +To, -Placements) is det.
 %
 %   What the robot saw at Place in [From, To] (`none`: unbounded), by time:
-%   each sighting placement whose interval meets it.
+%   each sighting placement whose interval meets it. A summary spans a run's
+%   first to last time, weeks maybe, and meets most windows without its thing
+%   having been there then: summaries answer only where no single placement
+%   does (the window lies in compacted history), the largest five.
 memory_seen_at(Place, From, To, Ps) :-
     place_ix(Place, Span),
-    span_select(Span, From, To, meets(From, To), Ps).
+    span_select(Span, From, To, meets(From, To), Met),
+    include([pl(_, _, _, _, _, _, _, _, _, _, 1, _)]>>true, Met, Exact),
+    (   Exact \== [] -> Ps = Exact
+    ;   largest_summaries(Met, Ps)
+    ).
+
+largest_summaries(Ps0, Ps) :-
+    findall(C-P, ( member(P, Ps0), P = pl(_, _, _, _, _, _, _, _, _, _, C, _), C > 1 ), Cs),
+    sort(1, @>=, Cs, Sorted), pairs_values(Sorted, Ps1),
+    ( length(Ps1, L), L > 5 -> length(Ps, 5), append(Ps, _, Ps1) ; Ps = Ps1 ).
 
 meets(From, To, Since, Until) :-
     ( From == none -> true ; Until == none -> true ; Until >= From ),

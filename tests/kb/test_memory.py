@@ -156,6 +156,12 @@ def test_compaction_folds_old_runs_into_summaries_that_still_answer(kb):
     assert {p.place.label for p in summaries} == {"dining table", "kitchen counter"}
     assert sum(p.count for p in summaries) == done.folded
     assert "dining table" in places(kb.where_was("salad bowl", base + 10 * 60))
+    # what was seen on the table: in compacted time its summary; in a window that a placement
+    # meets too, that placement alone (the summary spans its whole run, the window's end of it
+    # included, but says nothing of when within it the bowl was there)
+    bowl = lambda ps: [(p.count, p.since) for p in ps if p.object.label == "salad bowl"]  # noqa: E731
+    assert bowl(kb.seen_at("dining table", base + 10 * 60, base + 10 * 60 + 1)) == [(15, pytest.approx(base))]
+    assert bowl(kb.seen_at("dining table", base + 28.5 * 60, base + 30.5 * 60)) == [(1, pytest.approx(base + 30 * 60))]
     assert [p.label for p in kb.known_places("salad bowl")] == ["kitchen counter"]    # now untouched
     assert kb.compact_history(before=base + 30 * 60).folded == 0      # nothing left to fold
 
