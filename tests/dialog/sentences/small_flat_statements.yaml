@@ -38,6 +38,10 @@ cases:
     expect: {kind: question, answer: happened, says: [hall table]}
   - say: What did you see on the worktop?
     expect: {kind: question, answer: seen_at, says: [not seen anything on the worktop]}
+  - say: Where was the towel at step 2?
+    expect: {kind: question, answer: was_at, says: [did not see the towel at step 2]}
+  - say: what did you see on the desk during step three
+    expect: {kind: question, answer: seen_at, says: [not seen anything on the desk at step 3]}
   - say:
       - "we're out of dish soap"
       - "what happened to the dish soap"
