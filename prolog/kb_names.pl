@@ -28,6 +28,7 @@ Text is data here: it is matched against the index, never called.
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
 :- use_module(kb_store).
+:- use_module(kb_deps, [names_version/1]).
 
 :- dynamic lex_entry/3, lex_generation/1.
 
@@ -198,7 +199,7 @@ lexicon_entry(Key, IRI, Kind) :-
     lex_entry(Key, IRI, Kind).
 
 ensure_lexicon :-
-    kb_version(G),                       % not rdf_generation: it repeats after a reset
+    names_version(G),                    % moves with writes of types, labels and schema
     (   lex_generation(G)
     ->  true
     ;   with_mutex(kb_names_lexicon, rebuild_lexicon(G))

@@ -29,14 +29,16 @@ one rdf_db transaction and, when a data directory is open, written to its
 journal as one checksummed record before the transaction commits, so a
 write is all or nothing in memory and on disk.
 
-Inference predicates are tabled; kb_sync/0 drops the tables whenever the
-store's generation moved, so answers always reflect the current triples.
+Inference predicates are tabled; kb_sync/0 brings the tables up to the
+store's changes (kb_deps.pl: a write of facts invalidates only the answers
+that read what it changed), so answers always reflect the current triples.
 */
 
 :- use_module(library(semweb/rdf_db)).
 :- use_module(library(semweb/turtle)).
 :- use_module(library(readutil)).
 :- use_module(kb_journal).
+:- use_module(kb_deps).
 :- use_module(kb_turtle_out).
 
 :- meta_predicate kb_write(+, 0).
@@ -358,12 +360,42 @@ kb_write(Ops, Check) :-
     % tabled inside a transaction that rolled back are about a schema that
     % never was).
     schema_changed(Schema),
+    kb_version(V0),
+    (   nb_current(kb_store_generation, V0) -> InSync = true ; InSync = false ),
     call_cleanup(rdf_transaction(( apply_ops(Ops),
+                                   facts_changed(Schema, InSync, Ops),
                                    call(Check),
                                    journal_append(Ops)
                                  )),
-                 schema_changed(Schema)),
+                 Outcome,
+                 written(Outcome, Schema, InSync, Ops)),
     memory_keys_stale(Ops).
+
+%   A write of facts invalidates, in this thread, the answers that read what
+%   it changed (kb_deps.pl): inside the transaction, so that Check sees the
+%   new facts; after it, for the answers Check computed (about facts that,
+%   rolled back, never were) and, once committed, logged for other threads.
+facts_changed(true, _, _).
+facts_changed(false, InSync, Ops) :-
+    touch_ops(Ops),
+    synced_if(InSync).
+
+written(Outcome, Schema, InSync, Ops) :-
+    schema_changed(Schema),
+    (   Outcome == exit -> names_changed(Schema, Ops) ; true ),
+    (   Schema == false
+    ->  touch_ops(Ops),
+        (   Outcome == exit -> log_fact_change(Ops) ; true ),
+        synced_if(InSync)
+    ;   true
+    ).
+
+%   This thread's tables are up to date with the store as it is now, if they
+%   were before the write (kb_sync/0 then has nothing to do).
+synced_if(true) :-
+    kb_version(V),
+    nb_setval(kb_store_generation, V).
+synced_if(false).
 
 %   kb_memory.pl keeps keys of the memory graph: a write to it other than
 %   memory's own (which says which objects it touched) makes them all stale.
@@ -394,27 +426,30 @@ kb_version(E-G) :-
 
 new_epoch :-                             % another store: nothing tabled holds
     flag(kb_store_epoch, E, E + 1),
-    flag(kb_schema_generation, N, N + 1).
+    flag(kb_schema_generation, N, N + 1),
+    forget_fact_changes.
 
 %!  kb_sync is det.
 %
-%   Drop the tabled inference answers that the store's changes since they
-%   were computed can have changed. Called at the entry of every public query.
+%   Bring this thread's tabled inference answers up to the store's changes
+%   since they were computed. Called at the entry of every public query.
 %   After writes of facts only (kb_write/2 counts schema writes), the answers
-%   about classes and properties stay (they read only the schema), unless the
+%   that read what the writes changed are invalidated and nothing else
+%   (kb_deps.pl); the answers about classes and properties stay unless the
 %   schema has nominals (owl:oneOf), through which classes depend on facts.
+%   After a schema write every table goes.
 kb_sync :-
-    kb_version(G),
-    (   nb_current(kb_store_generation, G)
+    kb_version(V),
+    (   nb_current(kb_store_generation, V)
     ->  true
     ;   flag(kb_schema_generation, T, T),
         (   nb_current(kb_store_schema, T),
             \+ rdf(_, owl:oneOf, _)
-        ->  abolish_table_subgoals(owl_reasoner:instance_of(_, _)),
-            abolish_table_subgoals(owl_reasoner:holds(_, _, _)),
-            abolish_table_subgoals(owl_reasoner:data_value(_, _, _))
+        ->  V = _-G,
+            catch_up_facts(G, _)
         ;   abolish_all_tables,
+            catch_up_facts(none, _),
             nb_setval(kb_store_schema, T)
         ),
-        nb_setval(kb_store_generation, G)
+        nb_setval(kb_store_generation, V)
     ).

@@ -31,16 +31,22 @@ cardinality. This module only reads told axioms; inference is owl_reasoner.pl.
 :- use_module(library(semweb/rdf_db)).
 :- use_module(library(apply)).
 
+:- use_module(library(lists)).
+:- use_module(kb_deps, [kb_rdf/3]).
+
 :- rdf_meta
     card_property(r, -, -),
     property_type(r, -).
 
-% Told axioms are read from the triples once per store generation
-% (kb_store:kb_sync/0 abolishes all tables when the store changes).
-:- table told_superexpr/2,
-         told_equivalent_expr/2,
-         told_disjoint/2.
-:- use_module(library(lists)).
+%   Every triple read here is recorded as a dependency of the table being
+%   computed (kb_deps.pl), as in owl_reasoner.pl.
+goal_expansion(rdf(S, P, O), kb_rdf(S, P, O)).
+
+% Told axioms are read from the triples once and kept until a schema write
+% (kb_store:kb_sync/0 then abolishes all tables).
+:- table (told_superexpr/2,
+          told_equivalent_expr/2,
+          told_disjoint/2) as incremental.
 
 %!  rdf_expr(+Node, -Expr) is semidet.
 %

@@ -30,9 +30,10 @@ class axioms say so). Two documented departures, usual for a robot's KB:
 individuals with different names are different (unique names), and
 `max`/`exactly` count the stated values of named individuals (closed world).
 
-The recursive predicates are tabled; kb_store:kb_sync/0 drops the tables
-when the triples change. Callers enter through kb_methods / homekb_api,
-which sync first.
+The recursive predicates are tabled (incrementally: kb_deps.pl records
+which triples each table read); kb_store:kb_sync/0 invalidates the tables a
+change of the triples can reach. Callers enter through kb_methods /
+homekb_api, which sync first.
 */
 
 :- use_module(library(semweb/rdf_db)).
@@ -40,15 +41,21 @@ which sync first.
 :- use_module(library(lists)).
 :- use_module(library(aggregate)).
 :- use_module(owl_rdf).
+:- use_module(kb_deps, [kb_rdf/3]).
 
-:- table entailing_class/2,
-         subclass_of/2,
-         subproperty_of/2,
-         holds/3,
-         data_value/3,
-         instance_of/2,
-         subsumed/2,
-         disjoint/2.
+%   Every triple read here is recorded as a dependency of the table being
+%   computed, so a write invalidates only the answers that read what it
+%   changed (kb_deps.pl).
+goal_expansion(rdf(S, P, O), kb_rdf(S, P, O)).
+
+:- table (entailing_class/2,
+          subclass_of/2,
+          subproperty_of/2,
+          holds/3,
+          data_value/3,
+          instance_of/2,
+          subsumed/2,
+          disjoint/2) as incremental.
 
 thing(T) :- rdf_equal(T, owl:'Thing').
 nothing(T) :- rdf_equal(T, owl:'Nothing').
@@ -260,8 +267,12 @@ holds(S, P, O) :-
     holds(O, P1, S).
 holds(S, P, O) :-
     transitive_property(P),
-    holds(S, P, M),
-    holds(M, P, O).
+    (   var(S), nonvar(O)                % backwards from a known end: what is in the kitchen
+    ->  holds(M, P, O),
+        holds(S, P, M)
+    ;   holds(S, P, M),
+        holds(M, P, O)
+    ).
 holds(S, P, O) :-
     told_superexpr(C, value(P1, O)),
     atom(O),
@@ -320,24 +331,29 @@ instance_of(I, C) :-                     % rdfs:domain
         value_properties(I, Ps),
         member(P1, Ps),
         subproperty_of(P1, P),
-        rdf(P, rdfs:domain, D0)
-    ;   rdf(P, rdfs:domain, D0),
+        rdf(P, rdfs:domain, D0),
+        rdf_expr(D0, D),
+        named_supers_of_expr(D, C)
+    ;   % the class first: only the domains under C, then who has a value
+        rdf(P, rdfs:domain, D0),
+        rdf_expr(D0, D),
+        named_supers_of_expr(D, C),
         has_some_value(I, P)
-    ),
-    rdf_expr(D0, D),
-    named_supers_of_expr(D, C).
+    ).
 instance_of(I, C) :-                     % rdfs:range
     (   nonvar(I)
     ->  property_into(I, P1),
         subproperty_of(P1, P),
         rdf(P, rdfs:range, R0),
-        object_property(P)
+        object_property(P),
+        rdf_expr(R0, R),
+        named_supers_of_expr(R, C)
     ;   rdf(P, rdfs:range, R0),
         object_property(P),
+        rdf_expr(R0, R),
+        named_supers_of_expr(R, C),
         holds(_, P, I)
-    ),
-    rdf_expr(R0, R),
-    named_supers_of_expr(R, C).
+    ).
 instance_of(I, C) :-                     % defined classes
     told_equivalent_expr(D, G),
     G \= class(_),

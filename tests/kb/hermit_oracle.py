@@ -7,7 +7,10 @@ Starting Java per state would cost about a second each; this costs a load and a 
 
 Our reasoner assumes unique names (prolog/owl_reasoner.pl); HermiT does not. So that the
 two answer the same question, ``with_unique_names`` adds an ``owl:AllDifferent`` over the
-state's named individuals before HermiT sees it.
+state's named individuals before HermiT sees it. It also writes ``C owl:disjointWith C``
+(the RDF of "no C is a C") as ``C rdfs:subClassOf owl:Nothing``, which says the same: the
+OWL API reads the first as a DisjointClasses axiom of one class, which OWL 2 DL's syntax
+has no room for (the slow differential run met it).
 """
 
 from __future__ import annotations
@@ -55,10 +58,14 @@ def individuals(g: rdflib.Graph) -> set[rdflib.URIRef]:
 
 
 def with_unique_names(g: rdflib.Graph) -> rdflib.Graph:
-    """A copy of ``g`` in which every named individual is declared different from the others."""
+    """A copy of ``g`` in which every named individual is declared different from the others
+    (and a class disjoint with itself is a subclass of owl:Nothing)."""
     out = rdflib.Graph()
-    for t in g:
-        out.add(t)
+    for s, p, o in g:
+        if p == OWL.disjointWith and s == o:
+            out.add((s, rdflib.RDFS.subClassOf, OWL.Nothing))
+        else:
+            out.add((s, p, o))
     names = sorted(individuals(g))
     for i in names:
         out.add((i, RDF.type, OWL.NamedIndividual))

@@ -218,6 +218,8 @@ PHASES = (tuple(Phase) if os.environ.get("HOMEKB_DIFF_SHRINK")
 # needs a FoodVessel that is a cabinet (owl_reasoner.pl impossible_value, through an inverse)
 @example(first=[(KR.storedAtPlace, RDFS.domain, KR["Cabinet-PieceOfFurniture"]),
                 (HW.furniture_2, HOME.inRoom, HW.room_1)], second=[(HW.extra_1, RDF.type, HOME.Furniture)])
+# a class disjoint with itself (the oracle's OWL API cannot read it as it is: hermit_oracle.py)
+@example(first=[(KR.Apple, OWL.disjointWith, KR.Apple)], second=[(HW.extra_1, RDF.type, KR.Apple)])
 def test_same_consistency_and_types_as_hermit(kb, oracle, first, second):
     kb.drop_graph(GRAPH)
     accepted: list[tuple] = []
