@@ -180,16 +180,23 @@ def synthetic_abox(workdir: Path, size: int, seed: int = 7) -> tuple[Path, int, 
                             f"    home:inRoom hw:h{h}_{rid} ; home:graspable false .\n")
                     count += 5
                     for k in range(OBJECTS_PER_FURNITURE):
+                        ocls = rng.choice(OBJECT_CLASSES)
                         if h == 0 and fid == "kitchen_cabinet" and k == 0:
                             ocls = "home:Mug"      # the object the Table 2.1 questions ask about
-                        else:
-                            ocls = rng.choice(OBJECT_CLASSES)
+                        elif h == 0 and fid == "bed" and k == 0:
+                            ocls = "home:ToyCar"   # the object the unrelated writes move
                         name = ocls.split(":")[1].lower()
                         oi = f"hw:h{h}_{fid}_{k}_{name}"
                         f.write(f'{oi} a {ocls}, owl:NamedIndividual ; rdfs:label "{name} {h} {k}" ;\n'
                                 f"    home:{rel} {fi} ; home:graspable true .\n")
                         count += 5
     return path, count, HW + "h0_kitchen", HW + "h0_kitchen_cabinet_0_mug"
+
+
+def unrelated_move(subject: str, *places: str) -> dict[str, Any]:
+    """The write timed before "the first query after an unrelated write": a toy moved
+    between two pieces of furniture of a bedroom, which changes no DL question's answer."""
+    return {"subject": subject, "property": HOME + "isOn", "places": list(places)}
 
 
 def parse_size(text: str) -> int:
@@ -208,20 +215,23 @@ def build_dataset(name: str, workdir: Path, knowrob_path: Path) -> dict[str, Any
         abox = thesis_abox(workdir)
         return {"name": "thesis", "title": "thesis house",
                 "files": [[str(ONTOLOGY), "turtle"], [str(abox), "turtle"]], "abox_triples": None,
-                "queries": queries_for(HW + "kitchen", HW + "mug", knowrob=False)}
+                "queries": queries_for(HW + "kitchen", HW + "mug", knowrob=False),
+                "move": unrelated_move(HW + "toy_car", HW + "bed", HW + "nightstand")}
     if name == "knowrob":
         if not knowrob_path.is_file():
             return None
         abox = thesis_abox(workdir)
         return {"name": "knowrob", "title": "knowrob.owl + home ontology + thesis house",
                 "files": [[str(ONTOLOGY), "turtle"], [str(abox), "turtle"], [str(knowrob_path), "xml"]],
-                "abox_triples": None, "queries": queries_for(HW + "kitchen", HW + "mug", knowrob=True)}
+                "abox_triples": None, "queries": queries_for(HW + "kitchen", HW + "mug", knowrob=True),
+                "move": unrelated_move(HW + "toy_car", HW + "bed", HW + "nightstand")}
     size = parse_size(name)
     check_classes()
     abox, count, room, obj = synthetic_abox(workdir, size)
     return {"name": size_name(size), "title": f"synthetic houses, {count:,} ABox triples",
             "files": [[str(ONTOLOGY), "turtle"], [str(abox), "turtle"]], "abox_triples": count,
-            "queries": queries_for(room, obj, knowrob=False)}
+            "queries": queries_for(room, obj, knowrob=False),
+            "move": unrelated_move(HW + "h0_bed_0_toycar", HW + "h0_bed", HW + "h0_nightstand")}
 
 
 # =====================================================================================
@@ -307,9 +317,49 @@ def run_ours(spec: dict[str, Any], runs: int, budget_s: float) -> dict[str, Any]
             raise ValueError(k)
 
         out["queries"] = {q["id"]: time_query(ask(q), runs, budget_s) for q in spec["queries"]}
+        out["first_page"] = {q["id"]: time_query(
+            lambda q=q: clean({e.iri for e in kb.ask(q["expr"], limit=PAGE).results}), runs, budget_s)
+            for q in spec["queries"] if q["kind"] == "instances"}
+        out["after_write"] = after_writes(kb, spec, ask)
     finally:
         kb.close()
         shutil.rmtree(data, ignore_errors=True)
+    return out
+
+
+AFTER_WRITE_ROUNDS = 5
+PAGE = 100  # the first page's size (KnowledgeBase.ask(limit=...))
+
+
+def after_writes(kb: Any, spec: dict[str, Any], ask: Callable[[dict[str, Any]], Callable[[], set[str]]]
+                 ) -> dict[str, Any]:
+    """Each DL question asked once right after an unrelated write (the spec's move),
+    ``AFTER_WRITE_ROUNDS`` times: the median, to compare with the warm p50."""
+    move = spec.get("move")
+    if move is None:
+        return {}
+    out: dict[str, Any] = {}
+    s, p, places = f"<{move['subject']}>", f"<{move['property']}>", [f"<{x}>" for x in move["places"]]
+    for q in spec["queries"]:
+        if q["kind"] != "instances":
+            continue
+        fn, times, answers = ask(q), [], None
+        try:
+            for i in range(AFTER_WRITE_ROUNDS):
+                if i:
+                    kb.retract_triples([(s, p, places[(i - 1) % 2])])
+                kb.assert_triples([(s, p, places[i % 2])])
+                t0 = time.perf_counter()
+                got = fn()
+                times.append(time.perf_counter() - t0)
+                if answers is not None and got != answers:
+                    raise RuntimeError("an unrelated write changed the answer")
+                answers = got
+            kb.retract_triples([(s, p, places[(AFTER_WRITE_ROUNDS - 1) % 2])])
+        except Exception as exc:
+            out[q["id"]] = {"error": " ".join(f"{type(exc).__name__}: {exc}".split())[:300]}
+            continue
+        out[q["id"]] = {"p50_ms": statistics.median(times) * 1e3, "max_ms": max(times) * 1e3}
     return out
 
 
@@ -497,6 +547,29 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
                     notes.append(f"  {engine} / {q['label']}: {detail}")
             print(f"{q['label'][:58]:58} {engine:11} {fmt_ms(m['cold_ms']):>9} {fmt_ms(m['p50_ms']):>9} "
                   f"{fmt_ms(m['p99_ms']):>9} {m['runs']:>5} {m['n']:>8}  {verdict}")
+    if ours and ours.get("first_page"):
+        print(f"\nours, the first page of {PAGE} (ask(limit={PAGE})), against the whole answer:")
+        for q in spec["queries"]:
+            fp, mo = ours["first_page"].get(q["id"]), qres(ours, q["id"])
+            if fp is None:
+                continue
+            if "error" in fp or mo is None:
+                print(f"  {q['label'][:58]:58} {fp.get('error', 'no whole-answer figure')}")
+                continue
+            print(f"  {q['label'][:58]:58} p50 {fmt_ms(fp['p50_ms']):>9} ms for {fp['n']} of {mo['n']}, "
+                  f"the whole answer {fmt_ms(mo['p50_ms'])} ms: {mo['p50_ms'] / fp['p50_ms']:.2f}x faster")
+    if ours and ours.get("after_write"):
+        print("\nours, the first query after an unrelated write (a toy moved in a bedroom), "
+              f"median of {AFTER_WRITE_ROUNDS}:")
+        for q in spec["queries"]:
+            aw, mo = ours["after_write"].get(q["id"]), qres(ours, q["id"])
+            if aw is None:
+                continue
+            if "error" in aw or mo is None:
+                print(f"  {q['label'][:58]:58} {aw.get('error', 'no warm figure')}")
+                continue
+            print(f"  {q['label'][:58]:58} {fmt_ms(aw['p50_ms']):>9} ms (max {fmt_ms(aw['max_ms'])}), "
+                  f"warm p50 {fmt_ms(mo['p50_ms'])} ms: {aw['p50_ms'] / mo['p50_ms']:.2f}x warm")
     if notes:
         print("\nanswer differences (ours vs peer; owl:Thing and owl:NamedIndividual left out):")
         print("\n".join(notes))
@@ -550,11 +623,28 @@ def summary(specs: list[dict[str, Any]], all_results: dict[str, dict[str, dict[s
         dl = max(m["p50_ms"] for m in dls) if all(dls) else None
         dl_text = "a DL query failed" if dl is None else f"{dl:.3f} ms"
         if spec["name"] == "thesis":
-            print(f"  thesis house: DL query p50 {dl_text} (aim < 2 ms): "
-                  f"{'met' if dl is not None and dl < 2 else 'MISSED'}")
+            print(f"  thesis house: DL query p50 {dl_text} (aim < 1 ms): "
+                  f"{'met' if dl is not None and dl < 1 else 'MISSED'}")
         if spec["name"] == "1e6":
-            print(f"  10^6 triples: DL query p50 {dl_text} (aim < 50 ms): "
-                  f"{'met' if dl is not None and dl < 50 else 'MISSED'}")
+            pages = [ours.get("first_page", {}).get(q) for q in ("dl_drink_table", "dl_in_room")]
+            page = (max(m["p50_ms"] for m in pages) if all(m and "p50_ms" in m for m in pages) else None)
+            print(f"  10^6 triples: DL query p50 {dl_text} (aim < 500 ms for all of it): "
+                  f"{'met' if dl is not None and dl < 500 else 'MISSED'}; first page "
+                  f"{'failed' if page is None else f'{page:.3f} ms'} (aim < 50 ms): "
+                  f"{'met' if page is not None and page < 50 else 'MISSED'}")
+        writes = [(q, aw, qres(ours, q)) for q, aw in ours.get("after_write", {}).items()]
+        if writes:
+            worst = max((aw["p50_ms"] / mo["p50_ms"] if "p50_ms" in aw and mo else float("inf"))
+                        for _, aw, mo in writes)
+            print(f"  {spec['name']}: first query after an unrelated write {worst:.2f}x a warm one "
+                  f"(aim within 2x): {'met' if worst <= 2 else 'MISSED'}")
+        trivial = qres(ours, "t21_belongs")
+        peers = [m for e, r in res.items() if e != "ours" and r.get("ok") and (m := qres(r, "t21_belongs"))]
+        if trivial and peers:
+            fastest = min(m["p50_ms"] for m in peers)
+            print(f"  {spec['name']}: a trivial call (individual_belongs_to_class) {trivial['p50_ms']:.3f} ms, "
+                  f"{trivial['p50_ms'] / fastest:.2f}x the fastest peer's {fastest:.3f} ms (aim within 2x): "
+                  f"{'met' if trivial['p50_ms'] <= 2 * fastest else 'MISSED'}")
         peer = res.get("owlrl")
         if peer is None:
             continue

@@ -149,6 +149,18 @@ call_method(superclasses, A, R) :-
 call_method(equivalents, A, R) :-
     expr_arg(A, E), direct_arg(A, D),
     get_equivalent_classes_of_class_expression(E, D, Cs), entities(Cs, R).
+% One page of a DL query's answer, in IRI order, and how many there are in
+% all: a large answer costs its page, not all of it, in JSON and in Python;
+% `labels: false` leaves the labels out (the name stays).
+call_method(dl_page, A, R) :-
+    text_arg(A, kind, K), expr_arg(A, E), direct_arg(A, D),
+    page_args(A, Offset, Limit),
+    (   get_dict(labels, A, L) -> must_be(boolean, L) ; L = true ),
+    dl_answer(K, E, D, All),
+    length(All, Total),
+    page(All, Offset, Limit, Page),
+    (   L == true -> entities(Page, Es) ; maplist(entity_name, Page, Es) ),
+    R = _{total: Total, offset: Offset, results: Es}.
 
 % Table 2.1
 call_method(get_all_classes_of_individual, A, R) :-
@@ -758,6 +770,41 @@ class_valued(P) :- rdf_equal(P, owl:disjointWith).
 		 *******************************/
 
 entities(Is, R) :- maplist(entity, Is, R).
+
+entity_name(I, _{iri: IS, name: N, label: ""}) :-
+    atom_string(I, IS),
+    iri_local_name(I, N0), text(N0, N).
+
+dl_answer(instances, E, D, Is) :- !, expr_instances(E, D, Is).
+dl_answer(subclasses, E, D, Cs) :- !, expr_subclasses(E, D, Cs).
+dl_answer(superclasses, E, D, Cs) :- !, expr_superclasses(E, D, Cs).
+dl_answer(equivalents, E, D, Cs) :- !, get_equivalent_classes_of_class_expression(E, D, Cs).
+dl_answer(K, _, _, _) :-
+    format(string(Msg), "kind must be instances, subclasses, superclasses or equivalents, not ~q", [K]),
+    throw(homekb_error(invalid_argument, Msg)).
+
+%   page_args(+Args, -Offset, -Limit): offset (default 0) and limit (default
+%   all: inf), whole numbers, the limit 1 to 100,000.
+page_args(A, Offset, Limit) :-
+    (   get_dict(offset, A, Offset) -> true ; Offset = 0 ),
+    (   integer(Offset), Offset >= 0 -> true
+    ;   format(string(M1), "offset must be a whole number from 0, not ~q", [Offset]),
+        throw(homekb_error(invalid_argument, M1))
+    ),
+    (   get_dict(limit, A, Limit) -> true ; Limit = inf ),
+    (   ( Limit == inf ; integer(Limit), between(1, 100000, Limit) ) -> true
+    ;   format(string(M2), "limit must be a whole number from 1 to 100000, not ~q", [Limit]),
+        throw(homekb_error(invalid_argument, M2))
+    ).
+
+page(All, Offset, Limit, Page) :-
+    length(All, N),
+    (   Offset >= N
+    ->  Page = []
+    ;   length(Skip, Offset), append(Skip, Rest, All),
+        length(Rest, M), ( Limit == inf -> K = M ; K is min(Limit, M) ),
+        length(Page, K), append(Page, _, Rest)
+    ).
 
 placements_table(Ps, R) :-
     findall(null-P, member(P, Ps), Scored),

@@ -34,6 +34,21 @@ def test_ask_prints_readably_and_as_json(tmp_path):
     assert "DrinkingMug" in {r["name"] for r in eq["results"]}
 
 
+def test_ask_pages_a_large_answer(tmp_path):
+    out = run_homekb("ask", "GraspableObject", "--limit", "3", "--offset", "2", data_dir=tmp_path)
+    assert out.returncode == 0, out.stderr
+    head, *rows = out.stdout.splitlines()
+    total = int(head.split(": ")[1].split()[0])
+    assert total > 20 and head.endswith("(3-5 shown)") and len(rows) == 3
+    bare = json.loads(run_homekb("ask", "GraspableObject", "--limit", "3", "--offset", "2", "--no-labels",
+                                 "--json", data_dir=tmp_path).stdout)
+    assert (bare["total"], bare["offset"]) == (total, 2)
+    assert [r["label"] for r in bare["results"]] == ["", "", ""]
+    assert [f"hw:{r['name']}" for r in bare["results"]] == [row.split()[-1] for row in rows]
+    bad = run_homekb("ask", "GraspableObject", "--limit", "0", data_dir=tmp_path)
+    assert bad.returncode == 2 and "limit must be a whole number from 1" in bad.stderr
+
+
 def test_ask_errors_say_what_and_where(tmp_path):
     bad = run_homekb("ask", "Drink and (hasDefaultLocation some", data_dir=tmp_path)
     assert bad.returncode == 2

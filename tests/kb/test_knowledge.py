@@ -195,6 +195,36 @@ def test_bad_kind_is_invalid_argument(house_kb):
         house_kb.ask("Drink", kind="siblings")
 
 
+def test_dl_answers_come_in_pages(house_kb):
+    whole = house_kb.ask("GraspableObject")
+    assert whole.total is None and len(whole.results) > 20
+    in_order = sorted(whole.results, key=lambda e: e.iri)
+    pages, offset = [], 0
+    while True:
+        page = house_kb.ask("GraspableObject", limit=7, offset=offset)
+        assert (page.total, page.offset) == (len(whole.results), offset)
+        if not page.results:
+            break
+        assert len(page.results) <= 7
+        pages.extend(page.results)
+        offset += 7
+    assert pages == in_order                         # every answer once, in IRI order
+    bare = house_kb.ask("GraspableObject", limit=5, offset=2, labels=False)
+    assert [e.iri for e in bare.results] == [e.iri for e in in_order[2:7]]
+    assert {e.label for e in bare.results} == {""} and all(e.name for e in bare.results)
+    rest = house_kb.ask("GraspableObject", offset=len(whole.results) - 3)  # no limit: to the end
+    assert rest.results == tuple(in_order[-3:])
+    subs = house_kb.ask("Furniture", kind="subclasses", limit=4)
+    assert subs.results == tuple(sorted(house_kb.ask("Furniture", kind="subclasses").results,
+                                        key=lambda e: e.iri)[:4])
+
+
+@pytest.mark.parametrize("page", [{"limit": 0}, {"limit": 100_001}, {"offset": -1}, {"limit": True}])
+def test_bad_page_is_invalid_argument(house_kb, page):
+    with pytest.raises(errors.InvalidArgument, match="limit|offset"):
+        house_kb.ask("Drink", **page)
+
+
 # ---------------------------------------------------------------- writes and consistency
 
 

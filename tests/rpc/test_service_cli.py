@@ -12,6 +12,7 @@ CASES = [
     ["ask", "Drink", "--subclasses", "--json"],
     ["ask", "Mug", "--equivalent"],
     ["ask", "Table", "--direct"],
+    ["ask", "GraspableObject", "--limit", "4", "--offset", "3"],
     ["ask", "Drink and (hasDefaultLocation some"],   # syntax error: column, exit 2
     ["ask", "Durian"],                               # unknown name: exit 1
     ["kb", "check"],

@@ -50,6 +50,7 @@ READ_TESTS = [
     "test_a_located_object_is_in_the_room_of_its_furniture",
     "test_dl_query_with_restriction",
     "test_dl_query_forms_agree",
+    "test_dl_answers_come_in_pages",
     "test_union_negation_and_value",
     "test_subclasses_superclasses_equivalents_and_direct",
     "test_direct_instances_exclude_those_of_subclasses",

@@ -123,10 +123,17 @@ class DLAnswer:
     kind: str  # instances | subclasses | superclasses | equivalent
     direct: bool
     results: tuple[Entity, ...]
+    #: with a page asked for (``limit``): how many answers there are in all, and where the
+    #: page starts; without one, ``total`` is None and ``results`` is the whole answer
+    total: int | None = None
+    offset: int = 0
 
     def to_json(self) -> dict[str, Any]:
-        return {"query": self.query, "kind": self.kind, "direct": self.direct,
-                "results": [asdict(e) for e in self.results]}
+        out = {"query": self.query, "kind": self.kind, "direct": self.direct,
+               "results": [asdict(e) for e in self.results]}
+        if self.total is not None:
+            out.update(total=self.total, offset=self.offset)
+        return out
 
 
 @dataclass(frozen=True)

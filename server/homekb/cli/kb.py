@@ -34,6 +34,11 @@ def add_ask(sub: Subparsers) -> None:
                           help=f"list the {k}" + (" (default)" if k == "instances" else ""))
     ask.add_argument("--direct", action="store_true", help="only direct answers (nearest classes, "
                      "most specific instances; stated equivalences)")
+    ask.add_argument("--limit", type=int, metavar="N",
+                     help="one page of at most N answers (in IRI order), with how many there are in all")
+    ask.add_argument("--offset", type=int, default=0, metavar="K", help="the page starts after K answers")
+    ask.add_argument("--no-labels", dest="labels", action="store_false",
+                     help="leave the labels out (cheaper for a large answer)")
     ask.add_argument("--json", action="store_true", help="print the answer as JSON")
     add_common(ask)
     add_remote(ask)
@@ -79,15 +84,22 @@ def add_repl(sub: Subparsers) -> None:
 
 def _ask(args: argparse.Namespace) -> int:
     with open_either(args) as kb:
-        answer = kb.ask(args.query, kind=args.kind or "instances", direct=args.direct)
+        answer = kb.ask(args.query, kind=args.kind or "instances", direct=args.direct,
+                        limit=args.limit, offset=args.offset, labels=args.labels)
     if args.json:
         print(json.dumps(answer.to_json(), indent=2, ensure_ascii=False))
         return EXIT_OK
     what = {"instances": "Instances", "subclasses": "Subclasses", "superclasses": "Superclasses",
             "equivalent": "Equivalent classes"}[answer.kind]
     direct = "Direct " + what.lower() if answer.direct else what
-    print(f"{direct} of {answer.query}: {len(answer.results)}")
-    print(format_entities(answer.results))
+    if answer.total is None:
+        print(f"{direct} of {answer.query}: {len(answer.results)}")
+    else:
+        shown = (f"{answer.offset + 1}-{answer.offset + len(answer.results)}" if answer.results
+                 else "none")
+        print(f"{direct} of {answer.query}: {answer.total} ({shown} shown)")
+    print(format_entities(answer.results) if args.labels else
+          "\n".join(f"  {short_iri(e.iri)}" for e in answer.results) or "  (none)")
     return EXIT_OK
 
 

@@ -252,16 +252,25 @@ class KnowledgeBase:
 
     # ------------------------------------------------------------------ DL queries
 
-    def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
+    def ask(self, query: str, kind: str = "instances", direct: bool = False,
+            limit: int | None = None, offset: int = 0, labels: bool = True) -> DLAnswer:
         """Answer a Manchester-syntax DL query: its instances, subclasses, superclasses or
-        equivalent classes. Raises DLSyntaxError, NotFound (an unknown name)."""
+        equivalent classes; with ``limit``, one page of it from ``offset`` and the total.
+        Raises DLSyntaxError, NotFound (an unknown name), InvalidArgument."""
         if kind not in DL_KINDS:
             raise errors.InvalidArgument(f"kind must be one of {', '.join(DL_KINDS)}, not {kind!r}")
         expr = manchester.parse(query)
         method = "equivalents" if kind == "equivalent" else kind
-        found = self._call(method, expr=expr.to_json(), direct=direct)
+        if limit is None and offset == 0 and labels:
+            found = self._call(method, expr=expr.to_json(), direct=direct)
+            return DLAnswer(query=str(expr), kind=kind, direct=direct,
+                            results=tuple(Entity.from_json(e) for e in found))
+        args = {} if limit is None else {"limit": limit}
+        page = self._call("dl_page", kind=method, expr=expr.to_json(), direct=direct,
+                          offset=offset, labels=labels, **args)
         return DLAnswer(query=str(expr), kind=kind, direct=direct,
-                        results=tuple(Entity.from_json(e) for e in found))
+                        results=tuple(Entity.from_json(e) for e in page["results"]),
+                        total=int(page["total"]), offset=int(page["offset"]))
 
     def _expr(self, expr: str) -> dict[str, Any]:
         return manchester.parse(expr).to_json()

@@ -290,11 +290,17 @@ class HomekbClient:
 
     # ------------------------------------------------------------------ DL queries
 
-    def ask(self, query: str, kind: str = "instances", direct: bool = False) -> DLAnswer:
+    def ask(self, query: str, kind: str = "instances", direct: bool = False,
+            limit: int | None = None, offset: int = 0, labels: bool = True) -> DLAnswer:
         """Answer a Manchester-syntax DL query (as ``KnowledgeBase.ask``)."""
         if kind not in pc.DL_KINDS:
             raise errors.InvalidArgument(f"kind must be one of {', '.join(pc.DL_KINDS)}, not {kind!r}")
-        answer = self._call("Query", kn.DLQuery(query=query, kind=pc.DL_KINDS[kind], direct=direct),
+        for name, value, low in (("limit", limit, 1), ("offset", offset, 0)):
+            if value is not None and (isinstance(value, bool) or not isinstance(value, int)
+                                      or not low <= value < 2 ** 32):
+                raise errors.InvalidArgument(f"{name} must be a whole number from {low}, not {value!r}")
+        answer = self._call("Query", kn.DLQuery(query=query, kind=pc.DL_KINDS[kind], direct=direct,
+                                                limit=limit or 0, offset=offset, no_labels=not labels),
                             query=query)
         return pc.dl_answer(answer)
 

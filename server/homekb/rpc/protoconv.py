@@ -94,12 +94,14 @@ def violation(m: ty.Violation) -> Violation:
 
 def dl_answer_pb(a: DLAnswer) -> kn.DLAnswer:
     return kn.DLAnswer(query=a.query, kind=DL_KINDS[a.kind], direct=a.direct,
-                       results=[entity_pb(e) for e in a.results])
+                       results=[entity_pb(e) for e in a.results], paged=a.total is not None,
+                       total=a.total or 0, offset=a.offset)
 
 
 def dl_answer(m: kn.DLAnswer) -> DLAnswer:
     return DLAnswer(query=m.query, kind=DL_KIND_NAMES[m.kind], direct=m.direct,
-                    results=tuple(entity(e) for e in m.results))
+                    results=tuple(entity(e) for e in m.results),
+                    total=m.total if m.paged else None, offset=m.offset)
 
 
 def query_answer_pb(a: QueryAnswer) -> kn.QueryAnswer:

@@ -104,7 +104,9 @@ class KnowledgeService:
         if kind is None:
             raise invalid(f"unknown DL query kind {req.kind}; use one of "
                           + ", ".join(kn.DLKind.Name(v) for v in pc.DL_KIND_NAMES))
-        return pc.dl_answer_pb(self.kb.ask(self._expr(req.query, "the query"), kind=kind, direct=req.direct))
+        return pc.dl_answer_pb(self.kb.ask(self._expr(req.query, "the query"), kind=kind, direct=req.direct,
+                                           limit=req.limit or None, offset=req.offset,
+                                           labels=not req.no_labels))
 
     # ------------------------------------------------------------------ the query language
 

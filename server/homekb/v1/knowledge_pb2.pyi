@@ -23,26 +23,38 @@ DL_KIND_SUPERCLASSES: DLKind
 DL_KIND_EQUIVALENT: DLKind
 
 class DLQuery(_message.Message):
-    __slots__ = ("query", "kind", "direct")
+    __slots__ = ("query", "kind", "direct", "limit", "offset", "no_labels")
     QUERY_FIELD_NUMBER: _ClassVar[int]
     KIND_FIELD_NUMBER: _ClassVar[int]
     DIRECT_FIELD_NUMBER: _ClassVar[int]
+    LIMIT_FIELD_NUMBER: _ClassVar[int]
+    OFFSET_FIELD_NUMBER: _ClassVar[int]
+    NO_LABELS_FIELD_NUMBER: _ClassVar[int]
     query: str
     kind: DLKind
     direct: bool
-    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ...) -> None: ...
+    limit: int
+    offset: int
+    no_labels: bool
+    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ..., limit: _Optional[int] = ..., offset: _Optional[int] = ..., no_labels: _Optional[bool] = ...) -> None: ...
 
 class DLAnswer(_message.Message):
-    __slots__ = ("query", "kind", "direct", "results")
+    __slots__ = ("query", "kind", "direct", "results", "paged", "total", "offset")
     QUERY_FIELD_NUMBER: _ClassVar[int]
     KIND_FIELD_NUMBER: _ClassVar[int]
     DIRECT_FIELD_NUMBER: _ClassVar[int]
     RESULTS_FIELD_NUMBER: _ClassVar[int]
+    PAGED_FIELD_NUMBER: _ClassVar[int]
+    TOTAL_FIELD_NUMBER: _ClassVar[int]
+    OFFSET_FIELD_NUMBER: _ClassVar[int]
     query: str
     kind: DLKind
     direct: bool
     results: _containers.RepeatedCompositeFieldContainer[_types_pb2.Entity]
-    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ..., results: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ...) -> None: ...
+    paged: bool
+    total: int
+    offset: int
+    def __init__(self, query: _Optional[str] = ..., kind: _Optional[_Union[DLKind, str]] = ..., direct: _Optional[bool] = ..., results: _Optional[_Iterable[_Union[_types_pb2.Entity, _Mapping]]] = ..., paged: _Optional[bool] = ..., total: _Optional[int] = ..., offset: _Optional[int] = ...) -> None: ...
 
 class AskRequest(_message.Message):
     __slots__ = ("query", "limit")
