@@ -24,6 +24,7 @@ homekb.lang.manchester produces.
 :- use_module(library(time)).
 :- use_module(library(assoc)).
 :- use_module(kb_store).
+:- use_module(kb_deps, [names_version/1]).
 :- use_module(kb_journal, [journal_take_appended/1, journal_sync_mode/1, mark_read_only/1]).
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
@@ -851,8 +852,8 @@ placement_dict(pl(_, O, Rel, Place, Src, Ag, C, Since, Until, Last, Count, Label
     ( AJ0 == null -> AJ = null ; atom_string(AJ0, AJ) ),
     ( LbJ0 == null -> LbJ = null ; atom_string(LbJ0, LbJ) ).
 
-entity_once(I, E) :-                        % once per store version and thread
-    kb_version(V),
+entity_once(I, E) :-                        % once per version of the names and thread
+    names_version(V),
     (   nb_current(homekb_entity_memo, V-A) -> true ; empty_assoc(A) ),
     (   get_assoc(I, A, E0) -> E = E0
     ;   entity(I, E),
