@@ -126,9 +126,9 @@ def test_cli_learn_and_images(tmp_path, monkeypatch):
     # the report separates what was found from what the network says (issue 15)
     assert all("evidence" in s and "classifier" in s for s in out["analysis"]["senses"])
     assert len(out["analysis"]["classified_as"]) == 3
-    online = run_homekb("learn", "--name", "wrench", "--image", str(WRENCH), "--web", "openverse",
+    online = run_homekb("learn", "--name", "wrench", "--image", str(WRENCH), "--no-classifier",
                         "--server", "127.0.0.1:9", data_dir=data)
-    assert online.returncode == 2 and "--web" in online.stderr     # the server's own setting
+    assert online.returncode == 2 and "--no-classifier" in online.stderr     # the server's own setting
     assert "[features]" in done.stderr          # progress goes to stderr
     said = run_homekb("say", "Find the spanner", data_dir=data)
     assert said.returncode == 0 and "sideboard" in said.stdout

@@ -1,4 +1,5 @@
-"""The web image source (Openverse) on recorded-format answers, served from 127.0.0.1.
+"""The web image sources (Openverse, Wikimedia Commons) on answers in their documented
+formats, served from 127.0.0.1.
 
 Nothing is fetched from the internet: a local HTTP server replays the fixture files
 (tests/learning/fixtures, written from the API's documented format) with the API's address
@@ -20,7 +21,8 @@ from homekb.api import errors
 from homekb.learning.learner import Learner, default_source
 from homekb.learning.features import ColourHistogram
 from homekb.learning.sources import ImageQuery, MultiSource
-from homekb.learning.web import OPENVERSE_URL, OpenverseSource, WebError, parse_openverse, web_source
+from homekb.learning.web import (COMMONS_URL, OPENVERSE_URL, CommonsSource, OpenverseSource, WebError,
+                                 parse_commons, parse_openverse, web_source)
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -35,6 +37,7 @@ class _Replay(http.server.BaseHTTPRequestHandler):
     """Answers /v1/images/?q=... from a fixture; /v1/images/<id>/thumb/ with a picture."""
 
     answers: dict[str, str] = {}
+    commons: dict[str, str] = {"washer seal": "commons_washer_seal.json", "washer busy": "commons_ratelimited.json"}
     requests: list[str] = []
 
     def do_GET(self):  # noqa: N802 - http.server's name
@@ -49,6 +52,14 @@ class _Replay(http.server.BaseHTTPRequestHandler):
             else:
                 body = (FIXTURES / name).read_text().replace(OPENVERSE_URL, base).encode()
                 status = 429 if "throttled" in name else 200
+        elif self.path.startswith("/w/api.php?"):         # Wikimedia Commons
+            from urllib.parse import parse_qs, urlsplit
+            q = parse_qs(urlsplit(self.path).query).get("gsrsearch", [""])[0].removeprefix("filetype:bitmap ")
+            name = self.commons.get(q, "commons_nothing.json")
+            body, status = (FIXTURES / name).read_text().replace(COMMONS_URL, base).replace(
+                "https://upload.wikimedia.org", base).encode(), 200
+        elif self.path.startswith("/wikipedia/commons/thumb/"):
+            body, status = _png((200, 40, 40) if "Rubber" in self.path else (40, 40, 200)), 200
         elif self.path.endswith("/thumb/"):
             if self.path.startswith("/v1/images/0d6b"):   # one picture is missing upstream
                 body, status = b"not found", 404
@@ -132,3 +143,38 @@ def test_learning_uses_the_web_pictures(replay, tmp_path):
     seal = next(s for s in a.scores if s.sense.synset == "washer.n.02")
     assert seal.images == 2 and {h.source for h in seal.hits} == {"openverse"}
     assert json.loads(json.dumps(a.to_json()))["senses"][1]["images"] == 2
+
+
+def test_the_commons_answer_format_is_parsed():
+    images = parse_commons((FIXTURES / "commons_washer_seal.json").read_bytes())
+    # the search's order (index), a page with no file skipped, HTML taken out of descriptions
+    assert [i.title for i in images] == ["Rubber washer seal (red)", "Steel flat washers M8"]
+    assert images[0].image_url.endswith("320px-Rubber_washer_seal_%28red%29.png")
+    assert images[1].caption == ("Steel flat washers M8; Flat steel washers, size M8 & M10.; "
+                                 "Washers (hardware); Steel fasteners")
+    assert parse_commons((FIXTURES / "commons_nothing.json").read_bytes()) == []
+    with pytest.raises(WebError, match="ratelimited: You've exceeded your rate limit"):
+        parse_commons((FIXTURES / "commons_ratelimited.json").read_bytes())
+    with pytest.raises(WebError, match="not JSON"):
+        parse_commons(b"<html>503</html>")
+    with pytest.raises(WebError, match="without a list of pages"):
+        parse_commons(b'{"query": {"pages": 7}}')
+
+
+def test_commons_is_a_second_web_source(replay, tmp_path, monkeypatch):
+    src = CommonsSource(tmp_path / "web", base_url=replay)
+    _Replay.requests.clear()
+    r = src.search(ImageQuery("washer", "seal", "seal.n.08", ("seal",)), 10)
+    assert [h.caption.split(";")[0] for h in r.hits] == ["Rubber washer seal (red)", "Steel flat washers M8"]
+    assert all(h.source == "commons" and Path(h.path).is_file() for h in r.hits) and not r.note
+    asked = [p for p in _Replay.requests if p.startswith("/w/api.php")]
+    assert len(asked) == 1 and "gsrnamespace=6" in asked[0] and "iiurlwidth=320" in asked[0]
+    busy = src.search(ImageQuery.plain("washer busy"), 5)
+    assert busy.hits == [] and "ratelimited" in busy.note
+    assert src.search(ImageQuery.plain("washer zzz"), 5).hits == []
+    # chosen by name, at the address the environment gives, off by default
+    monkeypatch.setenv("HOMEKB_COMMONS_URL", replay)
+    chosen = web_source("commons", tmp_path / "w")
+    assert isinstance(chosen, CommonsSource) and chosen.base_url == replay
+    monkeypatch.setenv("HOMEKB_WEB_IMAGES", "commons")
+    assert [s.name for s in default_source(tmp_path).sources] == ["captions", "commons"]

@@ -8,12 +8,18 @@ the wrench's features are computed once per run.
 
 from __future__ import annotations
 
+import http.server
+import io
 import json
 import queue
+import threading
 import time
+from pathlib import Path
+from urllib.parse import unquote_plus
 
 import grpc
 import pytest
+from PIL import Image
 
 from conftest import run_homekb
 from homekb.api import errors
@@ -24,16 +30,53 @@ from homekb.v1 import learn_pb2 as lp
 from homekb.v1 import learn_pb2_grpc
 
 WRENCH = TUXPAINT_DIR / "household" / "tools" / "wrench.png"
+FIXTURES = Path(__file__).resolve().parents[1] / "learning" / "fixtures"
+
+
+class _Commons(http.server.BaseHTTPRequestHandler):
+    """Wikimedia Commons' API on 127.0.0.1: every search is answered with the hand-written
+    fixture of tests/learning/fixtures (its addresses made local), thumbnails drawn here."""
+
+    requests: list[str] = []
+
+    def do_GET(self):  # noqa: N802 - http.server's name
+        type(self).requests.append(self.path)
+        base = f"http://127.0.0.1:{self.server.server_address[1]}"
+        if self.path.startswith("/w/api.php?"):
+            body = (FIXTURES / "commons_washer_seal.json").read_text().replace(
+                "https://upload.wikimedia.org", base).encode()
+        else:
+            buf = io.BytesIO()
+            Image.new("RGB", (64, 64), (90, 90, 100)).save(buf, "PNG")
+            body = buf.getvalue()
+        self.send_response(200)
+        self.send_header("Content-Length", str(len(body)))
+        self.end_headers()
+        self.wfile.write(body)
+
+    def log_message(self, *args):
+        pass
 
 
 @pytest.fixture(scope="module")
-def server(serve, tmp_path_factory, learning_cache):
-    """A server whose KB shares the run's learning cache, so each image goes through the network once."""
+def commons():
+    srv = http.server.ThreadingHTTPServer(("127.0.0.1", 0), _Commons)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{srv.server_address[1]}"
+    srv.shutdown()
+    srv.server_close()
+
+
+@pytest.fixture(scope="module")
+def server(serve, tmp_path_factory, learning_cache, commons):
+    """A server whose KB shares the run's learning cache, so each image goes through the
+    network once; its Wikimedia Commons is the local ``commons`` (used only when a client
+    asks for it: the web is off by default)."""
     data = tmp_path_factory.mktemp("learn-server") / "data"
     data.mkdir()
     (learning_cache / "learning").mkdir(exist_ok=True)
     (data / "learning").symlink_to(learning_cache / "learning")
-    return serve(data_dir=data)
+    return serve(data_dir=data, env={"HOMEKB_COMMONS_URL": commons, "HOMEKB_WEB_IMAGES": ""})
 
 
 @pytest.fixture()
@@ -115,6 +158,20 @@ def test_the_client_learns_and_answers(client):
     assert out.learned.update.place.name == "desk" and stages[-1] == "update"
     assert out.senses.features_computed + out.senses.features_cached > 0
     assert out.to_json()["update"]["place"]["name"] == "desk"
+
+
+def test_the_client_chooses_a_web_image_source(client):
+    """``web`` crosses the stream: the server searches Wikimedia Commons (here a local one)
+    for that learn only; without it, the server's own setting (off) holds."""
+    _Commons.requests.clear()
+    plain = client.learn("wrench", WRENCH, images_per_query=2, ask="never")
+    assert plain.sense and _Commons.requests == []
+    out = client.learn("wrench", WRENCH, images_per_query=2, ask="never", web="commons")
+    searched = [unquote_plus(p) for p in _Commons.requests if p.startswith("/w/api.php")]
+    assert out.sense and searched and all("gsrsearch=filetype:bitmap wrench" in p for p in searched)
+    assert any(p.startswith("/wikipedia/commons/thumb/") for p in _Commons.requests)  # pictures fetched
+    with pytest.raises(errors.InvalidArgument, match="unknown web image source 'google'"):
+        client.learn("wrench", WRENCH, web="google")
 
 
 def test_an_oversized_image_is_refused_naming_the_limit(client):

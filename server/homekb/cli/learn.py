@@ -78,10 +78,10 @@ def add_parsers(sub: Subparsers) -> None:
     learn.add_argument("--corpus", action="append", default=[], type=Path, metavar="DIR",
                        help="also search a folder whose file names start with WordNet IDs "
                             "(ImageNet style, n03481172_...jpg)")
-    learn.add_argument("--web", choices=("openverse", "off"), default=None,
-                       help="also search the web for example images (Openverse, no key needed; "
-                            "default: off, or $HOMEKB_WEB_IMAGES); answers are kept in the data "
-                            "directory")
+    learn.add_argument("--web", choices=("openverse", "commons", "off"), default=None,
+                       help="also search the web for example images (Openverse or Wikimedia "
+                            "Commons, no key needed; default: off, or $HOMEKB_WEB_IMAGES; with "
+                            "--server the server searches); answers are kept in the data directory")
     learn.add_argument("--no-classifier", action="store_true",
                        help="score by image similarity alone, without the network's own "
                             "1,000-class view of the picture")
@@ -175,14 +175,14 @@ def _learn(args: argparse.Namespace) -> int:
 def _learn_remote(args: argparse.Namespace, user: User, progress: _Progress | None, interactive: bool) -> int:
     """``homekb learn --server HOST:PORT``: the same learn, by the server's Learn service."""
     if (args.corpus or args.margin is not None or args.backbone != "efficientnet-lite2" or args.plain_scores
-            or args.web or args.no_classifier):
-        raise errors.InvalidArgument("--corpus, --margin, --plain-scores, --backbone, --web and "
+            or args.no_classifier):
+        raise errors.InvalidArgument("--corpus, --margin, --plain-scores, --backbone and "
                                      "--no-classifier are the server's own settings: leave them out "
                                      "with --server")
     n = {"small": 0, "large": 50}.get(args.images, args.images)
     with open_client(args) as client:
         out = client.learn(args.name, args.image, where=args.where, user=user, images_per_query=n,
-                           ask=args.ask, on_progress=progress, timeout=None)
+                           ask=args.ask, on_progress=progress, timeout=None, web=args.web)
     if args.json:
         print(json.dumps(out.to_json(), indent=2, ensure_ascii=False))
     else:

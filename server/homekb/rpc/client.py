@@ -436,10 +436,12 @@ class HomekbClient:
               images_per_query: int = 0, ask: str = "close",
               on_progress: Callable[[lp.LearnProgress], None] | None = None,
               on_senses: Callable[[lp.Senses], None] | None = None,
-              timeout: float | None = None) -> LearnOutcome:
+              timeout: float | None = None, web: str | None = None) -> LearnOutcome:
         """Learn a new object from its name and a picture (a file or its bytes), as
         ``homekb learn``: the robot's question, if any, is answered by ``user`` or from
-        ``answers``; ``on_progress`` and ``on_senses`` see the turns as they come."""
+        ``answers``; ``on_progress`` and ``on_senses`` see the turns as they come.
+        ``web``: a web image search the server adds ("openverse", "commons", "off";
+        None: the server's own setting)."""
         if ask not in _ASK:
             raise errors.InvalidArgument(f"ask must be one of {', '.join(_ASK)}, not {ask!r}")
         answerer = as_user(user, answers)
@@ -451,7 +453,7 @@ class HomekbClient:
             except OSError as exc:
                 raise errors.InvalidArgument(f"cannot read the image {image}: {exc.strerror}") from None
         teach = lp.Teach(name=name, image=data, image_name=image_name,
-                         images_per_query=images_per_query, ask=_ASK[ask])
+                         images_per_query=images_per_query, ask=_ASK[ask], web=web or "")
         if where is not None:
             teach.where = where
         outgoing: queue.Queue = queue.Queue()

@@ -31,6 +31,7 @@ from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.features import EfficientNetLite2
 from homekb.learning.images import IMAGE_SUFFIXES, ImageError
 from homekb.learning.learner import Learner, default_source
+from homekb.learning.web import WEB_SOURCES
 from homekb.rpc.protoconv import entity_pb, question_pb
 from homekb.rpc.errors import invalid
 from homekb.rpc.handlers import Limits, checked_text
@@ -146,7 +147,10 @@ class LearnSession(StreamSession):
         if ask is None:
             raise invalid(f"unknown ask policy {teach.ask}; use one of "
                           + ", ".join(lp.AskPolicy.Name(v) for v in ASK))
-        learner = self._service.learner(n, ask)
+        web = checked_text(teach.web, "the web image source", lim.max_name_chars, required=False) or None
+        if web is not None and web not in WEB_SOURCES + ("off",):
+            raise invalid(f"unknown web image source {web!r}; use one of {', '.join(WEB_SOURCES)} or off")
+        learner = self._service.learner(n, ask, web)
         suffix = Path(shown).suffix.lower()
         fd, tmp = tempfile.mkstemp(prefix="homekb-learn-",
                                    suffix=suffix if suffix in IMAGE_SUFFIXES else "")
@@ -204,15 +208,18 @@ class LearnService:
         self._sessions = SessionSet(limits.max_learns, f"at most {limits.max_learns} learns at once; "
                                     "try again when one has ended")
         self._backbone = None
-        self._source = None
+        self._sources: dict[str | None, object] = {}   # web choice -> image source
 
-    def learner(self, images, ask: str):
-        """A Learner over the server's KB, with the shared backbone and image source."""
+    def learner(self, images, ask: str, web: str | None = None):
+        """A Learner over the server's KB, with the shared backbone and the image source
+        for ``web`` (None: the server's own setting), each made once."""
         with self._lock:
             if self._backbone is None:
                 self._backbone = _LockedBackbone(EfficientNetLite2())
-                self._source = default_source(self.kb.data_dir)
-        return Learner(self.kb, source=self._source, backbone=self._backbone, images=images, ask=ask)
+            if web not in self._sources:
+                self._sources[web] = default_source(self.kb.data_dir, web=web)
+            source = self._sources[web]
+        return Learner(self.kb, source=source, backbone=self._backbone, images=images, ask=ask)
 
     def Learn(self, requests: Iterator, context: grpc.ServicerContext) -> Iterator[lp.LearnEvent]:
         return self._sessions.admit(LearnSession(self, requests, context))

@@ -21,20 +21,22 @@ ASK_ALWAYS: AskPolicy
 ASK_NEVER: AskPolicy
 
 class Teach(_message.Message):
-    __slots__ = ("name", "image", "where", "image_name", "images_per_query", "ask")
+    __slots__ = ("name", "image", "where", "image_name", "images_per_query", "ask", "web")
     NAME_FIELD_NUMBER: _ClassVar[int]
     IMAGE_FIELD_NUMBER: _ClassVar[int]
     WHERE_FIELD_NUMBER: _ClassVar[int]
     IMAGE_NAME_FIELD_NUMBER: _ClassVar[int]
     IMAGES_PER_QUERY_FIELD_NUMBER: _ClassVar[int]
     ASK_FIELD_NUMBER: _ClassVar[int]
+    WEB_FIELD_NUMBER: _ClassVar[int]
     name: str
     image: bytes
     where: str
     image_name: str
     images_per_query: int
     ask: AskPolicy
-    def __init__(self, name: _Optional[str] = ..., image: _Optional[bytes] = ..., where: _Optional[str] = ..., image_name: _Optional[str] = ..., images_per_query: _Optional[int] = ..., ask: _Optional[_Union[AskPolicy, str]] = ...) -> None: ...
+    web: str
+    def __init__(self, name: _Optional[str] = ..., image: _Optional[bytes] = ..., where: _Optional[str] = ..., image_name: _Optional[str] = ..., images_per_query: _Optional[int] = ..., ask: _Optional[_Union[AskPolicy, str]] = ..., web: _Optional[str] = ...) -> None: ...
 
 class LearnTurn(_message.Message):
     __slots__ = ("teach", "answer")
