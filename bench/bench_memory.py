@@ -12,7 +12,8 @@ RSS its own):
   ``last_seen``, ``history`` (last 20), ``seen_at`` (a furniture, a one-hour window),
   ``beliefs``, and ``facts`` (what the plans read: the now place, ranked); then
   ``compact_history`` of everything older than the last tenth of the run, and the same
-  queries again.
+  queries again; in both phases also ``where_was`` right after a sighting of the same
+  object (what a robot that looks as it goes pays: that object's index is rebuilt).
 * ``now-only`` (the peer): the store as it was before memory: the same observations
   applied as the robot did (the old place retracted, the new one asserted in the
   observations graph: ``retract_triples`` + ``assert_triples``, batched the same way), and
@@ -127,7 +128,23 @@ def run_memory(args) -> dict:
             q["facts"] = timed(lambda o: kb.facts([o[1:-1]]), [(pick(),) for _ in range(args.queries)])
             return q
 
+        def after_write(n: int) -> dict[str, float]:
+            """A robot writes as it looks: a query right after a sighting of the same object
+            pays for that object's index, rebuilt from its placements (prolog/kb_memory.pl)."""
+            ms = []
+            for _ in range(n):
+                o, p = f"<{rng.choice(objects)}>", f"<{rng.choice(holders)}>"
+                written[0] += 1
+                kb.remember([PlaceEvent(o, p, "on", "saw", at=end + 60 * written[0])])
+                t0 = time.perf_counter()
+                kb.where_was(o, end)
+                ms.append((time.perf_counter() - t0) * 1000)
+            ms.sort()
+            return {"p50": statistics.median(ms), "p95": ms[int(len(ms) * 0.95) - 1], "n": len(ms)}
+
+        written = [0]
         out["queries"] = queries()
+        out["after_write"] = after_write(30)
         t0 = time.perf_counter()
         done = kb.compact_history(before=end - args.observations / 10)
         kb.compact()
@@ -137,6 +154,7 @@ def run_memory(args) -> dict:
         out["memory_triples_after"] = next((g.triples for g in kb.graphs() if g.graph == "memory"), 0)
         out["disk_mb_after"] = dir_mb(data)
         out["queries_after"] = queries()
+        out["after_write_after"] = after_write(30)
     return out
 
 
@@ -210,6 +228,9 @@ def report(mem: dict, peer: dict, args) -> None:
         print(f"  {name:24}{q['p50']:8.2f} /{q['p95']:7.2f}   after compaction {after['p50']:7.2f} /{after['p95']:7.2f}")
     for name, q in peer["queries"].items():
         print(f"  now-only {name:15}{q['p50']:8.2f} /{q['p95']:7.2f}")
+    w, wa = mem["after_write"], mem["after_write_after"]
+    print(f"  {'where_was after a write':24}{w['p50']:8.2f} /{w['p95']:7.2f}   after compaction {wa['p50']:7.2f} /"
+          f"{wa['p95']:7.2f}   (right after a sighting of the same object: its index rebuilt)")
     print(f"\ncompaction of placements ended before the last tenth: {mem['folded']:,} folded into "
           f"{mem['summaries']:,} summaries in {mem['compact_s']:.1f} s; placements {mem['placements']:,} -> "
           f"{mem['placements_after']:,}, memory triples {mem['memory_triples']:,} -> {mem['memory_triples_after']:,}, "
@@ -217,7 +238,9 @@ def report(mem: dict, peer: dict, args) -> None:
     ww, peer_now = mem["queries"]["where_was"]["p50"], peer["queries"]["known_locations"]["p50"]
     print(f"\nratio where_was (history) / known_locations (now-only): {ww / peer_now:.2f}; "
           f"facts with memory / facts now-only: {mem['queries']['facts']['p50'] / peer['queries']['facts']['p50']:.2f}")
-    print(f"aim: history queries p50 < 5 ms: {'met' if max(q['p50'] for q in mem['queries'].values()) < 5 else 'NOT met'}")
+    worst = max(q["p50"] for phase in ("queries", "queries_after") for q in mem[phase].values())
+    print(f"aim: history queries p50 < 5 ms, before and after compaction: "
+          f"{'met' if worst < 5 else 'NOT met'} (slowest p50 {worst:.2f} ms)")
 
 
 def run_episodes() -> None:
