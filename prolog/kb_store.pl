@@ -435,16 +435,15 @@ new_epoch :-                             % another store: nothing tabled holds
 %   since they were computed. Called at the entry of every public query.
 %   After writes of facts only (kb_write/2 counts schema writes), the answers
 %   that read what the writes changed are invalidated and nothing else
-%   (kb_deps.pl); the answers about classes and properties stay unless the
-%   schema has nominals (owl:oneOf), through which classes depend on facts.
+%   (kb_deps.pl): answers about classes too, where nominals (owl:oneOf) make
+%   them depend on facts, since their tables record the facts they read.
 %   After a schema write every table goes.
 kb_sync :-
     kb_version(V),
     (   nb_current(kb_store_generation, V)
     ->  true
     ;   flag(kb_schema_generation, T, T),
-        (   nb_current(kb_store_schema, T),
-            \+ rdf(_, owl:oneOf, _)
+        (   nb_current(kb_store_schema, T)
         ->  V = _-G,
             catch_up_facts(G, _)
         ;   abolish_all_tables,
