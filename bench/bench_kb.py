@@ -452,9 +452,12 @@ def run_child(engine: str, spec_path: Path, args: argparse.Namespace, timeout: f
     cmd = [sys.executable, str(Path(__file__).resolve()), "--engine", engine, "--dataset", str(spec_path),
            "--json", "--runs", str(args.runs), "--query-budget", str(args.query_budget),
            "--mem-limit", str(args.mem_limit)]
+    # A cold question at 10^5 triples and more reasons for longer than a request may by
+    # default (30 s): the benchmark gives each question its own budget.
+    env = {**os.environ, "HOMEKB_QUERY_SECONDS": str(args.question_seconds)}
     t0 = time.perf_counter()
     try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO, env=env)
     except subprocess.TimeoutExpired:
         return {"engine": engine, "ok": False, "timeout": True, "error": f"timeout after {timeout:.0f} s"}
     wall = time.perf_counter() - t0
@@ -719,6 +722,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", type=int, default=50, help="timed runs per question after the cold one")
     ap.add_argument("--query-budget", type=float, default=20.0,
                     help="stop timing a question after this many seconds (at least 3 runs)")
+    ap.add_argument("--question-seconds", type=float, default=1800.0,
+                    help="reasoning budget of one question of ours, HOMEKB_QUERY_SECONDS (default %(default)s)")
     ap.add_argument("--peer-timeout", type=float, default=900.0, help="seconds per peer run (default 900)")
     ap.add_argument("--ours-timeout", type=float, default=1800.0, help="seconds per run of ours (default 1800)")
     ap.add_argument("--mem-limit", type=float, default=12.0,
