@@ -411,6 +411,12 @@ ce_instance(I, or(Es)) :- !,
     ce_instance(I, E).
 ce_instance(I, oneof(Is)) :- !,
     member(I, Is).
+ce_instance(I, E) :-                     % a known individual's told type entails E:
+    nonvar(I),                           % no need to infer all its classes first
+    entailing_class(E, A),
+    kb_rdf(I, rdf:type, T),
+    atom(T), \+ rdf_is_bnode(T),
+    subclass_of(T, A), !.
 ce_instance(I, E) :-
     stated_instance(I, E).
 ce_instance(I, E) :-                     % entailed by a class axiom
