@@ -18,7 +18,7 @@ code: the predicate name is looked up in a fixed table, every argument is
 resolved to an IRI or a literal first.
 
 Predicates: `triple/3`, `instance_of/2`, `has_type/2`, `subclass_of/2`,
-`is_at/2`, `default_location/2`, `label/2`, and the read-only knowledge
+`is_at/2`, `default_location/2`, `usual_at/2`, `label/2`, and the read-only knowledge
 methods that take names (kb_query_method/3), with their answer as the last
 argument, one row per member when the method answers a list.
 
@@ -58,6 +58,7 @@ kb_query_predicate(has_type,         ['?'-individual, '?'-class], none).
 kb_query_predicate(subclass_of,      ['?'-class, '?'-class], none).
 kb_query_predicate(is_at,            ['?'-individual, '?'-individual], none).
 kb_query_predicate(default_location, ['+'-individual, '?'-individual], none).
+kb_query_predicate(usual_at,         ['+'-individual, '?'-individual], none).
 kb_query_predicate(label,            ['+'-any, '?'-text], none).
 
 %!  kb_query_method(?Name, ?ArgRoles, ?Answer) is nondet.
@@ -325,6 +326,9 @@ run(is_at, [O, P]) :-
 run(default_location, [O, P]) :-
     atom(O), iri_or_var(P),
     default_location(O, P, _).
+run(usual_at, [P, O]) :-         % what a default puts at P: default_location/2 backwards
+    atom(P), iri_or_var(O),
+    usual_at(P, O).
 run(label, [X, L0]) :-
     atom(X),
     as_label(L0, L),

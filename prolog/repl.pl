@@ -206,6 +206,8 @@ query_line('is_at(?O, ?P)',              'where O is now (isOn, isInside, inRoom
            'ask(is_at(hw:apple, P)).').
 query_line('default_location(+O, ?P)',   'a default place of O by its classes\' axioms',
            'ask(default_location(hw:mug, P)).').
+query_line('usual_at(+P, ?O)',           'O usually goes at P (default_location/2 backwards)',
+           'ask(usual_at(hw:kitchen_cabinet, O)).').
 query_line('label(+X, ?L)',              'the label of X',
            'ask(label(hw:mug, L)).').
 

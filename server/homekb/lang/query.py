@@ -65,6 +65,7 @@ PREDICATES: Mapping[str, int] = MappingProxyType({
     "subclass_of": 2,
     "is_at": 2,
     "default_location": 2,
+    "usual_at": 2,
     "label": 2,
     # Table 2.1
     "get_all_classes_of_individual": 2,
@@ -102,7 +103,8 @@ PREDICATES: Mapping[str, int] = MappingProxyType({
 })
 
 #: the KnowRob-style predicates, as a refusal names them
-CORE = ("triple/3", "instance_of/2", "has_type/2", "subclass_of/2", "is_at/2", "default_location/2", "label/2")
+CORE = ("triple/3", "instance_of/2", "has_type/2", "subclass_of/2", "is_at/2", "default_location/2", "usual_at/2",
+        "label/2")
 
 #: what ``tell`` writes: a stated triple, a type, where an object is (all arguments ground)
 TELL_PREDICATES: Mapping[str, int] = MappingProxyType({"triple": 3, "has_type": 2, "is_at": 2})
