@@ -1,6 +1,7 @@
 :- module(home_knowledge,
           [ default_location/3,     % +Object, -Place, -Filler
             class_default_location/3, % +Class, -Place, -Filler
+            usual_at/2,             % +Place, -Object
             room_of/2,              % +Thing, -Room
             known_location/3,       % +Object, -Place, -Property
             home_iri/2              % +Local, -IRI
@@ -33,6 +34,31 @@ home_iri(Local, IRI) :-
 default_location(Obj, Place, Filler) :-
     findall(P-F, default_location_(Obj, P, F), Pairs),
     most_specific(Pairs, Place, Filler).
+
+%!  usual_at(+Place, -Obj) is nondet.
+%
+%   Obj is a thing whose default location (default_location/3) is Place:
+%   "What's on the shelf?" says what a default puts there. The axioms are read
+%   backwards, from the fillers Place is an instance of to the classes whose
+%   axioms name them and their instances, then each Obj checked forwards
+%   (a world file's replacesDefaults), so every object is not tried in turn.
+usual_at(Place, Obj) :-
+    distinct(Obj, usual_at_(Place, Obj)),
+    once(default_location_(Obj, Place, _)).
+
+usual_at_(Place, Obj) :-
+    location_property(P),
+    told_superexpr(A, some(P1, Filler)),
+    atom(P1),
+    subproperty_of(P1, P),
+    ce_instance(Place, Filler),
+    instance_of(Obj, A).
+usual_at_(Place, Obj) :-
+    home_iri(storagePlaceFor, SP),
+    instance_of(Place, F),
+    told_superexpr(F, some(P1, X)),
+    atom(P1), subproperty_of(P1, SP),
+    ce_instance(Obj, X).
 
 %!  class_default_location(+Class, -Place, -Filler) is nondet.
 %

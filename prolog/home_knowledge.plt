@@ -144,6 +144,18 @@ test(class_default_location_of_a_class_with_no_individual, Ps == Exp) :-
         ( class_places_with(SP, PFs), findall(X, member(X-_, PFs), Ps) ),
         rdf_retractall(SP, rdfs:subClassOf, P, test_home)),
     g([hw:cupboard1], Exp).
+test(usual_at_is_default_location_backwards,
+     [ forall(member(P, [cabinet1, cabinet2, table1, shelf1, cupboard1, kitchen])) ]) :-
+    kb_sync,
+    rdf_global_id(hw:P, PI),
+    findall(O, usual_at(PI, O), Os0), msort(Os0, Os),
+    findall(O, ( rdf(O, rdf:type, owl:'NamedIndividual'), default_location(O, PI, _) ), Fs0), sort(Fs0, Fs),
+    assertion(Os == Fs).
+test(usual_at_a_shelf, Os == Exp) :-
+    kb_sync,
+    rdf_global_id(hw:shelf1, S),
+    findall(O, usual_at(S, O), Os0), sort(Os0, Os),
+    g([hw:book1, hw:mug1, hw:travel_mug1], Exp).   % Book's storage place; Cup: some Furniture
 test(class_default_location_none, Ps == []) :-
     home_iri('Sock', S),
     class_places_with(S, Ps).

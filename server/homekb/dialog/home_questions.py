@@ -543,12 +543,34 @@ class HomeQuestions:
             room = p if f.is_room else f.room
             for thing, rel in things:
                 items.append(AnswerItem(thing, p, room, rel, "known", 1))
-            names = self._names(tuple(t for t, _ in things))
+            usual_kinds = [] if f.is_room else self._usually_at(p, {t.iri for t, _ in things})
+            usual = [t for t, _ in usual_kinds]
+            # what a default puts here is a belief about a kind of thing: one item per class
+            # (status default), its things of unknown place named in ``because``
+            by_class: dict[str, tuple[Entity, list[Entity]]] = {}
+            for thing, cls in usual_kinds:
+                by_class.setdefault(cls.iri, (cls, []))[1].append(thing)
+            for cls, members in by_class.values():
+                items.append(AnswerItem(cls, p, room, "hasDefaultLocation", "default", len(members),
+                                        join_and([m.label or m.name for m in members])))
+            names = self._names(tuple(t for t, _ in things) + tuple(usual))
             prep = "in" if f.is_room or all(r == "isInside" for _, r in things) and things else q.place.preposition
+            if not things and usual and is_container(p.label):
+                prep = "in"
             said = f"the {p.label}" + (f" in the {room.label}" if len(where.members) > 1 and room is not None
                                        and room.iri != p.iri and room.label not in p.label else "")
+            also = ""
+            if usual:
+                listed_usual = [names[t.iri] if _owned(names[t.iri]) else a(names[t.iri]) for t in usual[:MAX_NAMED]]
+                if len(usual) > MAX_NAMED:
+                    listed_usual.append(f"{len(usual) - MAX_NAMED} more things")
+                go = "goes" if len(usual) == 1 and not is_plural(names[usual[0].iri]) else "go"
+                also = (f" {upper_first(join_and(listed_usual))} usually {go} there"
+                        + (" too" if things else "") + ", but I don't know where "
+                        + ("it is" if len(usual) == 1 and not is_plural(names[usual[0].iri]) else "they are")
+                        + " now.")
             if not things:
-                parts.append(f"I know of nothing {prep} {said}.")
+                parts.append(f"I know of nothing {prep} {said}." + also)
                 continue
             listed = [a(names[t.iri]) for t, _ in things[:MAX_NAMED * 2]]
             if len(things) > MAX_NAMED * 2:
@@ -556,9 +578,29 @@ class HomeQuestions:
             first = names[things[0][0].iri]
             # "there is milk and orange juice", "there are a cup and an orange"
             verb = "are" if is_plural(first) or (len(things) > 1 and not is_mass(first)) else "is"
-            parts.append(f"{upper_first(prep)} {said} there {verb} " + join_and(listed) + ".")
+            parts.append(f"{upper_first(prep)} {said} there {verb} " + join_and(listed) + "." + also)
         return HomeAnswer("contents", q.place.phrase.text, " ".join(parts), tuple(items), None, where.entity,
-                          len(items))
+                          sum(1 for i in items if i.status == "known"))  # what is known there, not what usually is
+
+    def _usually_at(self, place: Entity, known_here: set[str]) -> list[tuple[Entity, Entity]]:
+        """(thing, its class) for the things a default puts at a piece of furniture (the
+        class axioms read backwards by the reasoner: ``usual_at/2``) whose place now nobody
+        knows: said as usually there, never as there. A thing known elsewhere is not
+        usually here now."""
+        rows = self.kb.query(f"usual_at(<{place.iri}>, X), has_type(X, C)").rows
+        kinds: dict[str, tuple[Entity, Entity]] = {}
+        for thing, cls in rows:  # one class per thing: the one its name ends with ("cookbook": Book)
+            if not (isinstance(thing, Entity) and isinstance(cls, Entity)) or thing.iri in known_here:
+                continue
+            if thing.iri not in kinds or _named_for(thing, cls) and not _named_for(*kinds[thing.iri]):
+                kinds[thing.iri] = (thing, cls)
+        facts = self.grounder.facts
+        facts.prefetch([t for t, _ in kinds.values()])
+        usual = [(t, c) for t, c in kinds.values() if not facts.of(t).known and facts.of(t).room is None]
+        if usual:
+            self._step("infer", f"Infer what usually is at the {place.label} (its default location): "
+                       + join_and([t.label or t.name for t, _ in usual]))
+        return sorted(usual, key=lambda tc: tc[0].label or tc[0].name)
 
     def _things_at(self, place: Entity, is_room: bool) -> list[tuple[Entity, str]]:
         """The things the KB knows to be on or in a piece of furniture, or in a room."""
@@ -583,8 +625,8 @@ class HomeQuestions:
         kind = "exists" if q.kind == "exists" else "count"
         if q.subject is None:  # "how many things are in the fridge": what is known there
             answer = self._contents(q)
-            n = len(answer.items) if answer.known else 0
-            text = answer.text if not answer.known else \
+            n = answer.count or 0
+            text = answer.text if not n else \
                 f"{'There is one thing' if n == 1 else f'There are {n} things'}: " + answer.text[:1].lower() + answer.text[1:]
             return dataclasses.replace(answer, kind="count", text=text, count=n)
         ref, unknown = self._subject(q, kind)
@@ -858,3 +900,14 @@ def _it(name: str) -> str:
 
 _PEOPLE = ("I can't answer questions about people: I only know the things in the house, their places "
            "and what they are.")
+
+
+def _owned(label: str) -> bool:
+    """ "ben's mug": a name that says whose, said with no article."""
+    words = label.split()
+    return len(words) > 1 and words[0].endswith("'s")
+
+
+def _named_for(thing: Entity, cls: Entity) -> bool:
+    """Whether the thing's name ends with the class's ("cookbook", Book): the class to say."""
+    return bool(cls.label) and (thing.label or thing.name).lower().endswith(cls.label.lower())

@@ -32,6 +32,12 @@ cases:
     expect: {answer: usual_place, about: Plate, places: [sink_cabinet], status: default}
   - say: where do cups belong
     expect: {answer: usual_place, about: Cup, says: [don't know of a usual place], not_places: [sink_cabinet]}
+  - say: what's on the desk
+    expect: {answer: contents, things: [laptop, PhoneCharger, Stapler], not_things: [charger, stapler], count: 1, says: [there is a laptop, usually go there too]}
+  - say: Anything on the worktop?
+    expect: {answer: contents, things: [rag, Banana], count: 1, says: [banana usually goes there]}
+  - say: what have we got on the nightstand
+    expect: {answer: contents, things: [novel, Book], not_things: [charger, cookbook], says: [cookbook usually goes there]}
   - say: where is the rag
     expect: {answer: where, about: rag, places: [worktop], status: known}
   - say: Where can I find the milk?

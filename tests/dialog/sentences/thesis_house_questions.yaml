@@ -71,6 +71,10 @@ cases:
   - say: where is the kup
     answers: ['yes']
     expect: {answer: where, places: [dining_table, kitchen_table], says: [2 cups]}
+  - say: What's on the shelf?
+    expect: {answer: contents, things: [comic_book, dictionary, novel, photo_album, Book], not_things: [book], says: [book usually goes there]}
+  - say: what is on the shelf in the bedroom
+    expect: {answer: contents, things: [comic_book, dictionary, Book], not_things: [novel, book], says: [usually goes there too]}
   - say: Where is Michael?
     expect: {ok: false, says: [people]}
 
