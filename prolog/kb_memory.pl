@@ -58,6 +58,7 @@ Times are seconds since the epoch (floats); the caller names "now".
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module(library(uuid)).
+:- use_module(library(ordsets)).
 :- use_module(kb_store).
 :- use_module(owl_reasoner).
 
@@ -172,12 +173,17 @@ movable(O) :- home('GraspableObject', G), instance_of(O, G), !.
 %   index before the one it replaces, so a reader on another thread that
 %   still holds the replaced head reads whole entries.
 
-:- dynamic ix_head/3, ix_entry/3, ix_dropped/2.
+:- dynamic ix_head/3, ix_entry/3, ix_dropped/2, ix_changed/3.   % ix_changed(Key, Generation, Nodes)
 
 stamp(What, E-A-V) :-
     flag(kb_store_epoch, E, E),
     flag(memory_generation, A, A),
-    flag(memory_generation(What), V, V).
+    generation_key(What, K),
+    flag(K, V, V).
+
+%   A flag's key is an atom: of a compound key flag/3 uses only the name and
+%   arity, so memory_generation(X) would be one counter for every X.
+generation_key(What, K) :- atom_concat('kb_memory generation of ', What, K).
 
 object_ix(O, Ix) :-
     stamp(O, St),
@@ -197,22 +203,74 @@ rebuild(What, St, Head) :-
     ;   St = E-A-_,
         (   ix_dropped(E, A) -> true            % a new store or a write to all of memory:
         ;   retractall(ix_head(_, _, _)), retractall(ix_entry(_, _, _)),  % every index is stale
+            retractall(ix_changed(_, _, _)),
             retractall(ix_dropped(_, _)), assertz(ix_dropped(E, A))
         ),
-        index_placements(What, Ps0),
+        index_key(What, Key),
+        St = _-_-V,
+        (   ix_head(What, E-A-V0, Old), V0 < V,
+            changed_since(Key, V0, V, Changed)
+        ->  head_span(Old, OldSpan), OldSpan = span(_, ON, _, _),  % what the writes since changed,
+            entries(OldSpan, 1, ON, OldPs),                        % read again; the rest kept
+            exclude(changed_node(Changed), OldPs, Kept),
+            findall(P, ( member(N, Changed), index_placement(What, N, P) ), Fresh),
+            append(Kept, Fresh, Ps0)
+        ;   index_placements(What, Ps0)
+        ),
+        forall(( ix_changed(Key, G, _), G =< V ), retractall(ix_changed(Key, G, _))),
         sort_by_time(Ps0, Ps),
         flag(kb_memory_ix, Id, Id + 1),
         Base is (Id + 1) << 32,
-        foldl([P, I0, I]>>( I is I0 + 1, K is Base + I, time_key(P, T), assertz(ix_entry(K, T, P)) ),
-              Ps, 0, N),
+        assert_entries(Ps, Base, 0, N),
         partition(closed_single, Ps, Closed, Rest),
-        foldl([pl(_, _, _, _, _, _, _, S, U, _, _, _), L0, L]>>(L is max(L0, U - S)), Closed, 0.0, Longest),
+        longest(Closed, 0.0, Longest),
         Span = span(Base, N, Longest, Rest),
         index_head(What, Ps, Span, Head),
         (   retract(ix_head(replaced(What), _, Older)) -> drop_entries(Older) ; true ),
         (   retract(ix_head(What, _, Old)) -> assertz(ix_head(replaced(What), St, Old)) ; true ),
         assertz(ix_head(What, St, Head))
     ).
+
+% (plain recursion, no yall lambdas: a rebuild runs these once per placement)
+assert_entries([], _, N, N).
+assert_entries([P|Ps], Base, I0, N) :-
+    I is I0 + 1, K is Base + I, time_key(P, T),
+    assertz(ix_entry(K, T, P)),
+    assert_entries(Ps, Base, I, N).
+
+longest([], L, L).
+longest([pl(_, _, _, _, _, _, _, S, U, _, _, _)|Ps], L0, L) :-
+    L1 is max(L0, U - S),
+    longest(Ps, L1, L).
+
+last_saw([], L, L).
+last_saw([P|Ps], L0, L) :-
+    ( P = pl(_, _, _, _, saw, _, _, _, _, _, _, _) -> last_saw(Ps, P, L) ; last_saw(Ps, L0, L) ).
+
+changed_node(Changed, pl(N, _, _, _, _, _, _, _, _, _, _, _)) :- ord_memberchk(N, Changed).
+
+single(pl(_, _, _, _, _, _, _, _, _, _, 1, _)).
+
+index_key(place(Place), Place) :- !.
+index_key(O, O).
+
+head_span(obj(Span, _, _, _), Span) :- !.
+head_span(Span, Span).
+
+%   changed_since(+Key, +V0, +V, -Nodes): the placements memory_written/1
+%   recorded as changed for Key by each write from generation V0 to V (fails
+%   when one is missing: that index is read whole).
+changed_since(Key, V0, V, Nodes) :-
+    V1 is V0 + 1,
+    forall(between(V1, V, G), ix_changed(Key, G, _)),
+    findall(N, ( ix_changed(Key, G, Ns), G > V0, G =< V, member(N, Ns) ), Ns0),
+    sort(Ns0, Nodes).
+
+index_placement(place(Place), N, P) :- !,
+    rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw), rdf(N, mem:object, O),
+    node_placement(N, O, P).
+index_placement(O, N, P) :-
+    rdf(N, mem:object, O), node_placement(N, O, P).
 
 index_placements(place(Place), Ps) :- !,
     findall(P, ( rdf(N, mem:place, Place), rdf(N, mem:source, mem:saw), rdf(N, mem:object, O),
@@ -223,7 +281,7 @@ index_placements(O, Ps) :-
 index_head(place(_), _, Span, Span) :- !.
 index_head(_, Ps, Span, obj(Span, Open, LastSaw, Runs)) :-
     include(open_placement, Ps, Open),
-    foldl([P, L0, L]>>( P = pl(_, _, _, _, saw, _, _, _, _, _, _, _) -> L = P ; L = L0 ), Ps, none, LastSaw),
+    last_saw(Ps, none, LastSaw),
     runs(Ps, Runs).
 
 drop_entries(Head) :-
@@ -278,25 +336,46 @@ runs(Ps, Runs) :-
     keysort(Pairs, ByPlace),
     group_pairs_by_key(ByPlace, Groups),
     half_life_movable(H),
-    findall(run(Place, Count, BestLog, BestC, Latest),
-            ( member(Place-Cs, Groups),
-              aggregate_all(sum(K), member(c(_, _, K), Cs), Count),
-              aggregate_all(max(C), member(c(C, _, _), Cs), BestC),
-              aggregate_all(max(U), member(c(_, U, _), Cs), Latest),
-              (   aggregate_all(max(L), ( member(c(C, U, _), Cs), C > 0, L is log(C) / log(2) + U / H ), BestLog0)
-              ->  BestLog = BestLog0
-              ;   BestLog = none
-              ) ),
-            Runs).
+    runs_of(Groups, H, Runs).
+
+runs_of([], _, []).
+runs_of([Place-[c(C, U, K)|Cs]|Gs], H, [run(Place, Count, BestLog, BestC, Latest)|Rs]) :-
+    log_score(C, U, H, L),
+    run_of(Cs, H, K, Count, L, BestLog, C, BestC, U, Latest),
+    runs_of(Gs, H, Rs).
+
+run_of([], _, K, K, L, L, C, C, U, U).
+run_of([c(C, U, K)|Cs], H, K0, K2, L0, L2, C0, C2, U0, U2) :-
+    K1 is K0 + K,
+    log_score(C, U, H, L),
+    ( L == none -> L1 = L0 ; L0 == none -> L1 = L ; L1 is max(L0, L) ),
+    C1 is max(C0, C), U1 is max(U0, U),
+    run_of(Cs, H, K1, K2, L1, L2, C1, C2, U1, U2).
+
+log_score(C, U, H, L) :- ( C > 0 -> L is log(C) / log(2) + U / H ; L = none ).
 
 %!  memory_written(+Ops) is det.
 %
 %   After remember's write of Ops: the objects and places of the placements it
-%   opened, closed or refreshed get their keys rebuilt at the next read.
+%   opened, closed or refreshed get their index brought up to date at the next
+%   read.
 memory_written(Ops) :-
-    findall(X, ( member(a(N, P, V, _), Ops), written_key(N, P, V, X) ), Xs0),
-    sort(Xs0, Xs),
-    forall(member(X, Xs), flag(memory_generation(X), G, G + 1)).
+    % Each object or place whose index exists gets the placements the write
+    % changed recorded (before its generation moves): its next read reads
+    % those again and keeps the rest, instead of reading its whole history.
+    findall(X-N, ( member(a(N, P, V, _), Ops), written_key(N, P, V, X) ), XNs0),
+    sort(XNs0, XNs),
+    group_pairs_by_key(XNs, Groups),
+    forall(member(X-Ns, Groups),
+           (   generation_key(X, K),
+               flag(K, G, G),
+               G1 is G + 1,
+               (   ( ix_head(X, _, _) ; ix_head(place(X), _, _) )
+               ->  assertz(ix_changed(X, G1, Ns))
+               ;   true
+               ),
+               flag(K, _, G1)
+           )).
 
 written_key(_, P, O, O) :- rdf_equal(P, mem:object).
 written_key(_, P, Place, Place) :- rdf_equal(P, mem:place).
@@ -400,7 +479,7 @@ memory_at(O, T, Ps) :-
     (   Span = span(_, 0, _, _)
     ->  open_state(O, Ps)
     ;   span_select(Span, T, T, covers(T), Held),
-        include([pl(_, _, _, _, _, _, _, _, _, _, 1, _)]>>true, Held, Exact),
+        include(single, Held, Exact),
         (   Exact \== []
         ->  Ps = Exact
         ;   largest_summaries(Held, Ps)
@@ -430,7 +509,7 @@ memory_last_seen(O, Ps) :-
 memory_seen_at(Place, From, To, Ps) :-
     place_ix(Place, Span),
     span_select(Span, From, To, meets(From, To), Met),
-    include([pl(_, _, _, _, _, _, _, _, _, _, 1, _)]>>true, Met, Exact),
+    include(single, Met, Exact),
     (   Exact \== [] -> Ps = Exact
     ;   largest_summaries(Met, Ps)
     ).

@@ -77,4 +77,22 @@ test(compaction_folds_runs, [setup(reset)]) :-
     memory_history(M, 100, H), length(H, N),
     assertion(N =:= 1 + 2 + 4).            % the fixture's place, two summaries, four later
 
+test(an_index_kept_up_to_date_by_each_write_equals_one_read_whole, [setup(reset)]) :-
+    % Reads between writes: each write records what it changed, the next read reads
+    % only that again (memory_written/1); the index must be what a whole read gives.
+    rdf_global_id(hw:mug1, M), rdf_global_id(hw:shelf1, S), rdf_global_id(hw:cabinet1, C),
+    rdf_global_id(hw:table1, T),
+    forall(between(1, 12, I),
+           (   Time is I * 10.0, nth1(K, [S, C, T], P), K =:= I mod 3 + 1,
+               ( I mod 4 =:= 0 -> said(M, P, ana, Time, E) ; saw(M, P, Time, E) ),
+               remember_all([E]),
+               memory_placements(M, _), memory_seen_at(P, none, none, _)
+           )),
+    memory_placements(M, Indexed),
+    kb_memory:index_placements(M, Read0), kb_memory:sort_by_time(Read0, Read),
+    assertion(Indexed == Read),
+    memory_seen_at(S, none, none, AtShelf),
+    kb_memory:index_placements(place(S), Seen0), kb_memory:sort_by_time(Seen0, Seen),
+    assertion(AtShelf == Seen).
+
 :- end_tests(kb_memory).
