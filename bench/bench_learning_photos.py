@@ -51,9 +51,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "server"))
 
-from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, assess, decide,  # noqa: E402
-                                    default_margin)
-from homekb.learning.classifier import ClassView, classes_under  # noqa: E402
+from homekb.learning.choose import (CLASSIFIER_WEIGHT, IMAGES_ONLY_EVIDENCE, IMAGES_ONLY_MARGIN,  # noqa: E402
+                                    MIN_EVIDENCE, NEAR_WEIGHT, assess, decide, default_margin)
+from homekb.learning.classifier import ClassView, classes_under, sense_nearness  # noqa: E402
 from homekb.learning.features import PACK_ENV, EfficientNetLite2, embed_files  # noqa: E402
 from homekb.learning.imagenet import WordNetIdSource  # noqa: E402
 from homekb.learning.learner import Learner, default_source  # noqa: E402
@@ -65,8 +65,9 @@ from homekb.testing.senses import TruthfulSenseUser  # noqa: E402
 DEFAULT_PHOTOS = REPO.parent / "shared" / "images" / "imagenet-5x200"
 QUESTION_COST = 0.25    # a question is worth a quarter of a wrong sense (--question-cost)
 MARGINS = [round(0.005 * i, 4) for i in range(0, 21)]
-WEIGHTS = [0.0, 0.1, 0.3, 0.5, 1.0, 1.5, 2.0, 3.0]
-EVIDENCE = [0.0, 1.0, 2.0, 3.0, 5.0]
+WEIGHTS = [0.0, 0.5, 1.0, 2.0]
+EVIDENCE = [2.0, 3.0, 5.0]
+NEARS = [0.0, 0.3, 0.5, 1.0]
 
 
 @dataclass
@@ -75,7 +76,8 @@ class Trial:
     word: str
     truth: str
     known: bool                  # the true sense covers ImageNet classes
-    senses: dict                 # synset -> {"score", "images", "evidence", "covers", "mass"}
+    senses: dict                 # synset -> {"score", "images", "evidence", "covers", "mass", "near"}
+    seen: list = None            # the network's 30 most probable classes, [index, p]  # type: ignore[assignment]
 
 
 def photos_of(folder: Path):
@@ -107,8 +109,9 @@ def analyse_all(learner: Learner, photos, protocol: str, by_wnid, memo, log) -> 
         a = learner.analyse(word, path, exclude=exclude, senses=senses, memo=memo)
         trials.append(Trial(path, word, truth, bool(classes_under(truth)), {
             s.sense.synset: {"score": s.score, "images": s.images, "evidence": s.evidence,
-                             "covers": s.view.covers if s.view else 0, "mass": s.mass}
-            for s in a.scores}))
+                             "covers": s.view.covers if s.view else 0, "mass": s.mass,
+                             "near": s.view.near if s.view else None}
+            for s in a.scores}, [list(x) for x in a.seen]))
         if k % 50 == 0 or k == len(photos):
             log(f"    {k}/{len(photos)} photos")
     return trials
@@ -121,6 +124,8 @@ def blinded(t: Trial) -> Trial:
     is how the benchmark measures photos whose sense the network does not know."""
     m_truth = t.senses[t.truth]["mass"] or 0.0
     rest = max(1e-9, 1.0 - m_truth)
+    under = set(classes_under(t.truth))
+    seen = [(int(i), p / rest) for i, p in (t.seen or []) if int(i) not in under]
     senses = {}
     for syn, v in t.senses.items():
         v = dict(v)
@@ -129,8 +134,10 @@ def blinded(t: Trial) -> Trial:
         elif v["mass"] is not None:
             inside = m_truth if is_ancestor(syn, t.truth) else 0.0
             v["mass"] = max(0.0, v["mass"] - inside) / rest
+        if t.seen:
+            v["near"] = sense_nearness(seen, syn)
         senses[syn] = v
-    return Trial(t.photo, t.word, t.truth, False, senses)
+    return Trial(t.photo, t.word, t.truth, False, senses, [list(x) for x in seen])
 
 
 _SENSES: dict[str, list] = {}
@@ -146,7 +153,7 @@ _SCORES: dict[int, list[SenseScore]] = {}
 _DECIDED: dict[tuple, tuple[bool, bool, bool]] = {}
 
 
-def outcome(t: Trial, margin: float, weight: float, evidence: float) -> tuple[bool, bool, bool]:
+def outcome(t: Trial, margin: float, weight: float, evidence: float, near: float = 0.0) -> tuple[bool, bool, bool]:
     """(right with no question, right after questions, asked) by the real assess/decide.
     The dialog depends only on the case and the senses it names: it is kept per trial."""
     senses = senses_for(t.word)
@@ -155,10 +162,11 @@ def outcome(t: Trial, margin: float, weight: float, evidence: float) -> tuple[bo
         scores = _SCORES[id(t)] = [
             SenseScore(s, t.senses[s.synset]["score"], t.senses[s.synset]["images"], (),
                        evidence=t.senses[s.synset]["evidence"],
-                       view=ClassView(t.senses[s.synset]["covers"], t.senses[s.synset]["mass"]))
+                       view=ClassView(t.senses[s.synset]["covers"], t.senses[s.synset]["mass"],
+                                      t.senses[s.synset].get("near")))
             for s in senses]
     a = assess(scores, margin, absolute=True, classifier_weight=weight, min_evidence=evidence,
-               objects_only=True)
+               objects_only=True, near_weight=near)
     key = (id(t), a.case, a.ranked[0].sense.synset, a.ranked[1].sense.synset if len(a.ranked) > 1 else None,
            a.doubt.synset if a.doubt else None)
     if key not in _DECIDED:
@@ -176,12 +184,21 @@ def figures(rows: list[tuple[bool, bool, bool]]) -> dict:
             "clear_wrong": sum((not r[2]) and not r[1] for r in rows) / n}
 
 
-def evaluate(trials: list[Trial], weights: list[float], cost: float) -> dict:
-    """Defaults and word-out calibrated figures, all / known / unknown to the network."""
-    grid = [(m, w, e) for m in MARGINS for w in weights for e in EVIDENCE]
+def word_folds(words) -> dict[str, int]:
+    """Two halves of the words, alternately in sorted order: fold 0 and fold 1."""
+    return {w: i % 2 for i, w in enumerate(sorted(set(words)))}
+
+
+def evaluate(trials: list[Trial], weights: list[float], nears: list[float], cost: float) -> dict:
+    """Calibrated figures, all / known / unknown to the network: ``split`` (parameters
+    chosen on one half of the words, figures of the other half, and the other way round:
+    a photo's word never tunes its own decision, nor does any word of its half) and
+    ``word_out`` (parameters chosen on all the other words)."""
+    grid = [(m, w, e, n) for m in MARGINS for w in weights for e in EVIDENCE for n in nears]
     by_word: dict[str, list[int]] = defaultdict(list)
     for i, t in enumerate(trials):
         by_word[t.word].append(i)
+    fold = word_folds(by_word)
     # outcomes per configuration, per trial
     table = {cfg: [outcome(t, *cfg) for t in trials] for cfg in grid}
 
@@ -189,43 +206,58 @@ def evaluate(trials: list[Trial], weights: list[float], cost: float) -> dict:
         rows = [table[cfg][i] for i in idx]
         return sum(r[1] for r in rows) - cost * sum(r[2] for r in rows)
 
-    total = {c: utility(c, range(len(trials))) for c in grid}
+    def best_of(score):
+        return max(grid, key=lambda c: (score(c), -c[0], -c[2], -c[3]))
+
     per_word = {c: {w: utility(c, idx) for w, idx in by_word.items()} for c in grid}
+    total = {c: sum(per_word[c].values()) for c in grid}
     chosen: list[tuple[bool, bool, bool]] = [None] * len(trials)  # type: ignore[list-item]
     picks: dict = defaultdict(int)
     for word, idx in by_word.items():
-        best = max(grid, key=lambda c: (total[c] - per_word[c][word], -c[0], -c[2]))
+        best = best_of(lambda c: total[c] - per_word[c][word])
         picks[best] += 1
         for i in idx:
             chosen[i] = table[best][i]
-    overall = max(grid, key=lambda c: (total[c], -c[0], -c[2]))
+    halves: list[tuple[bool, bool, bool]] = [None] * len(trials)  # type: ignore[list-item]
+    tuned = {}
+    for f in (0, 1):
+        best = best_of(lambda c: sum(u for w, u in per_word[c].items() if fold[w] != f))
+        tuned[f"tuned on fold {1 - f}, reported on fold {f}"] = list(best)
+        for word, idx in by_word.items():
+            if fold[word] == f:
+                for i in idx:
+                    halves[i] = table[best][i]
+    overall = best_of(lambda c: total[c])
 
     def split(rows):
         return {"all": figures(rows),
                 "known": figures([r for r, t in zip(rows, trials) if t.known]),
                 "unknown": figures([r for r, t in zip(rows, trials) if not t.known])}
 
-    return {"word_out": split(chosen), "picks": {str(k): v for k, v in sorted(picks.items(), key=lambda x: -x[1])[:3]},
+    return {"split": split(halves), "split_params": tuned, "word_out": split(chosen),
+            "picks": {str(k): v for k, v in sorted(picks.items(), key=lambda x: -x[1])[:3]},
             "all_words_best": list(overall), "all_words_best_figures": split(table[overall])}
 
 
 def print_method(name: str, default: dict, ev: dict) -> None:
     print(f"  {name}")
-    print(f"    {'parameters':<34} {'photos':<8} {'n':>4} {'no question':>12} {'after asking':>13} "
+    print(f"    {'parameters':<40} {'photos':<8} {'n':>4} {'no question':>12} {'after asking':>13} "
           f"{'asked':>6} {'clear-but-wrong':>16}")
 
     def line(label, f):
         for part in ("all", "known", "unknown"):
             x = f[part]
-            print(f"    {label:<34} {part:<8} {x['n']:>4} {x['top1']:>12.1%} {x['after']:>13.1%} "
+            print(f"    {label:<40} {part:<8} {x['n']:>4} {x['top1']:>12.1%} {x['after']:>13.1%} "
                   f"{x['asked']:>6.1%} {x['clear_wrong']:>16.1%}")
             label = ""
 
     line("defaults (choose.py)", default)
+    line("calibrated on the other half (2 folds)", ev["split"])
     line("calibrated word-out", ev["word_out"])
-    m, w, e = ev["all_words_best"]
-    line(f"best on all words (m {m}, w {w}, e {e})", ev["all_words_best_figures"])
-    print(f"    word-out picks (margin, weight, evidence): {ev['picks']}")
+    m, w, e, n = ev["all_words_best"]
+    line(f"best on all words (m {m} w {w} e {e} n {n})", ev["all_words_best_figures"])
+    print(f"    2-fold parameters (margin, weight, evidence, near): {ev['split_params']}")
+    print(f"    word-out picks (margin, weight, evidence, near): {ev['picks']}")
 
 
 def summarise(runs: dict, cost: float) -> dict:
@@ -242,14 +274,20 @@ def summarise(runs: dict, cost: float) -> dict:
               f"the true sense")
         first = [senses_for(t.word)[0].synset == t.truth for t in measured]
         print(f"  WordNet's first sense: {sum(first) / max(1, len(first)):.1%}")
+        fold = word_folds(t.word for t in measured)
+        print(f"  folds: {sum(1 for v in fold.values() if v == 0)} words in fold 0, "
+              f"{sum(1 for v in fold.values() if v == 1)} in fold 1 (alternate words in sorted order)")
         res = {}
-        for name, weights, dw in (("images", [0.0], 0.0), ("images+classifier", WEIGHTS, CLASSIFIER_WEIGHT)):
-            dm = default_margin("efficientnet-lite2", True)
-            rows = [outcome(t, dm, dw, MIN_EVIDENCE) for t in trials]
+        for name, weights, nears, dw, dn, dm, de in (
+                ("images", [0.0], [0.0], 0.0, 0.0, IMAGES_ONLY_MARGIN, IMAGES_ONLY_EVIDENCE),
+                ("images+classifier", WEIGHTS, NEARS, CLASSIFIER_WEIGHT, NEAR_WEIGHT,
+                 default_margin("efficientnet-lite2", True), MIN_EVIDENCE)):
+            rows = [outcome(t, dm, dw, de, dn) for t in trials]
             default = {"all": figures(rows), "known": figures([r for r, t in zip(rows, trials) if t.known]),
                        "unknown": figures([r for r, t in zip(rows, trials) if not t.known])}
-            ev = evaluate(trials, weights, cost)
-            print_method(f"{name} (defaults: margin {dm}, weight {dw}, evidence {MIN_EVIDENCE})", default, ev)
+            ev = evaluate(trials, weights, nears, cost)
+            print_method(f"{name} (defaults: margin {dm}, weight {dw}, evidence {de}, near {dn})",
+                         default, ev)
             res[name] = {"default": default, **ev}
         out[title] = res
     return out

@@ -38,7 +38,7 @@ from homekb.learning.senses import Sense
 __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess", "decide",
            "sense_question", "gloss_question", "confirm_question", "match_description",
            "relative_margin", "score_margin", "with_article", "default_margin", "CENTRED_MARGINS",
-           "CLASSIFIER_WEIGHT", "CLASSIFIER_SURE", "MIN_EVIDENCE", "combined_score"]
+           "CLASSIFIER_WEIGHT", "CLASSIFIER_SURE", "MIN_EVIDENCE", "RULE_OUT", "OVERRULED", "NEAR_WEIGHT", "IMAGES_ONLY_MARGIN", "IMAGES_ONLY_EVIDENCE", "combined_score"]
 
 #: Relative margin under which the top two senses count as close, per backbone,
 #: calibrated on the 455 ImageNet photos whose label has two or more noun senses
@@ -58,16 +58,32 @@ FALLBACK_MARGIN = 0.05
 #: Since issue 15 (own queries, shared images weighed, evidence, the classifier's view),
 #: recalibrated leave-category-out, word-out (each word's margin chosen on the other
 #: words), photos + captions: EfficientNet-Lite2 0.035 with and without the classifier.
-CENTRED_MARGINS = {"efficientnet-lite2": 0.035, "colour-histogram": 0.095, "resnet152": 0.035}
-CENTRED_FALLBACK_MARGIN = 0.035
+#: Since the WordNet nearness of what the network sees (NEAR_WEIGHT), recalibrated on the
+#: same protocol with the photos blinded too: 0.06 (every word's word-out pick), with
+#: CLASSIFIER_WEIGHT 0.5, MIN_EVIDENCE 2 and NEAR_WEIGHT 1.0. A learner without the
+#: classifier keeps the images-only calibration (IMAGES_ONLY_MARGIN, IMAGES_ONLY_EVIDENCE).
+CENTRED_MARGINS = {"efficientnet-lite2": 0.06, "colour-histogram": 0.095, "resnet152": 0.06}
+CENTRED_FALLBACK_MARGIN = 0.06
+IMAGES_ONLY_MARGIN = 0.035
+IMAGES_ONLY_EVIDENCE = 3.0
 #: How much the classifier's probability under a sense adds to its (centred) similarity,
 #: and the probability at which the classifier alone settles it; fewer weighted images
 #: than MIN_EVIDENCE make a sense uncertain. Calibrated leave-category-out, word-out, on
 #: the photos as they are and with the network blinded to each photo's sense
 #: (bench/bench_learning_photos.py, figures in bench/README.md): weight 1.0, evidence 3.
-CLASSIFIER_WEIGHT = 1.0
+CLASSIFIER_WEIGHT = 0.5
 CLASSIFIER_SURE = 0.5
-MIN_EVIDENCE = 3.0
+MIN_EVIDENCE = 2.0
+#: A sense the network covers (ImageNet classes under it) but gives less than RULE_OUT
+#: of its probability is ruled out by it; where the classifier lifts a sense with less
+#: than OVERRULED above the images' favourite, which it covers not at all, the robot asks.
+#: Calibrated as the others (0: off).
+RULE_OUT = 0.0
+OVERRULED = 0.0
+#: How much the WordNet nearness of what the network sees (classifier.sense_nearness,
+#: centred on the word's senses) adds to a sense's score: the one signal of the network's
+#: that also speaks for senses it was never taught. Calibrated as the others.
+NEAR_WEIGHT = 1.0
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
@@ -122,31 +138,58 @@ class Assessment:
                 "doubt": self.doubt.synset if self.doubt else None, "why": self.why}
 
 
-def combined_score(s: SenseScore, classifier_weight: float) -> float:
-    """Image similarity plus ``classifier_weight`` x the classifier's mass under the sense."""
-    return s.rank_score + classifier_weight * (s.mass or 0.0)
+def combined_score(s: SenseScore, classifier_weight: float, near_weight: float = 0.0,
+                   mean_near: float = 0.0) -> float:
+    """Image similarity plus ``classifier_weight`` x the classifier's mass under the sense,
+    plus ``near_weight`` x how much nearer than the word's average sense the classes the
+    network sees lie in WordNet (classifier.sense_nearness)."""
+    near = s.view.near if s.view is not None and s.view.near is not None else mean_near
+    return s.rank_score + classifier_weight * (s.mass or 0.0) + near_weight * (near - mean_near)
 
 
 def _heard(s: SenseScore, with_classifier: bool) -> bool:
     return s.score is not None or (with_classifier and bool(s.mass))
 
 
+def _ruled_out(s: SenseScore, below: float) -> bool:
+    """The network was taught this sense (it covers ImageNet classes) and sees almost
+    none of it in the picture: evidence against the sense, not a lack of it."""
+    return below > 0 and s.view is not None and s.view.covers > 0 and (s.mass or 0.0) < below
+
+
 def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = False, *,
            classifier_weight: float = 0.0, min_evidence: float = MIN_EVIDENCE,
-           objects_only: bool = False, sure: float = CLASSIFIER_SURE) -> Assessment:
+           objects_only: bool = False, sure: float = CLASSIFIER_SURE,
+           rule_out: float | None = None, overruled: float | None = None,
+           near_weight: float | None = None) -> Assessment:
     """Rank the senses and name the case; ``absolute``: the margin is s1 - s2 (centred
     scores), else (s1 - s2) / s1. A top score of 0 or less counts as close (relative).
-    The module docstring says what ``classifier_weight``, ``min_evidence`` and
-    ``objects_only`` change."""
+    The module docstring says what ``classifier_weight``, ``min_evidence``,
+    ``objects_only``, ``rule_out`` and ``overruled`` change."""
     net = classifier_weight > 0        # the classifier's view counts only when it is weighed
+    near_weight = (NEAR_WEIGHT if near_weight is None else near_weight) if net else 0.0
+    nears = [s.view.near for s in scores if s.view is not None and s.view.near is not None]
+    mean_near = sum(nears) / len(nears) if nears else 0.0
+    rule_out = (RULE_OUT if rule_out is None else rule_out) if net else 0.0
+    overruled = (OVERRULED if overruled is None else overruled) if net else 0.0
     physical = {s.sense.synset for s in scores if s.sense.physical} if objects_only else set()
+    ruled = False
+    if rule_out > 0:
+        # senses the network rules out rank after the rest, as abstractions do after things
+        keep = {s.sense.synset for s in scores if not _ruled_out(s, rule_out)}
+        if physical:
+            keep &= physical
+        if keep and keep != physical:
+            ruled = True
+            physical = keep
     contender = (lambda s: s.sense.synset in physical) if physical else (lambda s: True)
 
     def key(s: SenseScore):
-        return (not contender(s), not _heard(s, net), -combined_score(s, classifier_weight), s.sense.number)
+        return (not contender(s), not _heard(s, net), -combined_score(s, classifier_weight, near_weight, mean_near),
+                s.sense.number)
 
     ranked = tuple(sorted(scores, key=key))
-    combined = tuple(combined_score(s, classifier_weight) for s in ranked)
+    combined = tuple(combined_score(s, classifier_weight, near_weight, mean_near) for s in ranked)
 
     def made(case, margin=None, doubt=None, why=""):
         return Assessment(case, ranked, margin, threshold, absolute, combined, doubt, why)
@@ -155,7 +198,8 @@ def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = Fals
         return made("single")
     rivals = [s for s in ranked if contender(s)]
     if len(rivals) == 1:
-        return made("one_thing", why="the only sense that is a physical thing")
+        return made("one_thing", why="the network sees none of the other senses it knows" if ruled
+                    else "the only sense that is a physical thing")
     top = rivals[0]
     if not _heard(top, net):
         return made("no_images")
@@ -168,6 +212,17 @@ def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = Fals
         return made("uncertain", None, thin[0].sense,
                     f"too few images of '{thin[0].sense.short_name}' to rule it out "
                     f"({thin[0].weight_of_evidence:.1f})")
+    if overruled > 0 and top.view is not None and top.view.covers > 0 and (top.mass or 0.0) < overruled:
+        # The classifier lifted a sense it knows over the one the images prefer, which it
+        # was never taught (covers no class): its mass there may only be the nearest
+        # class it has, so the two are asked about, not settled by the network.
+        by_images = max(rivals, key=lambda s: (s.rank_score, -s.sense.number))
+        if by_images is not top and (by_images.view is None or by_images.view.covers == 0) \
+                and by_images.score is not None:
+            return Assessment("close", ranked, score_margin(combined[0], combined[1], absolute), threshold,
+                              absolute, combined, by_images.sense,
+                              f"the images prefer '{by_images.sense.short_name}', which the network "
+                              f"was never taught")
     m = score_margin(combined[0], combined[1], absolute)
     case = "close" if m is None or m < threshold else "clear"
     return made(case, m)
@@ -334,7 +389,7 @@ def decide(a: Assessment, user: User | None, ask: str = "close") -> Decision:
         return _gloss_round(every, every, user, Decision(top, "wordnet"),
                             fallback=top, why="no images found for any sense")
     if a.case in ("close", "uncertain") and may_ask:
-        other = a.doubt if a.case == "uncertain" and a.doubt is not None else ranked[1]
+        other = a.doubt if a.doubt is not None else ranked[1]
         q = sense_question(top, other)
         reply = user.answer(q)
         d = Decision(top, "images", [(q, reply)], note=a.why)

@@ -24,7 +24,7 @@ import numpy as np
 from homekb.lang.wordnet import wordnet
 
 __all__ = ["IMAGENET_CLASSES", "ClassView", "imagenet_synsets", "classes_under", "sense_mass",
-           "softmax", "top_classes"]
+           "softmax", "top_classes", "top_indices", "sense_nearness", "NEAR_CLASSES"]
 
 IMAGENET_CLASSES = Path(__file__).with_name("imagenet1k_wnids.txt")
 
@@ -74,6 +74,45 @@ def sense_mass(probs: np.ndarray, synset: str) -> float | None:
     return float(np.asarray(probs)[list(idx)].sum())
 
 
+NEAR_CLASSES = 10     # the network's most probable classes that ``sense_nearness`` weighs
+
+
+@functools.lru_cache(maxsize=65536)
+def _depths(synset: str) -> dict[str, int]:
+    """The synset and its hypernyms (instance hypernyms too), each with its depth below the root."""
+    s = wordnet().synset(synset)
+    out = {a.name(): a.min_depth() for a in s.closure(lambda x: x.hypernyms() + x.instance_hypernyms())}
+    out[synset] = s.min_depth()
+    return out
+
+
+@functools.lru_cache(maxsize=262144)
+def _kin(cls: int, synset: str) -> float:
+    """How much of their WordNet chains a class and a sense share: (depth of their deepest
+    common hypernym + 1) / (the deeper one's depth + 1); 1 for the sense itself."""
+    c, s = _depths(imagenet_synsets()[cls]), _depths(synset)
+    common = [d for k, d in c.items() if k in s]
+    if not common:
+        return 0.0
+    return (max(common) + 1) / (max(s[synset], c[imagenet_synsets()[cls]]) + 1)
+
+
+def top_indices(probs: np.ndarray, k: int) -> list[tuple[int, float]]:
+    """The ``k`` most probable classes as (index, probability)."""
+    order = np.argsort(-np.asarray(probs))[:k]
+    return [(int(i), float(probs[i])) for i in order]
+
+
+def sense_nearness(top: list[tuple[int, float]], synset: str, k: int = NEAR_CLASSES) -> float:
+    """How near in WordNet the classes the network sees are to the sense: over its ``k``
+    most probable classes (``top``: (index, probability), most probable first), the sum of
+    p(class) x ``_kin(class, sense)``. A thing the network was never taught still looks like
+    its nearest taught kin (a kitchen range like a microwave and a dishwasher, both
+    appliances), and those are near its own sense in WordNet: evidence where
+    ``sense_mass`` has none."""
+    return float(sum(p * _kin(i, synset) for i, p in top[:k]))
+
+
 def top_classes(probs: np.ndarray, k: int = 3) -> list[tuple[str, float]]:
     """The ``k`` most probable classes (synset, probability), for reports."""
     names = imagenet_synsets()
@@ -88,6 +127,8 @@ class ClassView:
 
     covers: int
     mass: float | None
+    near: float | None = None     # sense_nearness: how near what the network sees lies in WordNet
 
     def to_json(self) -> dict:
-        return {"imagenet_classes": self.covers, "mass": self.mass}
+        return {"imagenet_classes": self.covers, "mass": self.mass,
+                "near": None if self.near is None else round(self.near, 4)}

@@ -23,9 +23,10 @@ from homekb.api import errors
 from homekb.api.questions import User
 from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpora, user_corpus
-from homekb.learning.choose import (CLASSIFIER_WEIGHT, MIN_EVIDENCE, Assessment, Decision, assess, decide,
-                                    default_margin)
-from homekb.learning.classifier import ClassView, classes_under, sense_mass, softmax, top_classes
+from homekb.learning.choose import (CLASSIFIER_WEIGHT, IMAGES_ONLY_EVIDENCE, IMAGES_ONLY_MARGIN, MIN_EVIDENCE,
+                                    Assessment, Decision, assess, decide, default_margin)
+from homekb.learning.classifier import (NEAR_CLASSES, ClassView, classes_under, sense_mass, sense_nearness, softmax,
+                                        top_classes, top_indices)
 from homekb.learning.features import (Backbone, EfficientNetLite2, FeatureCache, class_logits, embed_files,
                                       pack_dir)
 from homekb.learning.images import LoadedImage, load_image
@@ -71,6 +72,7 @@ class Analysis:
     failed_images: dict[str, str] = field(default_factory=dict)
     seconds: float = 0.0
     classified_as: list[tuple[str, float]] = field(default_factory=list)  # the network's top classes
+    seen: list[tuple[int, float]] = field(default_factory=list)   # its 30 most probable, by index (benchmarks)
 
     def to_json(self) -> dict:
         return {"word": self.word, "backbone": self.backbone,
@@ -153,7 +155,7 @@ class Learner:
                  images: str | int = "small", margin: float | None = None, ask: str = "close",
                  hypernym_sets: int = HYPERNYM_SETS, centre: bool | None = None,
                  classifier: bool = True, own_queries: bool = True,
-                 classifier_weight: float = CLASSIFIER_WEIGHT, min_evidence: float = MIN_EVIDENCE,
+                 classifier_weight: float = CLASSIFIER_WEIGHT, min_evidence: float | None = None,
                  objects_only: bool = True) -> None:
         if data_dir is None:
             if kb is None:
@@ -165,13 +167,16 @@ class Learner:
         self.backbone = backbone or EfficientNetLite2()
         self.n = images_per_query(images)
         self.centre = centre if centre is not None else getattr(self.backbone, "centre_scores", True)
-        self.margin = margin if margin is not None else default_margin(self.backbone.name, self.centre)
+        images_only = not classifier and self.centre and self.backbone.name != "colour-histogram"
+        self.margin = margin if margin is not None else (
+            IMAGES_ONLY_MARGIN if images_only else default_margin(self.backbone.name, self.centre))
         self.ask = ask
         self.hypernym_sets = hypernym_sets
         self.classifier = classifier
         self.own_queries = own_queries
         self.classifier_weight = classifier_weight
-        self.min_evidence = min_evidence
+        self.min_evidence = min_evidence if min_evidence is not None else (
+            IMAGES_ONLY_EVIDENCE if not classifier else MIN_EVIDENCE)
         self.objects_only = objects_only
         self.cache = FeatureCache(self.dir / "features")
         self.raster_dir = self.dir / "raster"
@@ -263,10 +268,12 @@ class Learner:
         head = self.cache.classifier(self.backbone) if self.classifier else None
         if head is not None:
             probs = softmax(class_logits(shown_vec, head))
+            seen = top_indices(probs, NEAR_CLASSES)
         for s, rows in rows_of:
             view = None
             if probs is not None:
-                view = ClassView(len(classes_under(s.synset)), sense_mass(probs, s.synset))
+                view = ClassView(len(classes_under(s.synset)), sense_mass(probs, s.synset),
+                                 sense_nearness(seen, s.synset))
             sc = score_sense(s, shown_vec, rows, emb.vectors, background, shared, view)
             n_images += sc.images
             scores.append(sc)
@@ -277,7 +284,8 @@ class Learner:
                         features_computed=emb.computed, features_cached=emb.cached, features_packed=emb.packed,
                         failed_images={p: m for p, m in emb.failed.items() if p != shown.path},
                         seconds=time.perf_counter() - t0,
-                        classified_as=top_classes(probs, 3) if probs is not None else [])
+                        classified_as=top_classes(probs, 3) if probs is not None else [],
+                        seen=top_indices(probs, 30) if probs is not None else [])
 
     def _prepare(self, shown: LoadedImage) -> None:
         """The picture needs the network (its features are in no cache): start loading
