@@ -370,9 +370,11 @@ memory_written(Ops) :-
            (   generation_key(X, K),
                flag(K, G, G),
                G1 is G + 1,
-               (   ( ix_head(X, _, _) ; ix_head(place(X), _, _) )
-               ->  assertz(ix_changed(X, G1, Ns))
-               ;   true
+               (   \+ ( ix_head(X, _, _) ; ix_head(place(X), _, _) )
+               ->  true
+               ;   aggregate_all(count, ix_changed(X, _, _), Pending), Pending >= 100
+               ->  retractall(ix_changed(X, _, _))  % never read since: the next read reads whole
+               ;   assertz(ix_changed(X, G1, Ns))
                ),
                flag(K, _, G1)
            )).
