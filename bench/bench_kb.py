@@ -550,29 +550,14 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
                     notes.append(f"  {engine} / {q['label']}: {detail}")
             print(f"{q['label'][:58]:58} {engine:11} {fmt_ms(m['cold_ms']):>9} {fmt_ms(m['p50_ms']):>9} "
                   f"{fmt_ms(m['p99_ms']):>9} {m['runs']:>5} {m['n']:>8}  {verdict}")
-    if ours and ours.get("first_page"):
-        print(f"\nours, the first page of {PAGE} (ask(limit={PAGE})), against the whole answer:")
-        for q in spec["queries"]:
-            fp, mo = ours["first_page"].get(q["id"]), qres(ours, q["id"])
-            if fp is None:
-                continue
-            if "error" in fp or mo is None:
-                print(f"  {q['label'][:58]:58} {fp.get('error', 'no whole-answer figure')}")
-                continue
-            print(f"  {q['label'][:58]:58} p50 {fmt_ms(fp['p50_ms']):>9} ms for {fp['n']} of {mo['n']}, "
-                  f"the whole answer {fmt_ms(mo['p50_ms'])} ms: {mo['p50_ms'] / fp['p50_ms']:.2f}x faster")
-    if ours and ours.get("after_write"):
-        print("\nours, the first query after an unrelated write (a toy moved in a bedroom), "
-              f"median of {AFTER_WRITE_ROUNDS}:")
-        for q in spec["queries"]:
-            aw, mo = ours["after_write"].get(q["id"]), qres(ours, q["id"])
-            if aw is None:
-                continue
-            if "error" in aw or mo is None:
-                print(f"  {q['label'][:58]:58} {aw.get('error', 'no warm figure')}")
-                continue
-            print(f"  {q['label'][:58]:58} {fmt_ms(aw['p50_ms']):>9} ms (max {fmt_ms(aw['max_ms'])}), "
-                  f"warm p50 {fmt_ms(mo['p50_ms'])} ms: {aw['p50_ms'] / mo['p50_ms']:.2f}x warm")
+    report_against_warm(spec, ours, "first_page", f"the first page of {PAGE} (ask(limit={PAGE})), "
+                        "against the whole answer",
+                        lambda m, mo: f"p50 {fmt_ms(m['p50_ms']):>9} ms for {m['n']} of {mo['n']}, the whole "
+                                      f"answer {fmt_ms(mo['p50_ms'])} ms: {mo['p50_ms'] / m['p50_ms']:.2f}x faster")
+    report_against_warm(spec, ours, "after_write", "the first query after an unrelated write (a toy moved "
+                        f"in a bedroom), median of {AFTER_WRITE_ROUNDS}",
+                        lambda m, mo: f"{fmt_ms(m['p50_ms']):>9} ms (max {fmt_ms(m['max_ms'])}), warm p50 "
+                                      f"{fmt_ms(mo['p50_ms'])} ms: {m['p50_ms'] / mo['p50_ms']:.2f}x warm")
     if notes:
         print("\nanswer differences (ours vs peer; owl:Thing and owl:NamedIndividual left out):")
         print("\n".join(notes))
@@ -596,6 +581,23 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
             print(f"\nratios {engine}/ours (>1: ours faster or smaller): " + ", ".join(parts))
             print(f"  identical answers: {same} of {both} questions both answered")
     return notes
+
+
+def report_against_warm(spec: dict[str, Any], ours: dict[str, Any] | None, key: str, title: str,
+                        line: Callable[[dict[str, Any], dict[str, Any]], str]) -> None:
+    """Ours' extra figures under ``key`` (one per DL question), each beside the question's
+    ordinary warm figure."""
+    if not ours or not ours.get(key):
+        return
+    print(f"\nours, {title}:")
+    for q in spec["queries"]:
+        m, mo = ours[key].get(q["id"]), qres(ours, q["id"])
+        if m is None:
+            continue
+        if "error" in m or mo is None:
+            print(f"  {q['label'][:58]:58} {m.get('error', 'no warm figure')}")
+            continue
+        print(f"  {q['label'][:58]:58} {line(m, mo)}")
 
 
 def summary(specs: list[dict[str, Any]], all_results: dict[str, dict[str, dict[str, Any]]]) -> None:
