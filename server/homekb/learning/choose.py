@@ -77,7 +77,10 @@ MIN_EVIDENCE = 2.0
 #: A sense the network covers (ImageNet classes under it) but gives less than RULE_OUT
 #: of its probability is ruled out by it; where the classifier lifts a sense with less
 #: than OVERRULED above the images' favourite, which it covers not at all, the robot asks.
-#: Calibrated as the others (0: off).
+#: Both measured on the photos (2026-12-17, leave-category-out) and left off (0): ruling
+#: out at 0.01 took known photos from 95.4 % to 93.2 % right with no question for +1 point
+#: on blinded ones; asking when overruled cut blinded clear-but-wrong from 4.2 % to 3.3 %
+#: but doubled the questions on known photos (9.5 % to 21.5 %).
 RULE_OUT = 0.0
 OVERRULED = 0.0
 #: How much the WordNet nearness of what the network sees (classifier.sense_nearness,
