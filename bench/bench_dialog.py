@@ -8,7 +8,9 @@ Prints questions and steps per command for both, the average, their ratio, the
 interpretation latency (text to plan, scripted answers) at p50 / p99, and beside it, in
 the same run, the latency of questions about the home (text to answer, through a
 Conversation as every door uses it; "why" timed after its plan) with their ratio to it;
-then both again over the answer cache that `homekb serve` runs the KB with.
+then, not to tune to those sentences, both over every one-sentence command and question
+of the sentence set (all houses; p50 / p99); then both again over the answer cache that
+`homekb serve` runs the KB with.
 
     .venv/bin/python bench/bench_dialog.py [--repeat 20]
 """
@@ -31,6 +33,7 @@ from homekb.dialog.interpret import Interpreter  # noqa: E402
 from homekb.kb.answer_cache import CachingEngine  # noqa: E402
 from homekb.kb.engine import get_engine  # noqa: E402
 from homekb.kb.knowledge import KnowledgeBase  # noqa: E402
+from homekb.testing.sentences import load_cases, run_cases  # noqa: E402
 
 #: (command, the object the user wants)
 COMMANDS = [
@@ -91,6 +94,25 @@ WHY = [("Bring me the book", ["in the bedroom"], "Why the shelf?"),
 def pct(xs: list[float], p: float) -> float:
     xs = sorted(xs)
     return xs[min(len(xs) - 1, int(round(p / 100 * (len(xs) - 1))))]
+
+
+def sentence_set_rows(repeat: int) -> None:
+    """Text to plan and text to answer over the whole sentence set: p50 / p99 per kind, all
+    houses and the thesis house, after one round that loads what a first sentence loads."""
+    cases = [c for c in load_cases() if c.kind in ("command", "question") and len(c.say) == 1]
+    times: dict[tuple[str, str], list[float]] = {}
+    rounds = max(1, repeat // 10)
+    with tempfile.TemporaryDirectory() as tmp:
+        for rep in range(rounds + 1):
+            for outcome in run_cases(cases, Path(tmp) / str(rep)):
+                if rep:
+                    times.setdefault((outcome.case.kind, outcome.case.house), []).append(outcome.seconds * 1000)
+    print(f"\nthe sentence set ({len(cases)} one-sentence commands and questions, {rounds} round(s), uncached):")
+    for kind, label in (("command", "text to plan"), ("question", "text to answer")):
+        every = [t for (k, _h), ts in times.items() if k == kind for t in ts]
+        thesis = times.get((kind, "thesis_house"), [])
+        print(f"  {label:<15} all houses: p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms ({len(every)} runs); "
+              f"thesis house: p50 {pct(thesis, 50):.1f} ms, p99 {pct(thesis, 99):.1f} ms ({len(thesis)} runs)")
 
 
 def main() -> int:
@@ -167,6 +189,9 @@ def main() -> int:
               f"p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms, mean {statistics.mean(every):.1f} ms; "
               f"ratio of p50s answer/plan {pct(every, 50) / pct(times, 50):.2f}")
         print("  p50 by kind: " + ", ".join(f"{k} {pct(v, 50):.1f} ms" for k, v in sorted(answers.items())))
+    # not tuned to the sentences above: every one-sentence command and question of the
+    # sentence set (tests/dialog/sentences, all houses), its scripted answers given, uncached
+    sentence_set_rows(args.repeat)
     # the same, as `homekb serve` runs it: the KB over the answer cache (kb/answer_cache.py),
     # which a dialog's reads fill and only a write empties
     with tempfile.TemporaryDirectory() as tmp, \

@@ -152,6 +152,8 @@ class Refiner:
         known_any, default_any = [], []
         facts = self.grounder.facts
         facts.prefetch(ref.members)
+        # the places every member is known at, in one call (not one per member)
+        facts.prefetch([p for obj in ref.members for p in facts.of(obj).known])
         for obj in ref.members:
             f = facts.of(obj)
             if f.known:
