@@ -109,3 +109,13 @@ def test_empty_and_huge_input_are_refused_plainly():
         with pytest.raises(QuestionSyntaxError) as exc:
             parse_question(text)
         assert words in str(exc.value)
+
+
+def test_contents_now():
+    """ "what is on the nightstand right now": the time word ends the question (issue 14)."""
+    from homekb.lang.questions import parse_question as parse
+
+    for text in ("what is on the nightstand right now", "whats in the fridge at the moment",
+                 "is there anything on the sofa now?"):
+        q = parse(text)
+        assert q.kind == "contents" and q.place.phrase.text in ("nightstand", "fridge", "sofa"), text

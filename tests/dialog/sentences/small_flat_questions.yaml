@@ -36,6 +36,8 @@ cases:
     expect: {answer: contents, things: [laptop, PhoneCharger, Stapler], not_things: [charger, stapler], count: 1, says: [there is a laptop, usually go there too]}
   - say: Anything on the worktop?
     expect: {answer: contents, things: [rag, Banana], count: 1, says: [banana usually goes there]}
+  - say: what is on the nightstand right now
+    expect: {answer: contents, things: [novel], count: 1}
   - say: what have we got on the nightstand
     expect: {answer: contents, things: [novel, Book], not_things: [charger, cookbook], says: [cookbook usually goes there]}
   - say: where is the rag
