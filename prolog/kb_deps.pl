@@ -72,7 +72,12 @@ touch_key(k(S, P, O)) :-
     assertz(fact_dep(S, P, O), Ref),
     erase(Ref).
 
+%   With nominals (owl:oneOf) answers about classes can rest on facts too.
 abolish_fact_tables :-
+    rdf(_, owl:oneOf, _), !,
+    abolish_all_tables.
+abolish_fact_tables :-
+    abolish_table_subgoals(owl_reasoner:expr_member(_, _)),
     abolish_table_subgoals(owl_reasoner:instance_of(_, _)),
     abolish_table_subgoals(owl_reasoner:holds(_, _, _)),
     abolish_table_subgoals(owl_reasoner:data_value(_, _, _)).

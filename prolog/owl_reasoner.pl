@@ -49,6 +49,7 @@ homekb_api, which sync first.
 goal_expansion(rdf(S, P, O), kb_rdf(S, P, O)).
 
 :- table (entailing_class/2,
+          expr_member/2,
           subclass_of/2,
           subproperty_of/2,
           holds/3,
@@ -789,7 +790,7 @@ subject_class(P, Dom) :-
 %   those for which no named class strictly below E holds (the OWL API's
 %   direct instances).
 expr_instances(E, Direct, Is) :-
-    (   setof(I, (ce_instance(I, E), atom(I), \+ rdf_is_bnode(I), \+ vocabulary_iri(I)), All)
+    (   setof(I, expr_member(E, I), All)
     ->  true
     ;   All = []
     ),
@@ -797,6 +798,13 @@ expr_instances(E, Direct, Is) :-
     ->  exclude(has_lower_type(E), All, Is)
     ;   Is = All
     ).
+
+%   expr_member(+E, ?I): the named individuals in E, tabled by E: a question
+%   asked again (or after a write that cannot change its answer) reads its
+%   table instead of checking every candidate again.
+expr_member(E, I) :-
+    ce_instance(I, E),
+    atom(I), \+ rdf_is_bnode(I), \+ vocabulary_iri(I).
 
 has_lower_type(E, I) :-
     instance_of(I, C),
