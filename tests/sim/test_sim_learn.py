@@ -67,7 +67,8 @@ def test_table_3_5_learn_the_eight_then_find_each(learning_cache):
     assert {n: lr.learned.sense for n, lr in learned.items()} == TRUE_SENSES
     # every sense question was answered by the user who knows the object, none unanswered
     assert all(a is not None for lr in run.learned for a in lr.answers)
-    assert learned["washer"].asked[0].startswith("Is it an automatic washer")   # confirmed (case 3)
+    # the washing machine's round door stays close to the seal on the pictures: asked, whichever leads
+    assert "automatic washer" in learned["washer"].asked[0] and "seal" in learned["washer"].asked[0]
     assert run.ok, [c.message for c in run.commands if not c.ok]
     dialogs = [[ex.question for ex in c.interpretation.record.transcript] for c in run.commands]
     found = [set(c.execution.found.values()) for c in run.commands]
