@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from homekb.api import errors
 from homekb.lang.wordnet import wordnet
+from homekb.paths import NLTK_DATA_DIR
 
 __all__ = ["HypernymSet", "Sense", "UnknownWord", "senses_of", "synset_info", "is_ancestor",
            "hyponym_lemmas", "is_dominant", "normalise_word", "gloss_nouns", "PHYSICAL"]
@@ -217,12 +218,27 @@ def hyponym_lemmas(synset: str, max_depth: int = 6) -> list[tuple[str, int, str]
     return out
 
 
+@functools.lru_cache(maxsize=1)
+def _sense_counts() -> dict[str, int]:
+    """WordNet's sense counts (``cntlist.rev``) by sense key, read once: NLTK finds each
+    by a binary search of the file, and one cold learning's "kinds of" walks ask for
+    thousands (2-3 s of it on the shared cores)."""
+    out: dict[str, int] = {}
+    with open(NLTK_DATA_DIR / "corpora" / "wordnet" / "cntlist.rev", encoding="utf-8") as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) == 3:
+                out[parts[0]] = int(parts[2])
+    return out
+
+
 @functools.lru_cache(maxsize=200_000)
 def _counts(lemma: str) -> tuple[tuple[str, int], ...]:
     wn = wordnet()
+    counts = _sense_counts()
     out = []
     for s in wn.synsets(lemma, pos="n"):
-        c = sum(lem.count() for lem in s.lemmas() if lem.name().lower() == lemma)
+        c = sum(counts.get(lem.key(), 0) for lem in s.lemmas() if lem.name().lower() == lemma)
         out.append((s.name(), c))
     return tuple(out)
 
