@@ -148,9 +148,11 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--limit", type=int, default=0, help="only the first N commands (and N/2 answers)")
     ap.add_argument("--general-every", type=int, default=5,
-                    help="the general model hears every Nth utterance too: it takes seconds each")
+                    help="the general model hears every Nth utterance too: it takes seconds each (0: never)")
     ap.add_argument("--all-conditions", action="store_true",
                     help="every sentence clean and at both noise levels (three times the time)")
+    ap.add_argument("--only", choices=["clean", "20", "10"], default=None,
+                    help="every sentence in this one condition (clean, 20 or 10 dB SNR)")
     ap.add_argument("--save", default=None, metavar="FILE.json")
     args = ap.parse_args(argv)
     commands, answers = sentence_sets()
@@ -182,6 +184,8 @@ def main(argv: list[str] | None = None) -> int:
             # each sentence once, in one condition (the conditions rotate apart from the voices),
             # unless --all-conditions hears every sentence in every condition
             conditions = NOISE if args.all_conditions else [NOISE[(i // len(VOICES)) % len(NOISE)]]
+            if args.only:
+                conditions = [None if args.only == "clean" else float(args.only)]
             for snr in conditions:
                 audio = clean if snr is None else clean.with_noise(snr, seed=i)
                 cond = "clean" if snr is None else f"{snr:g} dB"
@@ -197,8 +201,9 @@ def main(argv: list[str] | None = None) -> int:
                 tallies.setdefault((kind, "grammar", cond), Tally()).add(text, h.text, right, asked, h.seconds)
                 heard_log.append({"kind": kind, "said": text, "voice": voice, "speed": speed, "noise": cond,
                                   "heard": h.text, "confidence": round(h.confidence, 3), "right": right,
-                                  "asked": asked, "seconds": round(h.seconds, 3)})
-                if i % args.general_every == 0:
+                                  "asked": asked, "seconds": round(h.seconds, 3),
+                                  "hypotheses": list(getattr(h, "hypotheses", ()))})
+                if args.general_every and i % args.general_every == 0:
                     t = time.perf_counter()
                     g = _general(rec, audio)
                     dt = time.perf_counter() - t
@@ -229,10 +234,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def _general(rec, audio: Audio) -> str:
     """What the general model alone hears (the same per-utterance normalisation)."""
-    x = audio.padded()
     with rec._lock:
-        cmn = rec._means(x, None)
-        return rec._decode(x, None, cmn)
+        heard = rec._decode(audio.padded(), None)
+    return heard[0] if heard else ""
 
 
 if __name__ == "__main__":

@@ -53,6 +53,7 @@ def test_commands_the_parser_reads_are_heard(commands, said):
 @pytest.mark.parametrize("said", [
     "go to the book",            # a thing where a place goes
     "bring me the kitchen",      # a place where a thing goes
+    "put the cup in the kitchen",  # a room where a thing is put down (on furniture)
     "bring me the spoon",        # not a name of this house
     "find the book the cup",     # two clauses need a word between them when spoken
     "bring me",

@@ -51,6 +51,10 @@ ROLES = ("thing", "place", "room", "furniture", "property")
 # grammar/actions/*.lark ("place" there is an action, whose object is a thing), and the
 # place answers of answer.lark; and the rules whose names are properties ("the red one").
 _COMMAND_PLACE_RULES = frozenset({"source", "source_plain", "goal", "look_in", "put_on", "located", "go"})
+# Where a thing is put down ("place it on the coffee table") is a piece of furniture: the
+# interpreter refuses a room there ("the living room is not a piece of furniture"), so the
+# recognizer does not listen for one (a room heard there was always a misreading).
+_FURNITURE_RULES = frozenset({"put_on"})
 _ANSWER_PLACE_RULES = frozenset({"place", "place_bare", "located"})
 _PROPERTY_RULES = frozenset({"thing_one", "property", "property_one"})
 # Rules whose silent alternatives are not listened for: two clauses are joined by a word
@@ -230,7 +234,9 @@ class _Writer:
         """``<rule_role>``, written when first used; ``<VOID>`` for a rule with nothing to say."""
         if rule == "name":
             return self._names(role)
-        if rule in self.place_rules:
+        if rule in _FURNITURE_RULES:
+            role = "furniture"
+        elif rule in self.place_rules:
             role = role if role in ("room", "furniture") and rule in ("place", "place_bare") else "place"
         elif rule in _PROPERTY_RULES:
             role = "property"

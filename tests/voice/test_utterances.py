@@ -1,0 +1,40 @@
+"""A recording of several utterances cut where it pauses (``--listen -``), and the
+confidence of a hearing read from the lattice's other sentences."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from homekb.voice.audio import RATE, Audio, split_on_silence
+from homekb.voice.recognizer import agreement
+
+
+def _joined(parts: list[Audio], pause: float) -> Audio:
+    gap = np.zeros(int(pause * RATE), np.int16)
+    out: list[np.ndarray] = []
+    for p in parts:
+        out += [p.samples, gap]
+    return Audio(np.concatenate(out[:-1]))
+
+
+def test_a_recording_is_cut_into_its_utterances(speak):
+    parts = [speak(t) for t in ("bring me the book", "in the bedroom", "yes")]
+    for recording in (_joined(parts, 1.0), _joined(parts, 1.0).with_noise(20, seed=1)):
+        pieces = split_on_silence(recording)
+        assert len(pieces) == 3
+        for piece, part in zip(pieces, parts):
+            assert abs(piece.seconds - part.seconds) < 0.4
+
+
+def test_pauses_inside_a_sentence_and_silence_alone_are_not_cut(speak):
+    sentence = speak("go to the kitchen, take the cup and put it on the table")
+    assert len(split_on_silence(sentence)) == 1
+    silence = Audio(np.zeros(RATE, np.int16))
+    assert split_on_silence(silence) == [silence]
+
+
+def test_confidence_is_the_share_of_next_best_sentences_that_say_the_same():
+    assert agreement(["get me the ball", "get me a ball", "get me ball", "get me the ball please"]) == 1.0
+    assert agreement(["find the soap in the lobby", "i need the soap in the lobby"]) == 0.5
+    assert agreement(["put that on the table", "put it on the table"]) == 0.5
+    assert agreement(["go to the kitchen"]) == 1.0 and agreement([]) == 0.0
