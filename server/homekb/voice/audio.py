@@ -65,6 +65,48 @@ class Audio:
         return Audio(np.clip(x + noise, -32768, 32767).astype(np.int16))
 
 
+FRAME = RATE // 100
+"""Samples in one 10 ms frame: the step in which silence is measured."""
+
+
+def split_on_silence(audio: Audio, min_silence: float = 0.7, min_speech: float = 0.15) -> list[Audio]:
+    """The utterances in a longer recording (``--listen -`` with a command, then an answer,
+    then a "yes"): cut where the sound stays quiet for ``min_silence`` seconds. Quiet is
+    measured against the recording's own levels (a frame's energy under a tenth of the way
+    from its quietest frames to its loudest, in dB), so a noisy pipe is cut as well as a clean
+    one; a burst shorter than ``min_speech`` (a click) is no utterance. Each piece keeps a
+    little of the silence around it (the decoder needs some)."""
+    x = audio.samples.astype(np.float64)
+    n = len(x) // FRAME
+    if n == 0:
+        return [audio]
+    energy = 10 * np.log10(np.mean(x[:n * FRAME].reshape(n, FRAME) ** 2, axis=1) + 1.0)
+    low, high = np.percentile(energy, 5), np.percentile(energy, 99)
+    if high - low < 10:  # no frame stands out from the rest: one utterance (or only noise)
+        return [audio]
+    loud = energy > low + 0.25 * (high - low)
+    gap = int(min_silence * 100)
+    pieces: list[tuple[int, int]] = []
+    start = None
+    quiet = 0
+    for i, on in enumerate(loud):
+        if on:
+            if start is None:
+                start = i
+            quiet = 0
+        elif start is not None:
+            quiet += 1
+            if quiet >= gap:
+                pieces.append((start, i - quiet + 1))
+                start, quiet = None, 0
+    if start is not None:
+        pieces.append((start, n - quiet))
+    keep = 20  # frames (0.2 s) of the silence kept on each side
+    out = [Audio(audio.samples[max(0, a - keep) * FRAME:min(n, b + keep) * FRAME])
+           for a, b in pieces if b - a >= int(min_speech * 100)]
+    return out or [audio]
+
+
 def from_pcm(data: bytes, where: str = "the audio") -> Audio:
     """Raw 16 kHz mono s16le bytes as an utterance."""
     if len(data) % 2:
