@@ -234,9 +234,10 @@ def main(argv: list[str] | None = None) -> int:
 
 def _general(rec, audio: Audio) -> str:
     """What the general model alone hears (the same per-utterance normalisation)."""
+    x = audio.padded()
     with rec._lock:
-        heard = rec._decode(audio.padded(), None)
-    return heard[0] if heard else ""
+        cmn = rec._means(x, None)
+        return rec._decode(x, None, cmn)
 
 
 if __name__ == "__main__":

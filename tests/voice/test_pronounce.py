@@ -50,6 +50,7 @@ def test_what_is_not_a_word_gets_no_pronunciation(word):
 
 
 def test_a_learned_word_the_dictionary_lacks_is_heard_right_after(house_kb, listener, speak):
+    from homekb.api.questions import ScriptedUser
     from homekb.dialog.interpret import Interpreter
     from homekb.learning.senses import senses_of
     from homekb.learning.update import apply_update, parse_where, plan_update
@@ -60,8 +61,10 @@ def test_a_learned_word_the_dictionary_lacks_is_heard_right_after(house_kb, list
     sense = next(s for s in senses_of("hairbrush") if s.synset == "hairbrush.n.01")
     apply_update(house_kb, plan_update(house_kb, "hairbrush", sense, parse_where(house_kb, "on the dresser")))
     heard = listener.hear(audio, "command")
-    assert "hairbrush" in heard.text.split() and heard.source == "grammar", heard
-    assert "find the hairbrush" in heard.hypotheses, heard
+    # "the" may be heard as "that": the same command
+    assert heard.text.split()[::2] == ["find", "hairbrush"] and heard.source == "grammar", heard
     assert "hairbrush" in listener.recognizer.made_pronunciations
-    result = run_spoken(Interpreter(house_kb).run, VoiceDialog(listener, Utterances([audio, speak("yes")])))
-    assert result.ok and "hairbrush at the dresser" in " ".join(s.describe() for s in result.plan)
+    result = run_spoken(Interpreter(house_kb).run, VoiceDialog(listener, Utterances([audio])))
+    typed = Interpreter(house_kb).run("find the hairbrush", ScriptedUser([]))
+    assert result.ok and typed.ok and "hairbrush at the dresser" in " ".join(s.describe() for s in result.plan)
+    assert [s.describe() for s in result.plan] == [s.describe() for s in typed.plan]

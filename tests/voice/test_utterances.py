@@ -1,12 +1,10 @@
-"""A recording of several utterances cut where it pauses (``--listen -``), and the
-confidence of a hearing read from the lattice's other sentences."""
+"""A recording of several utterances cut where it pauses (``--listen -``)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from homekb.voice.audio import RATE, Audio, split_on_silence
-from homekb.voice.recognizer import agreement
 
 
 def _joined(parts: list[Audio], pause: float) -> Audio:
@@ -31,10 +29,3 @@ def test_pauses_inside_a_sentence_and_silence_alone_are_not_cut(speak):
     assert len(split_on_silence(sentence)) == 1
     silence = Audio(np.zeros(RATE, np.int16))
     assert split_on_silence(silence) == [silence]
-
-
-def test_confidence_is_the_share_of_next_best_sentences_that_say_the_same():
-    assert agreement(["get me the ball", "get me a ball", "get me ball", "get me the ball please"]) == 1.0
-    assert agreement(["find the soap in the lobby", "i need the soap in the lobby"]) == 0.5
-    assert agreement(["put that on the table", "put it on the table"]) == 0.5
-    assert agreement(["go to the kitchen"]) == 1.0 and agreement([]) == 0.0

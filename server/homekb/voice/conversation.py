@@ -27,7 +27,7 @@ from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.lang.commands import CommandSyntaxError, parse_command
 from homekb.voice.audio import Audio
 from homekb.voice.jsgf import ANSWER_STARTS, answer_jsgf, command_jsgf
-from homekb.voice.recognizer import NEUTRAL, Hearing, Recognizer
+from homekb.voice.recognizer import Hearing, Recognizer
 from homekb.voice.speech import Speaker
 from homekb.voice.vocabulary import fingerprint, vocabulary_of
 
@@ -71,19 +71,6 @@ def _parses_answer(expects: str) -> Callable[[str], bool]:
     return accepts
 
 
-def _answer_meaning(expects: str) -> Callable[[str], object]:
-    """What an answer says, as the dialog reads it: two hearings that parse alike ("yep" and
-    "yes", "it's in the kitchen" and "in the kitchen") agree."""
-    def meaning(text: str) -> object:
-        try:
-            a = parse_answer(text, expects)
-        except AnswerSyntaxError:
-            return ("unread", text)
-        words = tuple(w for w in a.phrase.text.lower().split() if w not in NEUTRAL) if a.phrase else None
-        return (a.kind, words, a.preposition, a.value, a.polarity)
-    return meaning
-
-
 class Listener:
     """The recognizer with grammars generated from one KB (any KnowledgeAPI), kept current."""
 
@@ -108,12 +95,11 @@ class Listener:
                 self._stamp = stamp
             r = self.recognizer
             if listening_for == COMMAND:
-                name, jsgf, accepts, meaning = COMMAND, command_jsgf(self._vocab, r.known), _parses_command, None
+                name, jsgf, accepts = COMMAND, command_jsgf(self._vocab, r.known), _parses_command
             else:
                 name = f"answer:{listening_for}"
                 jsgf, accepts = answer_jsgf(listening_for, self._vocab, r.known), _parses_answer(listening_for)
-                meaning = _answer_meaning(listening_for)
-            r.load(name, jsgf, accepts, meaning)  # a no-op when the text is the same
+            r.load(name, jsgf, accepts)  # a no-op when the text is the same
             return name
 
     def hear(self, audio: Audio, listening_for: str, *, fallback: bool = True) -> Hearing:

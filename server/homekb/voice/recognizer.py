@@ -1,31 +1,30 @@
 """Listening: PocketSphinx over one utterance, constrained by a grammar, with a confidence.
 
-``Recognizer.hear(audio, grammar)`` decodes once with the grammar named ``grammar`` (the
-commands, or the answers a question expects) and reads the decoder's lattice for its
-``NBEST`` best distinct hearings. The first of them that is a sentence of the grammar (ends
-where a sentence may, and the parser reads it) is what was heard: a best path left
-mid-sentence gives way to the next. PocketSphinx always lands somewhere in a grammar, and
-its own scores say little about how sure it may be (its posterior is near 0.1 for right
-and wrong hearings alike), so the confidence is the lattice's other sentences: the share of
-the best few that say the same thing (up to articles and "please"). Speech the grammar
-covers clearly is heard one way with only a determiner in doubt; a near miss ("bring the
-notebook" for "bring me the book"), noise, or words the grammar lacks leave sentences
-that say other things close behind, and the dialog asks "Did you say ...?" instead of
-acting on it.
+``Recognizer.hear(audio, grammar)`` decodes with the grammar named ``grammar`` (the
+commands, or the answers a question expects). PocketSphinx always lands somewhere in a
+grammar, and its own scores say little about how sure it may be (its lattice posterior is
+near 0.1 for right and wrong hearings alike), so the confidence is asked another way: the
+audio is decoded a second time shifted by half a frame (5 ms), and the confidence is how
+far the two hearings agree (1 minus their word error rate). Speech the grammar covers
+clearly is heard the same both times; a near miss ("bring the notebook" for "bring me the
+book"), noise, or words the grammar lacks land on a knife's edge between two paths and
+tip differently, and the confidence drops, so that the dialog asks "Did you say ...?"
+instead of acting on it.
 
-When the grammar finds no sentence of its own, the general US English language model is
-the fallback: slower and far less accurate on a robot's vocabulary, but it hears what was
-said outside it.
+When the grammar finds no sentence of its own (nothing, or a path that did not end in the
+grammar), the general US English language model is the fallback: slower (a second or two)
+and far less accurate on a robot's vocabulary, but it hears what was said outside it.
 
-Each utterance is decoded whole, with its own cepstral means (the model's batch
-normalisation), so a hearing does not depend on what was heard before it. A word the
-dictionary lacks (a learned one) gets a pronunciation from espeak-ng's phonemes
-(``homekb.voice.pronounce``), so it is in the grammars.
+Cepstral mean normalisation is estimated per utterance (its features computed a few times
+over, without a search, from the model's initial means), so a hearing does not depend on
+what was heard before it, and a new voice or microphone is heard right from its first word.
+
+A word the dictionary lacks (a learned one, or "sideboard") gets a pronunciation from
+espeak-ng's phonemes (``homekb.voice.pronounce``), so it is in the grammars.
 """
 
 from __future__ import annotations
 
-import itertools
 import os
 import threading
 import time
@@ -37,17 +36,12 @@ from homekb.voice.audio import Audio
 from homekb.voice.fsg import compile_jsgf
 from homekb.voice.pronounce import PronunciationError, pronounce
 
-__all__ = ["Hearing", "Recognizer", "agreement", "content", "word_errors", "VoiceUnavailable"]
+__all__ = ["Hearing", "Recognizer", "word_errors", "VoiceUnavailable"]
 
-NBEST = 10  # distinct hearings read from the lattice (the best first)
-NBEST_READ = 30  # lattice paths read for them (several paths say the same words)
-AGREE = 4  # the best hearings that are sentences, whose agreement is the confidence
-# PocketSphinx options over its defaults. dither: synthetic speech (espeak-ng) and padded
-# audio hold runs of exact zeros, whose log energy is far outside anything the acoustic
-# model was trained on; the +-1 of dither keeps those frames ordinary silence.
-# fsgusealtpron off: the dictionary's reduced forms ("that" as DH AH T, "to" as T AH) made
-# "the" heard as "that" and one-syllable words appear in a pause.
-DECODER: dict = {"dither": True, "fsgusealtpron": False}
+CHUNK = 2048  # samples a process_raw call: how a stream arrives
+MEAN_PASSES = 4  # times the features run over an utterance before its means are taken
+SHIFT = 80  # samples (5 ms, half a frame) the second decode starts later
+DECODER: dict = {}  # PocketSphinx options over its defaults
 PRIOR_WEIGHT = float(os.environ.get("HOMEKB_VOICE_PRIOR", "3"))  # see Recognizer._weighted
 
 
@@ -62,9 +56,8 @@ class Hearing:
     ``text``: the words ("" for nothing); ``confidence`` in [0, 1]; ``source``: "grammar"
     (the constrained grammar found a sentence of its own), "general" (the fallback model) or
     "none"; ``grammar``: which grammar listened ("command", "answer:place", ...);
-    ``alternative``: the next-best sentence that says something else ("" for none); ``seconds``: the recognition's time;
-    ``audio_seconds``: the utterance's length; ``hypotheses``: the lattice's best distinct
-    hearings, best first (sentences of the grammar or not: the confidence's evidence)."""
+    ``alternative``: what the shifted decode heard; ``seconds``: the recognition's time;
+    ``audio_seconds``: the utterance's length."""
 
     text: str
     confidence: float
@@ -73,13 +66,11 @@ class Hearing:
     alternative: str = ""
     seconds: float = 0.0
     audio_seconds: float = 0.0
-    hypotheses: tuple[str, ...] = ()
 
     def to_json(self) -> dict:
         return {"text": self.text, "confidence": round(self.confidence, 3), "source": self.source,
                 "grammar": self.grammar, "alternative": self.alternative,
-                "seconds": round(self.seconds, 3), "audio_seconds": round(self.audio_seconds, 3),
-                "hypotheses": list(self.hypotheses)}
+                "seconds": round(self.seconds, 3), "audio_seconds": round(self.audio_seconds, 3)}
 
 
 def word_errors(ref: list[str], hyp: list[str]) -> int:
@@ -93,25 +84,11 @@ def word_errors(ref: list[str], hyp: list[str]) -> int:
     return prev[-1]
 
 
-NEUTRAL = frozenset({"a", "an", "the", "some", "any", "this", "that", "these", "those",
-                     "my", "your", "our", "please", "can", "could", "would", "will",
-                     "hey", "hi", "hello", "ok", "okay", "robot"})
-"""Words two hearings may differ in and still ask for the same thing ("get me a ball",
-"get me the ball"; "could you find ...", "would you find ..."): articles and determiners,
-and the polite words a command may begin with. A demonstrative said alone ("put that on
-the table") still differs from "put it ..." by the other word."""
-
-
-def _content(text: str) -> tuple[str, ...]:
-    return tuple(w for w in text.split() if w not in NEUTRAL)
-
-
 @dataclass
 class _Grammar:
     jsgf: str
     accepts: Callable[[str], bool]
     automaton: object = None  # fsg.Automaton: whether a hearing ended where a sentence may
-    meaning: Callable[[str], object] = _content  # what two hearings must share to agree
 
 
 @dataclass
@@ -138,6 +115,7 @@ class Recognizer:
         self._dict_path = root / "cmudict-en-us.dict"
         self._decoder = Decoder(hmm=str(root / "en-us"), lm=str(root / "en-us.lm.bin"),
                                 dict=str(self._dict_path), loglevel="FATAL", **{**DECODER, **self.options})
+        self._init_cmn = self._decoder.get_cmn()
         self._priors: dict[str, float] = {}
         self._made: dict[str, bool] = {}  # word -> whether espeak-ng's phonemes made it known
 
@@ -146,7 +124,7 @@ class Recognizer:
     def known(self, word: str) -> bool:
         """Whether the decoder can listen for ``word``: in the acoustic model's dictionary, or
         given a pronunciation made from espeak-ng's phonemes (a learned word, a house's own
-        name), added to the dictionary once."""
+        name: "sideboard" is not in cmudict), added to the dictionary once."""
         word = word.lower()
         if word in self._made:
             return self._made[word]
@@ -171,16 +149,12 @@ class Recognizer:
         g = self._grammars.get(name)
         return g is not None and g.jsgf == jsgf
 
-    def load(self, name: str, jsgf: str, accepts: Callable[[str], bool],
-             meaning: Callable[[str], object] | None = None) -> None:
+    def load(self, name: str, jsgf: str, accepts: Callable[[str], bool]) -> None:
         """Load (or replace) the grammar ``name``; ``accepts`` says whether a hearing is a
-        sentence of it (the parser's verdict); ``meaning``, what two hearings must share to
-        agree (default: their words up to articles; an answer's parse: "yep" is "yes").
-        Raises ValueError for a grammar PocketSphinx refuses, naming the grammar."""
-        meaning = meaning or _content
+        sentence of it (the parser's verdict). Raises ValueError for a grammar PocketSphinx
+        refuses, naming the grammar."""
         if self.has(name, jsgf):
             self._grammars[name].accepts = accepts
-            self._grammars[name].meaning = meaning
             return
         auto = compile_jsgf(jsgf)
         words = sorted({w for _a, _b, w in auto.arcs if w is not None})
@@ -198,7 +172,7 @@ class Recognizer:
                 d.add_fsg(name, fsg)
             except (ValueError, RuntimeError) as exc:
                 raise ValueError(f"PocketSphinx refused the recognition grammar {name!r}: {exc}") from None
-        self._grammars[name] = _Grammar(jsgf, accepts, auto, meaning)
+        self._grammars[name] = _Grammar(jsgf, accepts, auto)
 
     def _prior(self, word: str) -> float:
         """How common ``word`` is in English: its unigram probability in the general model."""
@@ -235,75 +209,50 @@ class Recognizer:
         started = time.perf_counter()
         x = audio.padded()
         with self._lock:
-            hypotheses = self._decode(x, grammar, nbest=NBEST)
-            # the hearings that are sentences of the grammar, best first: a best path that
-            # PocketSphinx left mid-sentence ("deliver the bottle of water to the side" for
-            # "... sideboard", "give me the cup at") gives way to the next that ends where a
-            # sentence may and that the parser reads
-            sentences = [h for h in hypotheses if g.automaton.accepts(h.split()) and g.accepts(h)]
-            heard, source = (sentences[0], "grammar") if sentences else ("", "none")
-            if not sentences and fallback:
-                general = self._decode(x, None)
-                if general:
-                    heard, source = general[0], "general"
+            cmn = self._means(x, grammar)
+            strict = self._decode(x, grammar, cmn)
+            shifted = self._decode(Audio(x.samples[SHIFT:]), grammar, cmn)
+            heard, source = strict, "grammar"
+            # a path PocketSphinx left mid-sentence ("deliver the bottle of water to the side"
+            # for "... sideboard") is no sentence of the grammar, even where the parser, which
+            # takes any word for a name, would read it
+            if not strict or not g.automaton.accepts(strict.split()) or not g.accepts(strict):
+                heard, source = "", "none"
+                if fallback:
+                    general = self._decode(x, None, cmn)
+                    if general:
+                        heard, source = general, "general"
+        confidence = 0.0
+        if source == "grammar":
+            ref = heard.split()
+            confidence = max(0.0, 1.0 - word_errors(ref, shifted.split()) / len(ref))
         # the general model's hearing (outside every sentence the robot reads) has no
         # confidence of its own here: 0, so it is never acted on unconfirmed
-        confidence = 0.0
-        other = ""
-        if source == "grammar":
-            said = g.meaning(heard)
-            votes = [(g.meaning(h) == said) if h in sentences else _prefix_of(_content(h), _content(heard))
-                     for h in hypotheses[:AGREE]]
-            confidence = sum(votes) / len(votes)
-            other = next((h for h in sentences[1:] if g.meaning(h) != said), "")
-        return Hearing(heard, confidence, source, grammar, other,
-                       time.perf_counter() - started, audio.seconds, tuple(hypotheses))
+        return Hearing(heard, confidence, source, grammar, shifted,
+                       time.perf_counter() - started, audio.seconds)
 
-    def _decode(self, x: Audio, search: str | None, nbest: int = 1) -> list[str]:
-        """The distinct hearings of ``x`` with ``search`` (None: the general model), best
-        first, at most ``nbest``. The whole utterance goes in at once, so its cepstral means
-        are its own (the model's batch normalisation): a hearing does not depend on the one
-        before it, and a new voice or microphone is heard right from its first word."""
+    def _means(self, x: Audio, search: str) -> str:
+        """The utterance's own cepstral means: its features computed (no search) over it
+        ``MEAN_PASSES`` times from the model's initial means, until the running estimate
+        has settled on this voice and channel."""
         d = self._decoder
         d.activate_search(search)
+        d.set_cmn(self._init_cmn)
         d.start_utt()
-        d.process_raw(x.samples.tobytes(), full_utt=True)
+        data = x.samples.tobytes()
+        for _ in range(MEAN_PASSES):
+            d.process_raw(data, no_search=True)
+        d.end_utt()
+        return d.get_cmn()
+
+    def _decode(self, x: Audio, search: str | None, cmn: str) -> str:
+        d = self._decoder
+        d.activate_search(search)
+        d.set_cmn(cmn)
+        d.start_utt()
+        samples = x.samples
+        for i in range(0, len(samples), CHUNK):
+            d.process_raw(samples[i:i + CHUNK].tobytes())
         d.end_utt()
         h = d.hyp()
-        best = " ".join(h.hypstr.split()) if h is not None else ""
-        out = [best] if best else []
-        if nbest > 1 and best:
-            for n in itertools.islice(d.nbest(), NBEST_READ):
-                text = " ".join(n.hypstr.split())
-                if text and text not in out:
-                    out.append(text)
-                if len(out) >= nbest:
-                    break
-        return out
-
-
-def _prefix_of(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
-    """Whether one word sequence begins the other: a path left mid-sentence ("put the bowl
-    on the") or run on past its end ("give me the cup at") says what the sentence says."""
-    n = min(len(a), len(b))
-    return n > 0 and a[:n] == b[:n]
-
-
-def content(text: str) -> tuple[str, ...]:
-    """What a hearing asks for, up to articles and "please": the default meaning by which
-    the confidence compares two hearings of one utterance."""
-    return _content(text)
-
-
-def agreement(sentences: list[str], meaning: Callable[[str], object] = content) -> float:
-    """The share of ``sentences`` (hearings of one utterance, best first) that mean what the
-    first means. ``Recognizer.hear``'s confidence is this over the lattice's best few
-    hearings (a path that is no sentence counts as agreeing when it begins, or is begun by,
-    the heard one): where the sound was clear, they differ from the best only in a
-    determiner or a pause; where it was not ("find the soap" or "i need the soap"; "bottle
-    of water" or "bottle and water"), they say other things, and the robot asks "Did you
-    say ...?"."""
-    if not sentences:
-        return 0.0
-    best = meaning(sentences[0])
-    return sum(meaning(s) == best for s in sentences) / len(sentences)
+        return " ".join(h.hypstr.split()) if h is not None else ""
