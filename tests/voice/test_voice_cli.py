@@ -41,6 +41,20 @@ def test_raw_audio_on_stdin(tmp_path, speak):
     assert "heard (command, grammar" in text and "Move to the bedroom" in text
 
 
+def test_raw_audio_on_stdin_with_the_command_and_its_answer(tmp_path, speak):
+    import numpy as np
+
+    pause = np.zeros(16_000, np.int16).tobytes()
+    stream = speak("could you find a drink", "en-us", 150).pcm() + pause + speak("I want the milk", "en-gb", 150).pcm()
+    typed = homekb("say", "Could you find a drink", "--answer", "I want the milk", "--json", data_dir=tmp_path / "t")
+    out = homekb("say", "--listen", "-", "--json", data_dir=tmp_path / "s", stdin=stream)
+    assert out.returncode == typed.returncode == 0, out.stderr.decode()
+    spoken = json.loads(out.stdout)
+    assert [h["grammar"] for h in spoken["hearings"]] == ["command", "answer:thing"]
+    assert spoken["hearings"][-1]["text"] == "i want the milk"
+    assert spoken["plan"] == json.loads(typed.stdout)["plan"]
+
+
 def test_bad_input_is_refused_with_what_and_where(tmp_path):
     (tmp_path / "notes.wav").write_text("not a sound")
     out = homekb("say", "--listen", str(tmp_path / "notes.wav"), data_dir=tmp_path)

@@ -40,7 +40,7 @@ def add_say(sub: Subparsers) -> None:
     voice.add_argument("--listen", action="append", default=[], metavar="FILE.wav",
                        help="hear the command from a WAV file, then each answer (or \"Did you say\" "
                             "reply) from the next --listen; '-' reads raw 16 kHz mono s16le from stdin "
-                            "(once: the command)")
+                            "(once: every utterance in it, cut where it pauses)")
     voice.add_argument("--microphone", action="store_true",
                        help="hear the command and the answers from the sound input device")
     voice.add_argument("--speak", action="store_true", help="say the robot's sentences on the speaker")

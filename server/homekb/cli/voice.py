@@ -17,7 +17,7 @@ from homekb.api.goals import Interpretation
 from homekb.api.questions import Question, User
 from homekb.cli.common import EXIT_FAIL, EXIT_OK, open_client, open_kb, user_for
 from homekb.dialog.conversation import Conversation
-from homekb.voice.audio import AudioError, from_pcm, read_wav
+from homekb.voice.audio import AudioError, from_pcm, read_wav, split_on_silence
 from homekb.voice.conversation import Listener, Utterances, VoiceDialog, run_spoken
 from homekb.voice.microphone import MicrophoneEars, MicrophoneError
 from homekb.voice.recognizer import VoiceUnavailable
@@ -43,11 +43,13 @@ def _ears(args: argparse.Namespace):
         return MicrophoneEars(prompt=lambda what: print(f"(listening for {'a command' if what == 'command' else 'your answer'} ...)",
                                                         file=sys.stderr, flush=True))
     if args.listen.count("-") > 1:
-        raise errors.InvalidArgument("--listen - reads stdin, which holds one utterance: give it once")
+        raise errors.InvalidArgument("--listen - reads all of stdin (every utterance in it): give it once")
     items = []
-    for i, name in enumerate(args.listen, 1):
+    for name in args.listen:
         if name == "-":
-            items.append(from_pcm(sys.stdin.buffer.read(), "stdin (--listen -)"))
+            # the command, the answers and the replies, one after another with a pause
+            # between: cut into utterances where the sound stays quiet
+            items.extend(split_on_silence(from_pcm(sys.stdin.buffer.read(), "stdin (--listen -)")))
         else:
             items.append(read_wav(name))
     return Utterances(items)
