@@ -173,8 +173,12 @@ disjoint_member(I, A, B) :-
     % class B0 made a table per pair (a write of 1,000 new individuals took 14 s).
     findall(C, instance_of(I, C), Cs0), sort(Cs0, Cs),
     member(A0, Cs),
-    told_disjoint(class(A0), class(B0)),
-    ord_memberchk(B0, Cs),
+    (   told_disjoint(class(A0), class(B0)),
+        ord_memberchk(B0, Cs)
+    ;   told_equivalent_expr(A0, or(_)),     % a union, each of whose members is
+        member(B0, Cs), B0 \== A0,           % disjoint with another class of I
+        ce_disjoint(class(A0), class(B0))
+    ),
     most_specific_type(I, A0, A),
     most_specific_type(I, B0, B).
 

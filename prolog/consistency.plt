@@ -193,4 +193,25 @@ test(some_value_outside_the_inverse_domain, Rules == [unsatisfiable_class]) :-
                                                        owl:someValuesFrom :DtItem ] .", Vs),
     rules(Vs, Rules).
 
+% A range that is a union (Location = Furniture or Room) of classes each disjoint with
+% the value's own class: the differential test against HermiT found it.
+test(range_union_disjoint_with_the_value, Rules == [range]) :-
+    owl_text(":DuObj a owl:Class ; owl:disjointWith :DuFurn, :DuRoom .
+              :DuFurn a owl:Class . :DuRoom a owl:Class .
+              :DuLoc a owl:Class ; owl:equivalentClass [ a owl:Class ; owl:unionOf ( :DuFurn :DuRoom ) ] .
+              :du_place a owl:ObjectProperty ; rdfs:range :DuLoc .
+              :du_x a :DuObj ; :du_place :du_x .", Vs),
+    rules(Vs, Rules).
+test(typed_as_a_union_disjoint_with_its_class, Rules == [disjoint_classes]) :-
+    owl_text(":DtObj a owl:Class ; owl:disjointWith :DtFurn, :DtRoom .
+              :DtFurn a owl:Class . :DtRoom a owl:Class .
+              :DtLoc a owl:Class ; owl:equivalentClass [ a owl:Class ; owl:unionOf ( :DtFurn :DtRoom ) ] .
+              :dt_y a :DtObj, :DtLoc .", Vs),
+    rules(Vs, Rules).
+test(union_with_one_member_not_disjoint_is_fine, Vs == []) :-
+    owl_text(":DfObj a owl:Class ; owl:disjointWith :DfFurn .
+              :DfFurn a owl:Class . :DfRoom a owl:Class .
+              :DfLoc a owl:Class ; owl:equivalentClass [ a owl:Class ; owl:unionOf ( :DfFurn :DfRoom ) ] .
+              :df_y a :DfObj, :DfLoc .", Vs).
+
 :- end_tests(consistency).

@@ -714,6 +714,20 @@ disjoint(E, not(G)) :-
     ce_subsumed(E, G).
 disjoint(not(G), F) :-
     ce_subsumed(F, G).
+disjoint(E, F) :-                        % disjoint with every member of a union
+    (   union_members(F, Fs), G = E
+    ;   union_members(E, Fs), G = F
+    ),
+    all_disjoint(G, Fs).
+
+%   union_members(+E, -Members): E is a union, or a named class defined as one
+%   (Location = Furniture or Room).
+union_members(or(Es), Es).
+union_members(class(C), Es) :-
+    told_equivalent_expr(C, or(Es)).
+
+all_disjoint(_, []).
+all_disjoint(E, [F|Fs]) :- disjoint(E, F), !, all_disjoint(E, Fs).
 
 %!  class_unsatisfiable(?C) is nondet.
 %

@@ -220,6 +220,8 @@ PHASES = (tuple(Phase) if os.environ.get("HOMEKB_DIFF_SHRINK")
                 (HW.furniture_2, HOME.inRoom, HW.room_1)], second=[(HW.extra_1, RDF.type, HOME.Furniture)])
 # a class disjoint with itself (the oracle's OWL API cannot read it as it is: hermit_oracle.py)
 @example(first=[(KR.Apple, OWL.disjointWith, KR.Apple)], second=[(HW.extra_1, RDF.type, KR.Apple)])
+@example(first=[(HW.object_3, HOME.hasDefaultLocation, HW.room_0)],
+         second=[(HW.object_3, HOME.hasDefaultLocation, HW.object_3)])
 def test_same_consistency_and_types_as_hermit(kb, oracle, first, second):
     kb.drop_graph(GRAPH)
     accepted: list[tuple] = []
