@@ -189,12 +189,19 @@ schema_type(C) :- rdf_equal(C, rdf:'List').
 schema_type(C) :- rdf_equal(C, owl:'AllDisjointClasses').
 schema_type(C) :- property_type(C, _).
 
-% vocabulary_iri(+I): an IRI of OWL, RDF or RDFS itself, never an individual.
+% vocabulary_iri(+I): an IRI of OWL, RDF, RDFS or XSD itself, never an
+% individual. Asked of every candidate individual, so one prefix test fails
+% most IRIs at once.
 vocabulary_iri(I) :-
     atom(I),
-    member(P, [owl, rdf, rdfs, xsd]),
-    rdf_current_prefix(P, NS),
+    sub_atom(I, 0, _, _, 'http://www.w3.org/'),
+    vocabulary_ns(NS),
     sub_atom(I, 0, _, _, NS), !.
+
+vocabulary_ns('http://www.w3.org/2002/07/owl#').
+vocabulary_ns('http://www.w3.org/1999/02/22-rdf-syntax-ns#').
+vocabulary_ns('http://www.w3.org/2000/01/rdf-schema#').
+vocabulary_ns('http://www.w3.org/2001/XMLSchema#').
 
 property_type(owl:'ObjectProperty', object).
 property_type(owl:'DatatypeProperty', data).
