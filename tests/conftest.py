@@ -20,6 +20,11 @@ from homekb.kb.knowledge import KnowledgeBase
 REPO = Path(__file__).resolve().parents[1]
 HOMEKB = REPO / ".venv" / "bin" / "homekb"
 
+# The machine's precomputed picture features (scripts/learning_cache.sh) make a first
+# learning fast; the tests do not use them, so that they learn the same on a fresh
+# machine as on one that built the pack. A test that wants the pack sets its own.
+os.environ.setdefault("HOMEKB_FEATURE_PACKS", "off")
+
 #: The real-server fixtures (``serve``, ``server``, ``remote``) that the service tests of
 #: tests/rpc and tests/sim share, and the voice tests' (``speak``, ``house_kb``, ``listener``).
 pytest_plugins = ["homekb_server", "voice_fixtures"]
