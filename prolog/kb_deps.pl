@@ -41,7 +41,8 @@ fact_dep(_, _, _).
 :- dynamic fact_change/3.           % Seq, Generation after it, Keys | all
 
 %   Writes longer than this are not listed: all answers about individuals go.
-max_listed(2000).
+%   (bench_load's 2,000-fact write took 24 s listed, 10.9 s with this limit.)
+max_listed(200).
 %   Writes the log remembers; a thread further behind drops its fact answers.
 log_length(256).
 
