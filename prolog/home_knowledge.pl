@@ -32,7 +32,7 @@ home_iri(Local, IRI) :-
 %   (e.g. the mug's Cabinet instances, by "Mug hasDefaultLocation some
 %   Cabinet"). Each Place once, with the most specific filler found.
 default_location(Obj, Place, Filler) :-
-    findall(P-F, default_location_(Obj, P, F), Pairs),
+    findall(P-F, default_place(individual(Obj), P, F), Pairs),
     most_specific(Pairs, Place, Filler).
 
 %!  usual_at(+Place, -Obj) is nondet.
@@ -44,7 +44,7 @@ default_location(Obj, Place, Filler) :-
 %   (a world file's replacesDefaults), so every object is not tried in turn.
 usual_at(Place, Obj) :-
     distinct(Obj, usual_at_(Place, Obj)),
-    once(default_location_(Obj, Place, _)).
+    once(default_place(individual(Obj), Place, _)).
 
 usual_at_(Place, Obj) :-
     location_property(P),
@@ -68,7 +68,7 @@ usual_at_(Place, Obj) :-
 %   some Cabinet", and its sink cabinet is a Cabinet). A world file's
 %   replacesDefaults sets the ontology's axioms aside as for an individual.
 class_default_location(Class, Place, Filler) :-
-    findall(P-F, class_default_location_(Class, P, F), Pairs),
+    findall(P-F, default_place(class(Class), P, F), Pairs),
     most_specific(Pairs, Place, Filler).
 
 %   most_specific(+Pairs, -Place, -Filler): each Place once, with the most
@@ -81,52 +81,39 @@ most_specific(Pairs0, Place, Filler) :-
     \+ ( member(Place-F3, Pairs), F3 @< Filler,        % equivalent fillers: the first
          ce_subsumed(F3, Filler), ce_subsumed(Filler, F3) ).
 
-class_default_location_(Class, Place, Filler) :-
+%   default_place(+Subject, -Place, -Filler): a default location of Subject,
+%   individual(Obj) (by its types) or class(C) (by C and its superclasses),
+%   from a hasDefaultLocation axiom or a place's storagePlaceFor axiom.
+default_place(Subject, Place, Filler) :-
     location_property(P),
-    subclass_of(Class, A),
+    subject_in(Subject, A),
     told_superexpr(A, some(P1, Filler)),
     atom(P1),
     subproperty_of(P1, P),
-    \+ class_set_aside(Class, A, some(P1, Filler)),
-    ce_instance(Place, Filler).
-class_default_location_(Class, Place, class(F)) :-
-    home_iri(storagePlaceFor, SP),
-    told_superexpr(F, some(P1, X)),
-    atom(P1), subproperty_of(P1, SP),
-    ce_subsumed(class(Class), X),
-    \+ class_set_aside(Class, F, some(P1, X)),
-    instance_of(Place, F).
-
-class_set_aside(Class, A, Expr) :-
-    home_iri(replacesDefaults, R),
-    once(( rdf(C, R, _), subclass_of(Class, C) )),
-    once(( rdf(A, rdfs:subClassOf, N, G), ontology_graph(G), rdf_expr(N, Expr) )).
-
-default_location_(Obj, Place, Filler) :-
-    location_property(P),
-    instance_of(Obj, A),
-    told_superexpr(A, some(P1, Filler)),
-    atom(P1),
-    subproperty_of(P1, P),
-    \+ set_aside(Obj, A, some(P1, Filler)),
+    \+ set_aside(Subject, A, some(P1, Filler)),
     ce_instance(Place, Filler),
-    Place \== Obj.
-default_location_(Obj, Place, Filler) :-
+    \+ Subject = individual(Place).
+default_place(Subject, Place, class(F)) :-
     home_iri(storagePlaceFor, SP),
     told_superexpr(F, some(P1, X)),
     atom(P1), subproperty_of(P1, SP),
-    ce_instance(Obj, X),
-    \+ set_aside(Obj, F, some(P1, X)),
-    Filler = class(F),
+    subject_fits(Subject, X),
+    \+ set_aside(Subject, F, some(P1, X)),
     instance_of(Place, F),
-    Place \== Obj.
+    \+ Subject = individual(Place).
 
-%   set_aside(+Obj, +Class, +Expr): the axiom "Class subClassOf Expr" is one of
-%   the ontology graph's, and a world file replaces the default locations of a
-%   class of Obj (home:replacesDefaults): in that home only its own count.
-set_aside(Obj, A, Expr) :-
+subject_in(individual(Obj), A) :- instance_of(Obj, A).
+subject_in(class(C), A) :- subclass_of(C, A).
+
+subject_fits(individual(Obj), X) :- ce_instance(Obj, X).
+subject_fits(class(C), X) :- ce_subsumed(class(C), X).
+
+%   set_aside(+Subject, +Class, +Expr): the axiom "Class subClassOf Expr" is one
+%   of the ontology graph's, and a world file replaces the default locations of
+%   a class of Subject (home:replacesDefaults): in that home only its own count.
+set_aside(Subject, A, Expr) :-
     home_iri(replacesDefaults, R),
-    once(( rdf(C, R, _), instance_of(Obj, C) )),
+    once(( rdf(C, R, _), subject_in(Subject, C) )),
     once(( rdf(A, rdfs:subClassOf, N, G), ontology_graph(G), rdf_expr(N, Expr) )).
 
 ontology_graph(ontology).
