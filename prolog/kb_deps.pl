@@ -3,7 +3,7 @@
             touch_ops/1,              % +Ops
             log_fact_change/1,        % +Ops
             forget_fact_changes/0,
-            catch_up_facts/2,         % +Generation, -Exact
+            catch_up_facts/1,         % +Generation
             names_changed/2,          % +Schema, +Ops
             names_version/1           % -Version
           ]).
@@ -22,7 +22,7 @@ warm.
 
 Tables are private to each thread, and so is the invalidation: each thread
 that reasons (the Python engine's reader, the writer that checks writes)
-catches up on the writes committed since it last looked (catch_up_facts/2),
+catches up on the writes committed since it last looked (catch_up_facts/1),
 from a short shared log. A thread that missed more than the log holds, or a
 write too big to list, or a change of the store that no write logged, drops
 all answers about individuals instead, as before this module. A schema
@@ -168,21 +168,19 @@ names_version(V-Raw) :-
     rdf_generation(G),
     (   flag(kb_written_generation, G, G) -> Raw = none ; Raw = G ).
 
-%!  catch_up_facts(+Generation, -Exact) is det.
+%!  catch_up_facts(+Generation) is det.
 %
 %   Bring this thread's tables up to the store's Generation after writes of
 %   facts: touch what the logged writes since this thread last looked
-%   changed (Exact = true), or drop all answers about individuals when the
-%   log cannot say (Exact = false).
-catch_up_facts(G, Exact) :-
+%   changed, or drop all answers about individuals when the log cannot say
+%   (Generation `none`: it never can).
+catch_up_facts(G) :-
     (   nb_current(kb_fact_seq, Seen) -> true ; Seen = none ),
     with_mutex(kb_deps, findall(Seq-Keys, newer_change(Seen, Seq, Keys), Changes)),
     (   Seen \== none,
         exact_changes(Seen, G, Changes)
-    ->  Exact = true,
-        forall(member(_-Keys, Changes), touch_keys(Keys))
-    ;   Exact = false,
-        abolish_fact_tables
+    ->  forall(member(_-Keys, Changes), touch_keys(Keys))
+    ;   abolish_fact_tables
     ),
     flag(kb_fact_seq, Last, Last),
     nb_setval(kb_fact_seq, Last).

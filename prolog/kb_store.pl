@@ -445,9 +445,9 @@ kb_sync :-
     ;   flag(kb_schema_generation, T, T),
         (   nb_current(kb_store_schema, T)
         ->  V = _-G,
-            catch_up_facts(G, _)
+            catch_up_facts(G)
         ;   abolish_all_tables,
-            catch_up_facts(none, _),
+            catch_up_facts(none),
             nb_setval(kb_store_schema, T)
         ),
         nb_setval(kb_store_generation, V)

@@ -415,7 +415,7 @@ ce_instance(I, oneof(Is)) :- !,
 ce_instance(I, E) :-                     % a known individual's told type entails E:
     nonvar(I),                           % no need to infer all its classes first
     entailing_class(E, A),
-    kb_rdf(I, rdf:type, T),
+    rdf(I, rdf:type, T),
     atom(T), \+ rdf_is_bnode(T),
     subclass_of(T, A), !.
 ce_instance(I, E) :-
