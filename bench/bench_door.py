@@ -8,7 +8,10 @@ thesis house, in one process:
 * ``prolog``: ``homekb_api:api/3`` called in a loop inside Prolog, timed there (JSON in,
   the method, JSON out): what the crossing cannot remove;
 * ``door``: the same request through ``homekb.kb.prolog_door.PrologDoor`` (SWI-Prolog's C
-  interface, UTF-8 text in and out), the crossing the engine uses;
+  interface, UTF-8 text in and out), the crossing writes use;
+* ``prolog (term)`` and ``door (term)``: the same with the arguments given as the term
+  JSON reading makes (``homekb_api:api_term/4``, the door building it from
+  ``prolog_door.Args``), the crossing reads use;
 * ``pyswip Query`` (the peer): the same request through pyswip's ``Query`` of
   ``Functor``s and ``Variable``s, the crossing the engine used before;
 * ``hand-off``: a request handed to another Python thread through a queue and answered
@@ -71,7 +74,7 @@ def in_process(runs: int) -> dict[str, float]:
     from pyswip.core import PL_new_term_ref, PL_put_chars
     from pyswip.easy import Term
 
-    from homekb.kb.prolog_door import PrologDoor
+    from homekb.kb.prolog_door import Args, PrologDoor
     from homekb.paths import ONTOLOGY_DIR, PROLOG_DIR
 
     prolog = Prolog()
@@ -106,6 +109,20 @@ def in_process(runs: int) -> dict[str, float]:
     (us,) = PrologDoor("bench_door", "time_api", 3)(req, str(runs).encode())
     out["prolog"] = float(us)
     out["door"] = p50_us(lambda: api(req), runs)
+    list(prolog.query("assertz((bench_door:time_api_term(Req, N, Us) :- "
+                      "number_string(K, N), json:atom_json_dict(Req, D, [value_string_as(string)]), "
+                      "get_dict(m, D, M0), atom_string(M, M0), get_dict(a, D, A), "
+                      "findall(T, (between(1, K, _), get_time(T0), homekb_api:api_term(M, A, _, _), "
+                      "get_time(T1), T is T1 - T0), Ts), "
+                      "msort(Ts, S), Mid is K // 2, nth0(Mid, S, X), Us is X * 1.0e6))"))
+    (us,) = PrologDoor("bench_door", "time_api_term", 3)(req, str(runs).encode())
+    out["prolog (term)"] = float(us)
+    api_term = PrologDoor("homekb_api", "api_term", 4)
+    method = b"individual_belongs_to_class"
+    args = json.loads(req)["a"]
+    if json.loads(api_term(method, Args.of(args, "individual_belongs_to_class"))[0]) != {"ok": True}:
+        raise SystemExit("the term door answers otherwise than the JSON door")
+    out["door (term)"] = p50_us(lambda: api_term(method, Args.of(args, "individual_belongs_to_class")), runs)
 
     colon, call1, api3 = Functor(":", 2), Functor("call", 1), Functor("api", 3)
 
@@ -176,8 +193,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:<16}{us:>10.1f}")
     door = pieces["door"]
     print(f"ratio pyswip Query / door: {pieces['pyswip Query'] / door:.2f}")
-    print(f"the door's own cost (door - prolog): {door - pieces['prolog']:.1f} µs; "
-          f"the facade over the door: {whole - door:.1f} µs")
+    print(f"ratio door / door (term): {door / pieces['door (term)']:.2f}")
+    print(f"the door's own cost (door - prolog): {door - pieces['prolog']:.1f} µs, as a term "
+          f"{pieces['door (term)'] - pieces['prolog (term)']:.1f} µs; "
+          f"the facade over the term door: {whole - pieces['door (term)']:.1f} µs")
     return 0
 
 

@@ -1,6 +1,7 @@
 :- module(homekb_api,
           [ api/2,                  % +RequestJSON, -ResponseJSON
             api/3,                  % +RequestJSON, -ResponseJSON, -SyncFile
+            api_term/4,             % +Method, +ArgsDict, -ResponseJSON, -SyncFile
             api_call/3,             % +Method, +ArgsDict, -Result
             checked_assert/3        % +Triples, +Graph, -Count
           ]).
@@ -9,7 +10,10 @@
 Python sends a request as JSON text, {"m": Method, "a": Args}, and gets
 JSON text back: {"ok": Result} or {"error": {"code", "message"}}. The
 text is parsed here as data, so nothing a user types can become Prolog
-code; only the methods listed in method/1 can be reached.
+code; only the methods listed in method/1 can be reached. A read may
+come instead as the method's name and its arguments already built as
+the dict that parsing would give (api_term/4: kb/prolog_door.py builds
+it through the C interface, which costs less than reading the JSON).
 
 Entities travel as {"iri", "name", "label"}, literals as {"literal",
 "datatype", "lang"}, class expressions as the JSON trees that
@@ -49,13 +53,26 @@ api(Request, Response, Sync) :-
                   throw(homekb_error(invalid_argument, "bad request: not valid JSON"))),
             must_be(dict, D),
             atom_string(M, D.m),
-            (   get_dict(a, D, Args) -> true ; Args = _{} ),
-            api_call(M, Args, Result),
-            Out0 = _{ok: Result}
+            (   get_dict(a, D, Args) -> true ; Args = _{} )
           ),
           E,
-          error_dict(E, Out0)),
-    Out = Out0,
+          true),
+    (   var(E)
+    ->  api_term(M, Args, Response, Sync)
+    ;   error_dict(E, Out),
+        respond(Out, Response, Sync)
+    ).
+
+%!  api_term(+Method, +Args, -Response, -Sync) is det.
+%
+%   As api/3, the request given as its method (its name) and its arguments
+%   (a dict, strings as strings, as atom_json_dict/3 reads them).
+api_term(Name, Args, Response, Sync) :-
+    catch(( atom_string(M, Name), api_call(M, Args, Result), Out = _{ok: Result} ),
+          E, error_dict(E, Out)),
+    respond(Out, Response, Sync).
+
+respond(Out, Response, Sync) :-
     (   journal_take_appended(Sync) -> true ; Sync = none ),
     with_output_to(string(S), json_write_dict(current_output, Out, [width(0)])),
     atom_string(Response, S).
@@ -118,7 +135,8 @@ method(M) :- clause(call_method(M, _, _), _), atom(M), !.
 error_dict(homekb_error(Code, Detail), _{error: _{code: Code, message: Msg}}) :- !,
     (   kb_query_error_message(Detail, Msg0) -> Msg = Msg0 ; error_message(Detail, Msg) ).
 error_dict(error(type_error(T, V), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
-    format(string(Msg), "expected ~w, got ~q", [T, V]).
+    shown(V, Shown),
+    format(string(Msg), "expected ~w, got ~w", [T, Shown]).
 error_dict(error(existence_error(key, K, _), _), _{error: _{code: invalid_argument, message: Msg}}) :- !,
     format(string(Msg), "missing argument '~w'", [K]).
 error_dict(error(existence_error(file, F), _), _{error: _{code: not_found, message: Msg}}) :- !,
@@ -132,6 +150,15 @@ error_dict(error(syntax_error(S), Ctx), _{error: _{code: invalid_argument, messa
     ).
 error_dict(E, _{error: _{code: internal, message: Msg}}) :-
     kb_message_text(E, Msg).
+
+%   shown(+Value, -Text): a value a client sent, as it sent it: JSON for what
+%   came as JSON (a dict's tag is a variable, whose name would differ per call),
+%   else as Prolog writes it quoted.
+shown(V, S) :-
+    catch(with_output_to(string(S), json_write_dict(current_output, V, [width(0)])), _, fail),
+    ( is_dict(V) ; is_list(V) ), !.
+shown(V, S) :-
+    format(string(S), "~q", [V]).
 
 		 /*******************************
 		 *           METHODS            *

@@ -35,7 +35,7 @@ from typing import Any
 
 from homekb.api import errors
 from homekb.api.protocol import read_only_prolog_methods
-from homekb.kb.prolog_door import PrologDoor
+from homekb.kb.prolog_door import Args, PrologDoor
 from homekb.paths import PROLOG_DIR
 
 _STOP = object()
@@ -70,17 +70,23 @@ class PrologEngine:
         request = json.dumps({"m": "mark_read_only", "a": {"why": why}}).encode("utf-8")
         self._queue.put((request, Future(), False))
 
-    def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None) -> Any:
-        """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error."""
-        text = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
-        try:
-            request = text.encode("utf-8")  # once, here: the engine thread passes these bytes on
-        except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
-            raise errors.InvalidArgument(
-                f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
-                f"in the arguments of {method}") from None
+    def call(self, method: str, args: dict[str, Any] | None = None, timeout: float | None = None,
+             *, as_json: bool = False) -> Any:
+        """Run ``method`` with ``args`` in Prolog; raise a KBError subclass on error.
+        ``as_json``: a read's arguments as JSON text too (the tests compare the doors)."""
         future: Future = Future()
-        self._queue.put((request, future, method in _READS))
+        term = Args.of(args or {}, method) if method in _READS and not as_json else None
+        if term is not None:  # a read: its arguments go in as a term, no JSON for Prolog to read
+            self._queue.put(((method.encode("utf-8"), term), future, True))
+        else:
+            text = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
+            try:
+                request = text.encode("utf-8")  # once, here: the engine thread passes these bytes on
+            except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
+                raise errors.InvalidArgument(
+                    f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
+                    f"in the arguments of {method}") from None
+            self._queue.put((request, future, method in _READS))
         response = future.result(timeout)
         answer = json.loads(response)
         if "error" in answer:
@@ -97,6 +103,7 @@ class PrologEngine:
                 pass
             prolog.consult(str(PROLOG_DIR / "homekb.pl"))
             api = PrologDoor("homekb_api", "api", 3)
+            api_term = PrologDoor("homekb_api", "api_term", 4)
             submit = PrologDoor("api_writer", "writer_submit", 2)
             next_done = PrologDoor("api_writer", "writer_next", 3)
             stop_writer = PrologDoor("api_writer", "writer_stop", 0)
@@ -136,7 +143,7 @@ class PrologEngine:
                     ident = next(ids)
                     try:
                         if is_read:
-                            out = api(request)
+                            out = api_term(*request) if isinstance(request, tuple) else api(request)
                             if out is None:
                                 raise errors.EngineError("the reasoner found no answer")
                             answer(future, str(out[0]), str(out[1]))
