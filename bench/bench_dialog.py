@@ -9,7 +9,8 @@ interpretation latency (text to plan, scripted answers) at p50 / p99, and beside
 the same run, the latency of questions about the home (text to answer, through a
 Conversation as every door uses it; "why" timed after its plan) with their ratio to it;
 then, not to tune to those sentences, both over every one-sentence command and question
-of the sentence set (all houses; p50 / p99); then both again over the answer cache that
+of the sentence set (all houses; p50 / p99; the first time on a KB just opened and again
+on the same KB); then both again over the answer cache that
 `homekb serve` runs the KB with.
 
     .venv/bin/python bench/bench_dialog.py [--repeat 20]
@@ -98,21 +99,28 @@ def pct(xs: list[float], p: float) -> float:
 
 def sentence_set_rows(repeat: int) -> None:
     """Text to plan and text to answer over the whole sentence set: p50 / p99 per kind, all
-    houses and the thesis house, after one round that loads what a first sentence loads."""
+    houses and the thesis house; once as the sentences come first to a KB just opened
+    (its tables empty, after one round on another KB that loads what a first sentence
+    loads in Python), and again on the same KB, as a robot that has been talked to meets
+    them (its tables filled by earlier sentences; no answer cache)."""
     cases = [c for c in load_cases() if c.kind in ("command", "question") and len(c.say) == 1]
-    times: dict[tuple[str, str], list[float]] = {}
+    times: dict[tuple[bool, str, str], list[float]] = {}
     rounds = max(1, repeat // 10)
     with tempfile.TemporaryDirectory() as tmp:
         for rep in range(rounds + 1):
-            for outcome in run_cases(cases, Path(tmp) / str(rep)):
+            for outcome in run_cases(cases, Path(tmp) / str(rep), rounds=2):
                 if rep:
-                    times.setdefault((outcome.case.kind, outcome.case.house), []).append(outcome.seconds * 1000)
+                    key = (outcome.round > 0, outcome.case.kind, outcome.case.house)
+                    times.setdefault(key, []).append(outcome.seconds * 1000)
     print(f"\nthe sentence set ({len(cases)} one-sentence commands and questions, {rounds} round(s), uncached):")
-    for kind, label in (("command", "text to plan"), ("question", "text to answer")):
-        every = [t for (k, _h), ts in times.items() if k == kind for t in ts]
-        thesis = times.get((kind, "thesis_house"), [])
-        print(f"  {label:<15} all houses: p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms ({len(every)} runs); "
-              f"thesis house: p50 {pct(thesis, 50):.1f} ms, p99 {pct(thesis, 99):.1f} ms ({len(thesis)} runs)")
+    for warm, when in ((False, "first time on a KB just opened"), (True, "again on the same KB")):
+        print(f"  {when}:")
+        for kind, label in (("command", "text to plan"), ("question", "text to answer")):
+            every = [t for (w, k, _h), ts in times.items() if w == warm and k == kind for t in ts]
+            thesis = times.get((warm, kind, "thesis_house"), [])
+            print(f"    {label:<15} all houses: p50 {pct(every, 50):.1f} ms, p99 {pct(every, 99):.1f} ms "
+                  f"({len(every)} runs); thesis house: p50 {pct(thesis, 50):.1f} ms, "
+                  f"p99 {pct(thesis, 99):.1f} ms ({len(thesis)} runs)")
 
 
 def main() -> int:

@@ -172,6 +172,7 @@ class Outcome:
     verdict: Verdict
     result: Interpretation | None = None
     seconds: float = 0.0
+    round: int = 0
 
 
 @dataclass
@@ -185,25 +186,29 @@ class Tally:
         per[outcome.verdict.status] += 1
 
 
-def run_cases(cases: list[Case], data_root: Path) -> Iterator[Outcome]:
+def run_cases(cases: list[Case], data_root: Path, rounds: int = 1) -> Iterator[Outcome]:
     """Say every case, house by house (one KB each, under ``data_root``), each case in a
-    fresh conversation. A kind with no checker yet is judged wrong, not skipped."""
+    fresh conversation, ``rounds`` times over on the same KB (the outcome says which
+    round: the first meets tables as the KB opened them, a later one tables the earlier
+    rounds filled, as on a robot that has been talked to). A kind with no checker yet is
+    judged wrong, not skipped."""
     by_house: dict[str, list[Case]] = {}
     for case in cases:
         by_house.setdefault(case.house, []).append(case)
     for house, group in by_house.items():
         with KnowledgeBase(data_root / house, world=WORLD_DIR / f"{house}.yaml") as kb:
-            for case in group:
-                checker = CHECKERS.get(case.kind)
-                conversation = Conversation(kb)
-                user = ScriptedUser(list(case.answers))
-                start = time.perf_counter()
-                for text in case.say:
-                    result = conversation.say(text, user)
-                seconds = time.perf_counter() - start
-                verdict = (checker(case, result) if checker is not None
-                           else Verdict("wrong", f"no checker for kind {case.kind!r}"))
-                yield Outcome(case, verdict, result, seconds)
+            for rnd in range(rounds):
+                for case in group:
+                    checker = CHECKERS.get(case.kind)
+                    conversation = Conversation(kb)
+                    user = ScriptedUser(list(case.answers))
+                    start = time.perf_counter()
+                    for text in case.say:
+                        result = conversation.say(text, user)
+                    seconds = time.perf_counter() - start
+                    verdict = (checker(case, result) if checker is not None
+                               else Verdict("wrong", f"no checker for kind {case.kind!r}"))
+                    yield Outcome(case, verdict, result, seconds, rnd)
 
 
 __all__ = ["CHECKERS", "Case", "Checker", "KINDS", "Outcome", "SENTENCE_DIR", "Tally", "Verdict",
