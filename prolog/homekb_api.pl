@@ -89,9 +89,9 @@ api_call(M, Args, Result) :-
     (   unbudgeted(M)
     ->  call_method(M, Args, Result)
     ;   budget(M, Args, Seconds, Inferences),
-        catch(call_with_time_limit(Seconds,
-                                   call_with_inference_limit(call_method(M, Args, Result0),
-                                                             Inferences, Outcome)),
+        catch(within_seconds(Seconds,
+                             call_with_inference_limit(call_method(M, Args, Result0),
+                                                       Inferences, Outcome)),
               time_limit_exceeded,
               throw(homekb_error(resource_exhausted, budget(seconds, Seconds)))),
         (   Outcome == inference_limit_exceeded
@@ -108,8 +108,7 @@ api_call(M, Args, Result) :-
 %   1,000 triples it carries (the largest write the API takes, 10,000 facts,
 %   gets eleven times a query's).
 budget(M, Args, Seconds, Inferences) :-
-    env_number('HOMEKB_QUERY_SECONDS', 30, Seconds0),
-    env_number('HOMEKB_QUERY_INFERENCES', 2_000_000_000, Inferences0),
+    base_budget(Seconds0, Inferences0),
     write_size(M, Args, N),
     Scale is 1 + N / 1000,
     Seconds is Seconds0 * Scale,
@@ -120,6 +119,34 @@ write_size(M, Args, N) :-
     get_dict(Key, Args, L), is_list(L), !,
     length(L, N).
 write_size(_, _, 0).
+
+%   The environment is read once, at the first request (a getenv costs as
+%   much as a simple question's reasoning).
+:- dynamic base_budget_read/2.
+base_budget(S, I) :-
+    base_budget_read(S, I), !.
+base_budget(S, I) :-
+    env_number('HOMEKB_QUERY_SECONDS', 30, S),
+    env_number('HOMEKB_QUERY_INFERENCES', 2_000_000_000, I),
+    assertz(base_budget_read(S, I)).
+
+%   within_seconds(+Seconds, :Goal): call_with_time_limit/2 (Goal called as
+%   by once/1, so the alarm is gone when it returns) with the thread's
+%   own alarm, made once and installed for each request (making and removing
+%   an alarm per request cost three times as much); a request inside a
+%   request (none today) gets an alarm of its own.
+within_seconds(Seconds, Goal) :-
+    (   nb_current(homekb_budget_alarm, Id-free)
+    ->  setup_call_cleanup(( nb_setval(homekb_budget_alarm, Id-busy),
+                             install_alarm(Id, Seconds) ),
+                           once(Goal),
+                           ( uninstall_alarm(Id), nb_setval(homekb_budget_alarm, Id-free) ))
+    ;   nb_current(homekb_budget_alarm, _-busy)
+    ->  call_with_time_limit(Seconds, Goal)
+    ;   alarm(Seconds, throw(time_limit_exceeded), Id, [install(false), remove(false)]),
+        nb_setval(homekb_budget_alarm, Id-free),
+        within_seconds(Seconds, Goal)
+    ).
 
 env_number(Var, Default, N) :-
     (   getenv(Var, Text), catch(atom_number(Text, N0), _, fail), number(N0), N0 > 0

@@ -345,4 +345,36 @@ test(write_budget_grows_with_its_size) :-
     assertion(WriteS =:= 3 * QueryS),
     assertion(WriteI =:= 3 * QueryI).
 
+% api_term/4: the request as the term JSON reading makes, answered as api/3 answers it
+test(api_term_answers_as_api, Term == Text) :-
+    Args = _{individual: "milk", class: "graspable"},
+    api_term(individual_belongs_to_class, Args, Term, _),
+    with_output_to(string(J), json_write_dict(current_output, _{m: individual_belongs_to_class, a: Args}, [width(0)])),
+    api(J, Text).
+test(api_term_takes_the_name_as_text, V == true) :-
+    api_term("individual_belongs_to_class", _{individual: "milk", class: "graspable"}, Out, _),
+    atom_json_dict(Out, R, []), get_dict(ok, R, V).
+test(api_term_unknown_method, Code == invalid_argument) :-
+    api_term(halt, _{}, Out, _),
+    atom_json_dict(Out, R, []), error_code(R, Code).
+% a value of the wrong type is shown as the client sent it, the same on every call
+test(type_error_shows_the_value_as_json, [M1, Code] == [M2, invalid_argument]) :-
+    req(resolve, _{name: _{x: [1, "a"]}}, R1), error_message(R1, M1), error_code(R1, Code),
+    req(resolve, _{name: _{x: [1, "a"]}}, R2), error_message(R2, M2),
+    assertion(sub_string(M1, _, _, _, "got {\"x\"")).
+
+% The time budget: a goal past it stops with time_limit_exceeded, however often,
+% and a goal within it leaves no alarm behind to stop a later one.
+test(within_seconds_stops_and_comes_back, Es == [time_limit_exceeded, time_limit_exceeded, ok, ok]) :-
+    findall(E, ( member(G, [sleep(2), (repeat, fail), true, sleep(0.3)]),
+                 catch(( homekb_api:within_seconds(0.2, G) -> E = ok ; E = failed ), time_limit_exceeded,
+                       E = time_limit_exceeded ) ),
+            Es0),
+    Es0 = [A, B, C, _],
+    sleep(0.3),      % the alarm of the third, had it stayed, would stop this one
+    catch(( sleep(0.1), D = ok ), time_limit_exceeded, D = time_limit_exceeded),
+    Es = [A, B, C, D].
+test(within_seconds_nested, E == time_limit_exceeded) :-
+    catch(homekb_api:within_seconds(0.2, homekb_api:within_seconds(5, sleep(2))), E, true).
+
 :- end_tests(homekb_api).
