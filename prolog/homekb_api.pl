@@ -38,6 +38,7 @@ homekb.lang.manchester produces.
 :- use_module(home_knowledge).
 :- use_module(kb_query).
 :- use_module(kb_memory).
+:- use_module(json_text).
 
 %!  api(+Request, -Response) is det.
 %!  api(+Request, -Response, -Sync) is det.
@@ -72,10 +73,13 @@ api_term(Name, Args, Response, Sync) :-
           E, error_dict(E, Out)),
     respond(Out, Response, Sync).
 
+%   The answer is a string (an atom per answer would fill the atom table).
 respond(Out, Response, Sync) :-
     (   journal_take_appended(Sync) -> true ; Sync = none ),
-    with_output_to(string(S), json_write_dict(current_output, Out, [width(0)])),
-    atom_string(Response, S).
+    (   with_output_to(string(S), json_text(Out))
+    ->  Response = S
+    ;   with_output_to(string(Response), json_write_dict(current_output, Out, [width(0)]))
+    ).
 
 
 

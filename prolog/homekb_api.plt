@@ -26,7 +26,7 @@ g(X, X).
 % json(+RequestText, -Response): api/2, response parsed into a dict.
 json(Text, Resp) :-
     api(Text, Out),
-    assertion(atom(Out)),
+    assertion(string(Out)),
     atom_json_dict(Out, Resp, []).
 
 % req(+Method, +Args, -Response): the request built from a dict, so that any
@@ -376,5 +376,18 @@ test(within_seconds_stops_and_comes_back, Es == [time_limit_exceeded, time_limit
     Es = [A, B, C, D].
 test(within_seconds_nested, E == time_limit_exceeded) :-
     catch(homekb_api:within_seconds(0.2, homekb_api:within_seconds(5, sleep(2))), E, true).
+
+% json_text/1 writes what json_write_dict/3 writes, as far as a JSON reader can tell,
+% and fails (for the fallback) on what JSON cannot carry
+test(json_text_reads_back_as_the_library_writes, Mine =@= Lib) :-
+    V = _{a: "x\"y\\z\n\u0001é🙂", b: [1, -2.5, 1.0e10, true, false, null, atom, []], c: _{}, d: [_{e: 0}]},
+    with_output_to(string(S1), json_text:json_text(V)),
+    with_output_to(string(S2), json_write_dict(current_output, V, [width(0)])),
+    atom_json_dict(S1, Mine, [value_string_as(string)]),
+    atom_json_dict(S2, Lib, [value_string_as(string)]).
+test(json_text_fails_on_what_json_cannot_carry, Fs == [f, f, f]) :-
+    findall(F, ( member(V, [f(x), [1, _], _{x: nan}]),
+                 ( V = _{x: _} -> NaN is nan, V2 = _{x: NaN} ; V2 = V ),
+                 \+ with_output_to(string(_), json_text:json_text(V2)), F = f ), Fs).
 
 :- end_tests(homekb_api).
