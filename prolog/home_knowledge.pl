@@ -20,6 +20,14 @@ the instances of C. Rooms come from the transitive `locatedIn`.
 :- use_module(owl_rdf).
 :- use_module(owl_reasoner).
 :- use_module(kb_store).
+:- use_module(kb_deps, [kb_rdf/3]).
+
+%   Default places are tabled as the reasoner's answers are (incrementally:
+%   every triple read is a dependency, kb_deps.pl): a robot asks the same
+%   object's places again and again, and a write drops only what it changes.
+goal_expansion(rdf(S, P, O), kb_rdf(S, P, O)).
+
+:- table default_place/3 as incremental.
 
 %!  home_iri(+Local, -IRI) is det.
 home_iri(Local, IRI) :-

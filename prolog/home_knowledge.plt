@@ -35,6 +35,24 @@ rooms(T, Rs) :-
     kb_sync,
     findall(R, room_of(T, R), Rs0), sort(Rs0, Rs).
 
+% Default places are tabled: a write that changes an object's classes changes them,
+% logged or not, and a write elsewhere leaves them as they were.
+test(default_location_follows_a_type_write, [Before, Mug, After, Raw, Gone] == [[], Exp, [], Exp, []]) :-
+    rdf_global_id(hw:new_thing, T), rdf_global_id(home:'Mug', Mug0),
+    places(hw:new_thing, Before),
+    kb_write([a(T, rdf:type, Mug0, test_home_w)]),
+    places(hw:new_thing, Mug),
+    kb_write([a(hw:table1, rdfs:comment, literal("unrelated"), test_home_w)]),
+    places(hw:new_thing, Mug2), assertion(Mug2 == Mug),
+    kb_write([d(T, rdf:type, Mug0, test_home_w)]),
+    places(hw:new_thing, After),
+    rdf_assert(T, rdf:type, Mug0, test_home_w),           % past kb_write: no log says so
+    places(hw:new_thing, Raw),
+    rdf_retractall(T, _, _, test_home_w),
+    places(hw:new_thing, Gone),
+    kb_drop_graph(test_home_w),
+    g([hw:cabinet1, hw:cabinet2, hw:cupboard1, hw:shelf1, hw:table1], Exp).
+
 test(home_iri, I == 'https://w3id.org/homekb/ontology#Mug') :-
     home_iri('Mug', I).
 

@@ -81,7 +81,8 @@ abolish_fact_tables :-
     abolish_table_subgoals(owl_reasoner:expr_member(_, _)),
     abolish_table_subgoals(owl_reasoner:instance_of(_, _)),
     abolish_table_subgoals(owl_reasoner:holds(_, _, _)),
-    abolish_table_subgoals(owl_reasoner:data_value(_, _, _)).
+    abolish_table_subgoals(owl_reasoner:data_value(_, _, _)),
+    catch(abolish_table_subgoals(home_knowledge:default_place(_, _, _)), _, true).  % where loaded
 
 %   op_keys(+Ops, -Keys): the triple patterns Ops change, or `all`. A literal
 %   is generalised to literal(_): rdf/3 matches literal patterns loosely.
