@@ -422,7 +422,7 @@ ce_instance(I, E) :-
     stated_instance(I, E).
 ce_instance(I, E) :-                     % entailed by a class axiom
     entailing_class(E, A),
-    instance_of(I, A).
+    member_of(I, A).
 
 % entailing_class(+E, -A): a told axiom of class A says every A is an E (once per E,
 % not once per individual asked about).
