@@ -21,6 +21,9 @@ under that sense, classifier.py). And the classifier's mass under a sense is add
 image similarity (``classifier_weight`` x mass) where the sense covers ImageNet classes.
 A picture shows a thing: with ``objects_only``, senses that are no physical entity rank
 after those that are, and one physical sense among abstractions is chosen outright.
+Where the network recognises none of the word's senses (less than ``UNSEEN_MASS`` under
+every one: a thing it was never taught), only the pictures and the WordNet nearness of
+what it does see speak, and they err more: the margin is then ``UNSEEN_EXTRA`` wider.
 """
 
 from __future__ import annotations
@@ -38,7 +41,8 @@ from homekb.learning.senses import Sense
 __all__ = ["DEFAULT_MARGINS", "ASK_POLICIES", "Assessment", "Decision", "assess", "decide",
            "sense_question", "gloss_question", "confirm_question", "match_description",
            "relative_margin", "score_margin", "with_article", "default_margin", "CENTRED_MARGINS",
-           "CLASSIFIER_WEIGHT", "CLASSIFIER_SURE", "MIN_EVIDENCE", "RULE_OUT", "OVERRULED", "NEAR_WEIGHT", "IMAGES_ONLY_MARGIN", "IMAGES_ONLY_EVIDENCE", "combined_score"]
+           "CLASSIFIER_WEIGHT", "CLASSIFIER_SURE", "MIN_EVIDENCE", "RULE_OUT", "OVERRULED", "NEAR_WEIGHT", "IMAGES_ONLY_MARGIN", "IMAGES_ONLY_EVIDENCE", "combined_score",
+           "UNSEEN_MASS", "UNSEEN_EXTRA"]
 
 #: Relative margin under which the top two senses count as close, per backbone,
 #: calibrated on the 455 ImageNet photos whose label has two or more noun senses
@@ -62,16 +66,20 @@ FALLBACK_MARGIN = 0.05
 #: same protocol with the photos blinded too: 0.06 (every word's word-out pick), with
 #: CLASSIFIER_WEIGHT 0.5, MIN_EVIDENCE 2 and NEAR_WEIGHT 1.0. A learner without the
 #: classifier keeps the images-only calibration (IMAGES_ONLY_MARGIN, IMAGES_ONLY_EVIDENCE).
-CENTRED_MARGINS = {"efficientnet-lite2": 0.06, "colour-histogram": 0.095, "resnet152": 0.06}
-CENTRED_FALLBACK_MARGIN = 0.06
+#: Since the twin classes (classifier.py) and the wider margin where the network
+#: recognises no sense (UNSEEN_EXTRA), recalibrated so with a clear-but-wrong learning
+#: costing twice a wrong one after asking (the issue's first aim): margin 0.045, weight
+#: 1.0, evidence 2, nearness 1.0, unseen extra 0.02 (87 of the 91 words' word-out picks).
+CENTRED_MARGINS = {"efficientnet-lite2": 0.045, "colour-histogram": 0.095, "resnet152": 0.045}
+CENTRED_FALLBACK_MARGIN = 0.045
 IMAGES_ONLY_MARGIN = 0.035
 IMAGES_ONLY_EVIDENCE = 3.0
 #: How much the classifier's probability under a sense adds to its (centred) similarity,
 #: and the probability at which the classifier alone settles it; fewer weighted images
 #: than MIN_EVIDENCE make a sense uncertain. Calibrated leave-category-out, word-out, on
 #: the photos as they are and with the network blinded to each photo's sense
-#: (bench/bench_learning_photos.py, figures in bench/README.md): weight 1.0, evidence 3.
-CLASSIFIER_WEIGHT = 0.5
+#: (bench/bench_learning_photos.py, figures in bench/README.md): weight 1.0, evidence 2.
+CLASSIFIER_WEIGHT = 1.0
 CLASSIFIER_SURE = 0.5
 MIN_EVIDENCE = 2.0
 #: A sense the network covers (ImageNet classes under it) but gives less than RULE_OUT
@@ -87,6 +95,10 @@ OVERRULED = 0.0
 #: centred on the word's senses) adds to a sense's score: the one signal of the network's
 #: that also speaks for senses it was never taught. Calibrated as the others.
 NEAR_WEIGHT = 1.0
+#: Below this probability under every sense of the word the network recognises none of
+#: them, and the margin is UNSEEN_EXTRA wider (module docstring). Calibrated as the others.
+UNSEEN_MASS = 0.05
+UNSEEN_EXTRA = 0.02
 ASK_POLICIES = ("close", "always", "never")
 
 _STOP = frozenset("""a an the of and or with in on at to for from by is are it its it's this that
@@ -164,7 +176,7 @@ def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = Fals
            classifier_weight: float = 0.0, min_evidence: float = MIN_EVIDENCE,
            objects_only: bool = False, sure: float = CLASSIFIER_SURE,
            rule_out: float | None = None, overruled: float | None = None,
-           near_weight: float | None = None) -> Assessment:
+           near_weight: float | None = None, unseen_extra: float | None = None) -> Assessment:
     """Rank the senses and name the case; ``absolute``: the margin is s1 - s2 (centred
     scores), else (s1 - s2) / s1. A top score of 0 or less counts as close (relative).
     The module docstring says what ``classifier_weight``, ``min_evidence``,
@@ -227,6 +239,11 @@ def assess(scores: Sequence[SenseScore], threshold: float, absolute: bool = Fals
                               f"the images prefer '{by_images.sense.short_name}', which the network "
                               f"was never taught")
     m = score_margin(combined[0], combined[1], absolute)
+    extra = (UNSEEN_EXTRA if unseen_extra is None else unseen_extra) if net else 0.0
+    if extra > 0 and all((s.mass or 0.0) < UNSEEN_MASS for s in rivals):
+        if m is None or m < threshold + extra:
+            return Assessment("close", ranked, m, threshold + extra, absolute, combined, None,
+                              "the network recognises none of the senses: the pictures alone are less sure")
     case = "close" if m is None or m < threshold else "clear"
     return made(case, m)
 

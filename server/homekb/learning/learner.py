@@ -25,8 +25,8 @@ from homekb.kb.knowledge import KnowledgeBase
 from homekb.learning.captions import CaptionIndex, FolderRegistry, default_corpora, user_corpus
 from homekb.learning.choose import (CLASSIFIER_WEIGHT, IMAGES_ONLY_EVIDENCE, IMAGES_ONLY_MARGIN, MIN_EVIDENCE,
                                     Assessment, Decision, assess, decide, default_margin)
-from homekb.learning.classifier import (NEAR_CLASSES, ClassView, classes_under, sense_mass, sense_nearness, softmax,
-                                        top_classes, top_indices)
+from homekb.learning.classifier import (NEAR_CLASSES, ClassView, covered_classes, sense_mass, sense_nearness, softmax,
+                                        top_classes, top_indices, twin_classes)
 from homekb.learning.features import (Backbone, EfficientNetLite2, FeatureCache, class_logits, embed_files,
                                       pack_dir)
 from homekb.learning.images import LoadedImage, load_image
@@ -269,10 +269,11 @@ class Learner:
         if head is not None:
             probs = softmax(class_logits(shown_vec, head))
             seen = top_indices(probs, NEAR_CLASSES)
+            twins = twin_classes(head[0])
         for s, rows in rows_of:
             view = None
             if probs is not None:
-                view = ClassView(len(classes_under(s.synset)), sense_mass(probs, s.synset),
+                view = ClassView(len(covered_classes(s.synset, twins)), sense_mass(probs, s.synset, twins),
                                  sense_nearness(seen, s.synset))
             sc = score_sense(s, shown_vec, rows, emb.vectors, background, shared, view)
             n_images += sc.images
