@@ -30,6 +30,15 @@ os.environ.setdefault("HOMEKB_FEATURE_PACKS", "off")
 pytest_plugins = ["homekb_server", "voice_fixtures"]
 
 
+def pytest_collection_modifyitems(config, items) -> None:
+    """Under pytest-xdist (scripts/test.sh runs two workers, ``--dist loadgroup``), the
+    tests that learn share one worker, so that the learning cache each worker keeps
+    (``learning_cache``) is filled once; other tests go module by module."""
+    for item in items:
+        if "learning_cache" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("learning"))
+
+
 @pytest.fixture(scope="module")
 def house_kb(tmp_path_factory) -> Iterator[KnowledgeBase]:
     """The thesis house, opened once for a test module."""
