@@ -303,8 +303,8 @@ def run_ours(spec: dict[str, Any], runs: int, budget_s: float) -> dict[str, Any]
 
         def ask(q: dict[str, Any]) -> Callable[[], set[str]]:
             k = q["kind"]
-            if k == "instances":
-                return lambda: clean({e.iri for e in kb.ask(q["expr"]).results})
+            if k == "instances":  # IRIs, as the peers answer (labels: the with_labels row)
+                return lambda: clean({e.iri for e in kb.ask(q["expr"], labels=False).results})
             if k == "classes_of":
                 return lambda: clean({e.iri for e in kb.get_all_classes_of_individual(f"<{q['individual']}>")})
             if k == "supers":
@@ -318,7 +318,10 @@ def run_ours(spec: dict[str, Any], runs: int, budget_s: float) -> dict[str, Any]
 
         out["queries"] = {q["id"]: time_query(ask(q), runs, budget_s) for q in spec["queries"]}
         out["first_page"] = {q["id"]: time_query(
-            lambda q=q: clean({e.iri for e in kb.ask(q["expr"], limit=PAGE).results}), runs, budget_s)
+            lambda q=q: clean({e.iri for e in kb.ask(q["expr"], limit=PAGE, labels=False).results}), runs,
+            budget_s) for q in spec["queries"] if q["kind"] == "instances"}
+        out["with_labels"] = {q["id"]: time_query(
+            lambda q=q: clean({e.iri for e in kb.ask(q["expr"]).results}), runs, budget_s)
             for q in spec["queries"] if q["kind"] == "instances"}
         out["after_write"] = after_writes(kb, spec, ask)
     finally:
@@ -554,6 +557,10 @@ def report_dataset(spec: dict[str, Any], results: dict[str, dict[str, Any]]) -> 
                         "against the whole answer",
                         lambda m, mo: f"p50 {fmt_ms(m['p50_ms']):>9} ms for {m['n']} of {mo['n']}, the whole "
                                       f"answer {fmt_ms(mo['p50_ms'])} ms: {mo['p50_ms'] / m['p50_ms']:.2f}x faster")
+    report_against_warm(spec, ours, "with_labels", "the whole answer with every entity's label "
+                        "(ask(), as a dialog asks), against IRIs only (ask(labels=False), as the peers answer)",
+                        lambda m, mo: f"p50 {fmt_ms(m['p50_ms']):>9} ms, IRIs only {fmt_ms(mo['p50_ms'])} ms: "
+                                      f"{m['p50_ms'] / mo['p50_ms']:.2f}x")
     report_against_warm(spec, ours, "after_write", "the first query after an unrelated write (a toy moved "
                         f"in a bedroom), median of {AFTER_WRITE_ROUNDS}",
                         lambda m, mo: f"{fmt_ms(m['p50_ms']):>9} ms (max {fmt_ms(m['max_ms'])}), warm p50 "
