@@ -18,6 +18,7 @@ time per command, and the ratio of the general model's time to the grammar's.
     .venv/bin/python bench/bench_voice.py --all-conditions  # every sentence in every condition: ~45 min
     .venv/bin/python bench/bench_voice.py --limit 40      # the first 40 commands and 20 answers
     .venv/bin/python bench/bench_voice.py --save out.json
+    .venv/bin/python bench/bench_voice.py --house-sets    # other phrasings in all four houses
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from homekb.api.questions import ScriptedUser
 from homekb.dialog.interpret import Interpreter
@@ -37,10 +39,11 @@ from homekb.kb.knowledge import KnowledgeBase
 from homekb.lang.answers import AnswerSyntaxError, parse_answer
 from homekb.voice.audio import Audio, from_wav
 from homekb.voice.conversation import Listener
-from homekb.voice.recognizer import word_errors
+from homekb.voice.recognizer import floored, word_errors
 from homekb.voice.speech import synthesize
 
 VOICES = [("en-us", 150), ("en-us", 185), ("en-gb", 140), ("en-us+f3", 165), ("en-gb", 175), ("en-us+m3", 130)]
+WORLDS = Path(__file__).resolve().parent.parent / "kb" / "worlds"
 NOISE = [None, 20.0, 10.0]  # SNR in dB; None: clean
 
 OBJECTS = ["book", "can of soda", "milk", "bottle of water", "bottle of wine", "apple", "banana", "cup",
@@ -73,6 +76,80 @@ ANSWER_SETS = [  # (expects, answer)
     ("yes_no", "yes"), ("yes_no", "no"), ("yes_no", "yes please"), ("yes_no", "no, it isn't"),
     ("yes_no", "I think so"), ("yes_no", "I don't think so"),
 ]
+
+
+# Sentence sets of other phrasings in every house (issue 17, third pass): the recognizer's front
+# end was chosen on DEV_SETS; HELD_OUT_SETS were written at the same time and heard only to
+# check it (``--house-sets``). Some are outside what the parser reads on purpose ("where is
+# ...", "fetch", "grab"): a user says them.
+DEV_SETS = {
+    "thesis_house": [
+        'bring me the book',
+        'fetch the apple from the kitchen',
+        'could you grab my wallet',
+        'i need the remote',
+        'find the cup in the living room',
+        'where is the bottle of wine',
+        'go to the bedroom',
+        'please take the mug to the sink',
+        'put the banana on the dining table',
+        'pick up the soap',
+        'bring the laptop to the desk',
+        'look for the keys',
+        'go to the kitchen and find the milk',
+        'get me a drink',
+        'can you find the teddy bear',
+        'take the plate from the shelf',
+        'navigate to the sofa',
+    ],
+    "small_flat": [
+        'go to the office',
+        'bring me the stapler',
+        'could you bring me a towel from the bathroom',
+        'find the sponge',
+        'put the toothbrush on the bathroom shelf',
+        'take the charger to the desk',
+        'go to the hallway',
+        'look for the cloth in the kitchen',
+        'please get me the laptop',
+        'bring the towel to the bedroom',
+        'can you find my phone charger',
+        'go to the kitchen and take the sponge',
+        'pick up the stapler from the desk',
+        'find the book on the nightstand',
+    ],
+}
+HELD_OUT_SETS = {
+    "family_house": [
+        'go to the garage',
+        'bring me the hammer',
+        'could you find the drill in the garage',
+        'take the detergent to the washing machine',
+        'put the teddy bear on the kids bed',
+        'look for the remote on the sofa',
+        'please bring me the orange juice',
+        'go to the laundry room and find the fabric softener',
+        'can you get my wallet from the dresser',
+        'pick up the football',
+        'bring the lunchbox to the kitchen table',
+        'find the crayons',
+        'would you go to the kids room',
+        'get me the newspaper from the dining table',
+    ],
+    "shared_house": [
+        'go to the common room',
+        'bring me the candle',
+        'find the headphones',
+        'take the shampoo to the bathroom',
+        'could you bring me the chess set',
+        'put the vase on the dining table',
+        'look for the broom in the utility room',
+        'go to the shared kitchen',
+        'get me the tray',
+        'find the bucket on the washing machine',
+        'please bring the monopoly to the sofa',
+    ],
+}
 
 
 def sentence_sets(seed: int = 2026) -> tuple[list[str], list[tuple[str, str]]]:
@@ -144,6 +221,26 @@ class Tally:
                 "median_s": statistics.median(s) if s else 0.0, "p90_s": s[int(0.9 * (len(s) - 1))] if s else 0.0}
 
 
+def house_sets(sets: dict[str, list[str]]) -> dict[str, dict]:
+    """Each house's commands heard clean (voices rotating), in that house's KB: a row each."""
+    rows = {}
+    for house, sentences in sets.items():
+        tally = Tally()
+        with tempfile.TemporaryDirectory() as tmp, KnowledgeBase(tmp + "/data", world=WORLDS / f"{house}.yaml") as kb:
+            listener = Listener(kb)
+            listener.grammar("command")
+            for i, text in enumerate(sentences):
+                voice, speed = VOICES[i % len(VOICES)]
+                h = listener.hear(from_wav(synthesize(text, voice, speed)), "command", fallback=False)
+                asked = bool(h.text) and not (h.source == "grammar" and h.confidence >= listener.recognizer.threshold)
+                right = bool(h.text) and meaning(kb, h.text) == meaning(kb, text)
+                tally.add(text, h.text, right, asked, h.seconds)
+                print(f"  {house}: {text!r} -> {h.text!r} ({h.confidence:.2f}{', asked' if asked else ''}"
+                      f"{', right' if right else ''})", flush=True)
+        rows[house] = tally.row()
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--limit", type=int, default=0, help="only the first N commands (and N/2 answers)")
@@ -154,7 +251,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", choices=["clean", "20", "10"], default=None,
                     help="every sentence in this one condition (clean, 20 or 10 dB SNR)")
     ap.add_argument("--save", default=None, metavar="FILE.json")
+    ap.add_argument("--house-sets", action="store_true",
+                    help="only the development and held-out sets of the four houses (commands, clean)")
     args = ap.parse_args(argv)
+    if args.house_sets:
+        for label, sets in (("development", DEV_SETS), ("held out", HELD_OUT_SETS)):
+            rows = house_sets(sets)
+            print(f"\n{label}: {'house':14} {'n':>4} {'WER':>6} {'right':>6} {'asked':>6} {'none':>6} {'silent':>6} {'mean s':>7}")
+            for house, r in rows.items():
+                print(f"{'':13}{house:14} {r['n']:4d} {r['wer']:6.1%} {r['right']:6.1%} {r['asked']:6.1%} "
+                      f"{r['nothing']:6.1%} {r['silent_wrong']:6d} {r['mean_s']:7.2f}", flush=True)
+        return 0
     commands, answers = sentence_sets()
     if args.limit:
         commands, answers = commands[:args.limit], answers[:max(1, args.limit // 2)]
@@ -234,10 +341,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def _general(rec, audio: Audio) -> str:
     """What the general model alone hears (the same per-utterance normalisation)."""
-    x = audio.padded()
+    x = floored(audio.padded())
     with rec._lock:
-        cmn = rec._means(x, None)
-        return rec._decode(x, None, cmn)
+        return rec._decode(x, None)
 
 
 if __name__ == "__main__":

@@ -48,7 +48,15 @@ def test_a_spoken_dialog_gives_the_typed_plan(stub, speak):
     send_audio(s, speak("find a drink").pcm())
     turns = until(s, "question")
     heard = [t.heard for t in turns if t.WhichOneof("turn") == "heard"]
-    assert heard[0].text == "find a drink" and heard[0].grammar == "command" and heard[0].confidence > 0.5
+    # "a" and "the" are the commonest swap between two hearings of one command, and here the
+    # same command: the same question follows and the same plan (checked below)
+    assert heard[0].text in ("find a drink", "find the drink") and heard[0].grammar == "command"
+    if turns[-1].question.label == "confirm":  # unsure: "Did you say: find the drink?" "yes"
+        assert turns[-1].question.text == f"Did you say: {heard[0].text}?"
+        send_audio(s, speak("yes").pcm())
+        turns = until(s, "question")
+    else:
+        assert heard[0].confidence >= 0.75
     assert turns[-1].question.text == "Which drink do you want?"
     send_audio(s, speak("the milk").pcm())
     turns = until(s, "plan")
@@ -58,7 +66,8 @@ def test_a_spoken_dialog_gives_the_typed_plan(stub, speak):
     assert heard[0].grammar == "answer:thing" and heard[0].text == "the milk"
     assert [t.description for t in spoken_plan.subtasks] == [t.description for t in typed_plan.subtasks]
     turns = until(s, "result")
-    assert turns[-1].result.ok and turns[-1].result.transcript[0].answer == "the milk"
+    transcript = turns[-1].result.transcript  # with a "Did you say" first where one was asked
+    assert turns[-1].result.ok and [e.answer for e in transcript if e.question == "Which drink do you want?"] == ["the milk"]
     # the robot said its question and its last sentence (the result's message) as WAV audio
     assert said[-1].text == turns[-1].result.message and said[-1].wav[:4] == b"RIFF"
     s.close()

@@ -15,9 +15,15 @@ When the grammar finds no sentence of its own (nothing, or a path that did not e
 grammar), the general US English language model is the fallback: slower (a second or two)
 and far less accurate on a robot's vocabulary, but it hears what was said outside it.
 
-Cepstral mean normalisation is estimated per utterance (its features computed a few times
-over, without a search, from the model's initial means), so a hearing does not depend on
-what was heard before it, and a new voice or microphone is heard right from its first word.
+The front end, as measured on espeak-ng's speech (``bench/README.md``, "Issue 17, third
+pass"): a faint noise floor is added first (``FLOOR``: Gaussian, seeded by the utterance,
+so a hearing is repeatable), because runs of exact-zero samples (espeak-ng's pauses and
+stop closures, a digital source's silence) are nothing a microphone gives and throw the
+log energies and the noise estimate far off; each utterance is decoded whole
+(``full_utt``), so its cepstral means are its own (batch normalisation) and a hearing does
+not depend on what was heard before it; and each word is listened for in its dictionary
+pronunciation only (``fsgusealtpron`` off: the reduced "that" DH AH T took the place of
+"the" all over).
 
 A word the dictionary lacks (a learned one, or "sideboard") gets a pronunciation from
 espeak-ng's phonemes (``homekb.voice.pronounce``), so it is in the grammars.
@@ -25,6 +31,7 @@ espeak-ng's phonemes (``homekb.voice.pronounce``), so it is in the grammars.
 
 from __future__ import annotations
 
+import itertools
 import os
 import threading
 import time
@@ -32,16 +39,18 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from homekb.voice.audio import Audio
 from homekb.voice.fsg import compile_jsgf
 from homekb.voice.pronounce import PronunciationError, pronounce
 
 __all__ = ["Hearing", "Recognizer", "word_errors", "VoiceUnavailable"]
 
-CHUNK = 2048  # samples a process_raw call: how a stream arrives
-MEAN_PASSES = 4  # times the features run over an utterance before its means are taken
 SHIFT = 80  # samples (5 ms, half a frame) the second decode starts later
-DECODER: dict = {}  # PocketSphinx options over its defaults
+FLOOR = float(os.environ.get("HOMEKB_VOICE_FLOOR", "120"))  # noise floor's standard deviation (of 32768)
+NBEST = int(os.environ.get("HOMEKB_VOICE_NBEST", "20"))  # lattice paths read where the best is no sentence
+DECODER: dict = {"fsgusealtpron": False}  # PocketSphinx options over its defaults
 PRIOR_WEIGHT = float(os.environ.get("HOMEKB_VOICE_PRIOR", "3"))  # see Recognizer._weighted
 
 
@@ -115,7 +124,6 @@ class Recognizer:
         self._dict_path = root / "cmudict-en-us.dict"
         self._decoder = Decoder(hmm=str(root / "en-us"), lm=str(root / "en-us.lm.bin"),
                                 dict=str(self._dict_path), loglevel="FATAL", **{**DECODER, **self.options})
-        self._init_cmn = self._decoder.get_cmn()
         self._priors: dict[str, float] = {}
         self._made: dict[str, bool] = {}  # word -> whether espeak-ng's phonemes made it known
 
@@ -207,19 +215,20 @@ class Recognizer:
         if g is None:
             raise KeyError(f"no recognition grammar {grammar!r} is loaded")
         started = time.perf_counter()
-        x = audio.padded()
+        x = floored(audio.padded())
         with self._lock:
-            cmn = self._means(x, grammar)
-            strict = self._decode(x, grammar, cmn)
-            shifted = self._decode(Audio(x.samples[SHIFT:]), grammar, cmn)
+            def sentence(text: str) -> bool:
+                return bool(text) and g.automaton.accepts(text.split()) and g.accepts(text)
+            strict = self._decode(x, grammar, sentence)
+            shifted = self._decode(Audio(x.samples[SHIFT:]), grammar, sentence)
             heard, source = strict, "grammar"
             # a path PocketSphinx left mid-sentence ("deliver the bottle of water to the side"
             # for "... sideboard") is no sentence of the grammar, even where the parser, which
             # takes any word for a name, would read it
-            if not strict or not g.automaton.accepts(strict.split()) or not g.accepts(strict):
+            if not sentence(strict):
                 heard, source = "", "none"
                 if fallback:
-                    general = self._decode(x, None, cmn)
+                    general = self._decode(x, None)
                     if general:
                         heard, source = general, "general"
         confidence = 0.0
@@ -231,28 +240,34 @@ class Recognizer:
         return Hearing(heard, confidence, source, grammar, shifted,
                        time.perf_counter() - started, audio.seconds)
 
-    def _means(self, x: Audio, search: str) -> str:
-        """The utterance's own cepstral means: its features computed (no search) over it
-        ``MEAN_PASSES`` times from the model's initial means, until the running estimate
-        has settled on this voice and channel."""
+    def _decode(self, x: Audio, search: str | None,
+                sentence: Callable[[str], bool] | None = None) -> str:
+        """One decode of the whole utterance (its own cepstral means: batch normalisation).
+        With ``sentence``: where the best path is none (it stopped mid-sentence: a final stop's
+        release heard as "at", a last word cut short), the best of the lattice's next
+        ``NBEST`` paths that is one."""
         d = self._decoder
         d.activate_search(search)
-        d.set_cmn(self._init_cmn)
         d.start_utt()
-        data = x.samples.tobytes()
-        for _ in range(MEAN_PASSES):
-            d.process_raw(data, no_search=True)
-        d.end_utt()
-        return d.get_cmn()
-
-    def _decode(self, x: Audio, search: str | None, cmn: str) -> str:
-        d = self._decoder
-        d.activate_search(search)
-        d.set_cmn(cmn)
-        d.start_utt()
-        samples = x.samples
-        for i in range(0, len(samples), CHUNK):
-            d.process_raw(samples[i:i + CHUNK].tobytes())
+        d.process_raw(x.samples.tobytes(), full_utt=True)
         d.end_utt()
         h = d.hyp()
-        return " ".join(h.hypstr.split()) if h is not None else ""
+        best = " ".join(h.hypstr.split()) if h is not None else ""
+        if sentence is None or not best or sentence(best) or NBEST <= 0:
+            return best
+        for n in itertools.islice(d.nbest(), NBEST):
+            text = " ".join(n.hypstr.split())
+            if sentence(text):
+                return text
+        return best
+
+
+def floored(x: Audio, level: float | None = None) -> Audio:
+    """``x`` with a faint Gaussian noise floor (standard deviation ``level``, default
+    ``FLOOR``), seeded by the utterance's length so the same audio is heard the same way:
+    exact-zero runs have no log energy a model was trained on."""
+    level = FLOOR if level is None else level
+    if level <= 0:
+        return x
+    noise = np.random.default_rng(len(x.samples)).normal(0.0, level, len(x.samples))
+    return Audio(np.clip(x.samples + noise, -32768, 32767).astype(np.int16))
