@@ -33,6 +33,15 @@ def washer_picture(tmp_path_factory) -> Path:
     return path
 
 
+def share_learning_cache(data: Path, learning_cache: Path) -> None:
+    """Give a CLI's data directory the run's learning cache (features, rasters, caption
+    index: all by content), as the Learn service's test does, so each picture goes
+    through the network once per run; the KB itself stays the directory's own."""
+    (learning_cache / "learning").mkdir(exist_ok=True)
+    data.mkdir(parents=True, exist_ok=True)
+    (data / "learning").symlink_to(learning_cache / "learning")
+
+
 def sizes(kb):
     return {g.graph: g.triples for g in kb.graphs() if g.triples}
 
@@ -43,10 +52,14 @@ def find(kb, command, *answers):
     return result, [q.text for q in user.asked]
 
 
-def test_learn_a_wrench_then_find_it(fresh_kb, learning_cache):
+def test_learn_a_wrench_then_find_it(fresh_kb):
+    """The one cold learning of the wrench: the KB's own, empty learning cache (the other
+    tests that learn share the run's ``learning_cache``), so every picture is computed."""
     stages = []
-    learner = Learner(fresh_kb, data_dir=learning_cache, images=3)
+    learner = Learner(fresh_kb, images=3)
     r = learner.learn("wrench", WRENCH, user=ScriptedUser([]), progress=lambda p: stages.append(p.stage))
+    assert r.analysis.features_cached == 0 and r.analysis.features_computed > 0     # cold
+    assert "features" in stages
     assert r.sense.synset == "wrench.n.03"          # the hand tool, by the pictures
     assert r.assessment.ranked[0].sense.synset == "wrench.n.03"
     assert all(s.images > 0 for s in r.analysis.scores)
@@ -62,8 +75,8 @@ def test_learn_a_wrench_then_find_it(fresh_kb, learning_cache):
     result, _ = find(fresh_kb, "Find the spanner", "on the sideboard")
     assert result.ok and result.plan[-1].obj.name == "wrench"
     # learning it again is quick: every feature comes from the cache
-    again = Learner(fresh_kb, data_dir=learning_cache, images=3).analyse("wrench", WRENCH)
-    assert again.features_computed == 0 and again.features_cached > 0
+    again = Learner(fresh_kb, images=3).analyse("wrench", WRENCH)
+    assert again.features_computed == 0 and again.features_cached == r.analysis.features_computed
 
 
 def test_learn_washer_as_a_seal_then_find_the_seal(fresh_kb, learning_cache, washer_picture):
@@ -113,9 +126,10 @@ def test_bad_input_is_refused_before_anything_is_stored(fresh_kb, learning_cache
     assert not result.ok and "don't know" in result.message
 
 
-def test_cli_learn_and_images(tmp_path, monkeypatch):
+def test_cli_learn_and_images(tmp_path, monkeypatch, learning_cache):
     monkeypatch.setenv("HOMEKB_FEATURE_PACKS", "off")   # features computed, whatever this machine precomputed
     data = tmp_path / "data"
+    share_learning_cache(data, learning_cache)
     done = run_homekb("learn", "--name", "wrench", "--image", str(WRENCH), "--images", "2",
                       "--where", "on the sideboard", "--answer", "a spanner", "--json",
                       data_dir=data, timeout=600)
@@ -129,17 +143,23 @@ def test_cli_learn_and_images(tmp_path, monkeypatch):
     online = run_homekb("learn", "--name", "wrench", "--image", str(WRENCH), "--no-classifier",
                         "--server", "127.0.0.1:9", data_dir=data)
     assert online.returncode == 2 and "--no-classifier" in online.stderr     # the server's own setting
-    assert "[features]" in done.stderr          # progress goes to stderr
+    # progress goes to stderr (a "[features]" line only where pictures are computed: the
+    # shared cache may hold them all; the cold learning above checks that stage)
+    assert "[senses]" in done.stderr and "[scores]" in done.stderr and "[update]" in done.stderr
     said = run_homekb("say", "Find the spanner", data_dir=data)
     assert said.returncode == 0 and "sideboard" in said.stdout
     bad = run_homekb("learn", "--name", "wrench", "--image", "/etc/hostname", data_dir=data)
     assert bad.returncode == 2 and "not an image file" in bad.stderr
+    # the user's folders go into a data directory of their own: a folder registered in the
+    # shared cache would join the corpus of every later learning in the run
+    mine = tmp_path / "mine"
     pics = tmp_path / "pics"
     pics.mkdir()
     Image.new("RGB", (32, 32), (10, 120, 10)).save(pics / "green_zorblax.png")
-    added = run_homekb("images", "add", str(pics), data_dir=data)
+    added = run_homekb("images", "add", str(pics), data_dir=mine)
     assert added.returncode == 0 and "1 image(s)" in added.stdout
-    found = run_homekb("images", "search", "zorblax", "--json", data_dir=data)
+    found = run_homekb("images", "search", "zorblax", "--json", data_dir=mine)
     assert [Path(h["path"]).name for h in json.loads(found.stdout)] == ["green_zorblax.png"]
-    missing = run_homekb("images", "add", str(tmp_path / "nope"), data_dir=data)
+    assert not (learning_cache / "learning" / "folders.json").exists()
+    missing = run_homekb("images", "add", str(tmp_path / "nope"), data_dir=mine)
     assert missing.returncode == 2 and "no such folder" in missing.stderr
