@@ -123,7 +123,12 @@ def test_repl_answers_queries(tmp_path):
             in out.stdout + out.stderr)
 
 
-def test_demo_runs_the_thesis_experiment_and_writes_report_and_map(tmp_path):
+def test_demo_runs_the_thesis_experiment_and_writes_report_and_map(tmp_path, learning_cache):
+    # the demo learns the eight objects of Table 3.5: with the run's learning cache (by
+    # content), as tests/sim/test_sim_learn.py does, their pictures go through the network once
+    (learning_cache / "learning").mkdir(exist_ok=True)
+    (tmp_path / "d").mkdir()
+    (tmp_path / "d" / "learning").symlink_to(learning_cache / "learning")
     out = run_homekb("demo", "--out", str(tmp_path / "demo"), data_dir=tmp_path / "d", timeout=600)
     assert out.returncode == 0, out.stderr + out.stdout[-2000:]
     table = out.stdout.split("Steps per command by kind (as thesis Figure 2.7):\n")[1]
