@@ -117,8 +117,9 @@ def test_where_was_the_soda_at_ten(kb):
     kb.remember([PlaceEvent("hw:soda", "dining table", at=at),
                  PlaceEvent("hw:soda", "coffee table", at=at + 3600)])
     r = say(kb, "Where was the soda at 10:00?")[0]
-    if dt.datetime.now().time() >= dt.time(10, 30):     # today's 10:00 is past: asked about today
-        assert "10:00" in r.message
+    if dt.datetime.now().time() >= dt.time(10, 0):      # today's 10:00 is past: asked about today,
+        assert r.ok and "10:00" in r.message             # when it had been on the coffee table since
+        assert r.answer.place.label == "coffee table"    # yesterday's 10:30
     else:
         assert r.ok and "the soda was on the dining table: I saw it there" in r.message
         assert r.answer.place.label == "dining table"
