@@ -101,20 +101,20 @@ def in_process(runs: int) -> dict[str, float]:
 
     out: dict[str, float] = {}
     # A loop inside Prolog, timed by Prolog: the request goes in through a door, as text.
-    list(prolog.query("assertz((bench_door:time_api(Req, N, Us) :- "
+    list(prolog.query("assertz((bench_door:time_p50(G, N, Us) :- "
                       "number_string(K, N), "
-                      "findall(D, (between(1, K, _), get_time(T0), homekb_api:api(Req, _, _), "
-                      "get_time(T1), D is T1 - T0), Ds), "
+                      "findall(D, (between(1, K, _), get_time(T0), call(G), get_time(T1), D is T1 - T0), Ds), "
                       "msort(Ds, S), M is K // 2, nth0(M, S, Mid), Us is Mid * 1.0e6))"))
+    list(prolog.query("assertz((bench_door:time_api(Req, N, Us) :- "
+                      "bench_door:time_p50(homekb_api:api(Req, _, _), N, Us)))"))
+    # The same with the request already the term JSON reading makes (api_term/4).
+    list(prolog.query("assertz((bench_door:time_api_term(Req, N, Us) :- "
+                      "json:atom_json_dict(Req, D, [value_string_as(string)]), "
+                      "get_dict(m, D, M0), atom_string(M, M0), get_dict(a, D, A), "
+                      "bench_door:time_p50(homekb_api:api_term(M, A, _, _), N, Us)))"))
     (us,) = PrologDoor("bench_door", "time_api", 3)(req, str(runs).encode())
     out["prolog"] = float(us)
     out["door"] = p50_us(lambda: api(req), runs)
-    list(prolog.query("assertz((bench_door:time_api_term(Req, N, Us) :- "
-                      "number_string(K, N), json:atom_json_dict(Req, D, [value_string_as(string)]), "
-                      "get_dict(m, D, M0), atom_string(M, M0), get_dict(a, D, A), "
-                      "findall(T, (between(1, K, _), get_time(T0), homekb_api:api_term(M, A, _, _), "
-                      "get_time(T1), T is T1 - T0), Ts), "
-                      "msort(Ts, S), Mid is K // 2, nth0(Mid, S, X), Us is X * 1.0e6))"))
     (us,) = PrologDoor("bench_door", "time_api_term", 3)(req, str(runs).encode())
     out["prolog (term)"] = float(us)
     api_term = PrologDoor("homekb_api", "api_term", 4)
