@@ -43,10 +43,14 @@ class _C:
         # thread, and the engine's owner thread must be the one that starts it.
         from pyswip.core import _lib
 
+        # Short calls keep the GIL (PyDLL): each release would let the engine's callers
+        # take the GIL back and keep it up to a switch interval, once per term built.
+        # Only the call into Prolog itself lets the GIL go (CDLL).
+        quick = ctypes.PyDLL(_lib._name, mode=ctypes.RTLD_GLOBAL)
         lib = ctypes.CDLL(_lib._name, mode=ctypes.RTLD_GLOBAL)
 
-        def bind(name: str, argtypes: list, restype):
-            fn = getattr(lib, name)
+        def bind(name: str, argtypes: list, restype, on=quick):
+            fn = getattr(on, name)
             fn.argtypes, fn.restype = argtypes, restype
             return fn
 
@@ -59,7 +63,7 @@ class _C:
                                [c_size_t, POINTER(c_size_t), POINTER(POINTER(c_char)), c_uint], c_int)
         self.get_int64 = bind("PL_get_int64", [c_size_t, POINTER(c_int64)], c_int)
         self.predicate = bind("PL_predicate", [c_char_p, c_int, c_char_p], c_void_p)
-        self.call_predicate = bind("PL_call_predicate", [c_void_p, c_int, c_void_p, c_size_t], c_int)
+        self.call_predicate = bind("PL_call_predicate", [c_void_p, c_int, c_void_p, c_size_t], c_int, on=lib)
         self.exception = bind("PL_exception", [c_size_t], c_size_t)
         self.put_float = bind("PL_put_float", [c_size_t, c_double], c_int)
         self.put_nil = bind("PL_put_nil", [c_size_t], c_int)
