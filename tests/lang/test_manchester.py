@@ -640,3 +640,16 @@ def test_too_deep_nesting():
 
 def test_deep_parentheses_alone_are_fine():
     assert parse("(" * 1000 + "A" + ")" * 1000) == C("A")
+
+
+def test_a_text_parsed_before_is_kept_and_an_error_is_not():
+    text = "Drink and (hasDefaultLocation some Table)"
+    first = parse(text)
+    assert parse(text) is first          # kept: the same immutable expression
+    assert parse(" " + text) == first    # another text, parsed anew, equal
+    for _ in range(2):                              # an error is raised every time
+        with pytest.raises(DLSyntaxError):
+            parse("Drink and (")
+    long_text = " or ".join(["Drink"] * 300)        # past what is kept: parsed each time
+    assert parse(long_text) == parse(long_text)
+    assert parse(long_text) is not parse(long_text)

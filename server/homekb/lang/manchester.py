@@ -697,9 +697,26 @@ def parse(text: str) -> ClassExpression:
     Raises DLSyntaxError (a ValueError) for empty or whitespace-only text, text longer
     than MAX_QUERY_LENGTH characters, nesting deeper than MAX_DEPTH, and any syntax
     error, with the line, column, what was expected and what was found.
+
+    A text parsed before is not parsed again (a robot asks the same few questions over
+    and over; parsing one cost about a third of a warm DL query): the expressions are
+    immutable, so the kept one is the one a new parse would give. Errors are not kept.
     """
     if not isinstance(text, str):
         raise TypeError(f"a DL query must be a str, not {type(text).__name__}")
+    return _parse_kept(text) if len(text) <= _KEPT_LENGTH else _parse(text)
+
+
+#: texts up to this long are kept, 4,096 of them at most (a few MB whatever clients send)
+_KEPT_LENGTH = 1000
+
+
+@functools.lru_cache(maxsize=4096)
+def _parse_kept(text: str) -> ClassExpression:
+    return _parse(text)
+
+
+def _parse(text: str) -> ClassExpression:
     if len(text) > MAX_QUERY_LENGTH:
         raise DLSyntaxError(
             f"the query is {len(text)} characters long; at most {MAX_QUERY_LENGTH} are accepted",
