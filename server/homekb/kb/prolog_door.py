@@ -86,7 +86,7 @@ _MAX_KEYS = 4096
 @dataclass(frozen=True)
 class Args:
     """A request's arguments ready to become a Prolog term on the engine thread: strings
-    already UTF-8 (a lone surrogate was refused on the caller's thread), keys as text."""
+    already UTF-8 (a lone surrogate was refused on the caller's thread), keys too."""
 
     value: Any
 
