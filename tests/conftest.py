@@ -33,10 +33,15 @@ pytest_plugins = ["homekb_server", "voice_fixtures"]
 def pytest_collection_modifyitems(config, items) -> None:
     """Under pytest-xdist (scripts/test.sh runs two workers, ``--dist loadgroup``), the
     tests that learn share one worker, so that the learning cache each worker keeps
-    (``learning_cache``) is filled once; other tests go module by module."""
+    (``learning_cache``) is filled once, and so do the voice tests; other tests go module
+    by module."""
     for item in items:
         if "learning_cache" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.xdist_group("learning"))
+        elif item.path.parent.name == "voice":
+            # the voice modules in one worker, in the order a serial run has: two hearing
+            # tests failed in a two-worker run at load 5 and in no other run (not explained)
+            item.add_marker(pytest.mark.xdist_group("voice"))
 
 
 @pytest.fixture(scope="module")
