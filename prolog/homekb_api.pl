@@ -186,8 +186,8 @@ error_dict(E, _{error: _{code: internal, message: Msg}}) :-
 %   came as JSON (a dict's tag is a variable, whose name would differ per call),
 %   else as Prolog writes it quoted.
 shown(V, S) :-
-    catch(with_output_to(string(S), json_write_dict(current_output, V, [width(0)])), _, fail),
-    ( is_dict(V) ; is_list(V) ), !.
+    ( is_dict(V) ; is_list(V) ),
+    with_output_to(string(S), json_text(V)), !.
 shown(V, S) :-
     format(string(S), "~q", [V]).
 

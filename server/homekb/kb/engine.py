@@ -35,7 +35,7 @@ from typing import Any
 
 from homekb.api import errors
 from homekb.api.protocol import read_only_prolog_methods
-from homekb.kb.prolog_door import Args, PrologDoor
+from homekb.kb.prolog_door import Args, PrologDoor, not_unicode
 from homekb.paths import PROLOG_DIR
 
 _STOP = object()
@@ -82,10 +82,8 @@ class PrologEngine:
             text = json.dumps({"m": method, "a": args or {}}, ensure_ascii=False)
             try:
                 request = text.encode("utf-8")  # once, here: the engine thread passes these bytes on
-            except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
-                raise errors.InvalidArgument(
-                    f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
-                    f"in the arguments of {method}") from None
+            except UnicodeEncodeError as exc:
+                raise not_unicode(exc, method) from None
             self._queue.put((request, future, method in _READS))
         response = future.result(timeout)
         answer = json.loads(response)

@@ -99,10 +99,15 @@ class Args:
             return cls(_prepared(value))
         except _NotPlain:
             return None
-        except UnicodeEncodeError as exc:  # a lone surrogate, from "\uD800" in some input
-            raise errors.InvalidArgument(
-                f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
-                f"in the arguments of {method}") from None
+        except UnicodeEncodeError as exc:
+            raise not_unicode(exc, method) from None
+
+
+def not_unicode(exc: UnicodeEncodeError, method: str) -> errors.InvalidArgument:
+    """The error for text that cannot be UTF-8: a lone surrogate, from "\\uD800" in some input."""
+    return errors.InvalidArgument(
+        f"text that is not valid Unicode (U+{ord(exc.object[exc.start]):04X}, a lone surrogate) "
+        f"in the arguments of {method}")
 
 
 class _NotPlain(Exception):
